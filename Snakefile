@@ -1,0 +1,18 @@
+# shearjam workflow: scenes -> LAMMPS AQS -> contact networks -> observables -> figures
+#
+#   snakemake --cores 2                                        # the default scene
+#   snakemake --cores 2 --configfile workflow/scenes/NAME.yaml # another scene
+#   snakemake --cores 2 results/default/3d/N256/phi0.600/seed1/network.h5   # one point
+#
+# The physics is in the `analysis` package; rules only call it.
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/lammps.smk"
+include: "workflow/rules/network.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        scene_targets(),
+    default_target: True

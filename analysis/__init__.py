@@ -1,0 +1,8 @@
+"""shearjam analysis: contact networks of sheared packings, force balance, rigidity.
+
+The contact-network HDF5 file (see README, "Contact-network file") is the one
+interface between simulation and analysis; every module here reads and writes it
+through :mod:`analysis.network`.
+"""
+
+__version__ = "0.1.0"

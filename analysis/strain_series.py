@@ -1,0 +1,59 @@
+"""Per-frame observables of one network along the strain: Z and the LAMMPS stress."""
+
+import csv
+from dataclasses import dataclass
+
+import numpy as np
+
+from analysis.atomic import atomic_path
+from analysis.contacts import contact_number
+
+COLUMNS = ("strain", "z", "z_single_pass", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
+           "energy")
+
+
+@dataclass(frozen=True)
+class StrainSeries:
+    """Columns of :data:`COLUMNS`, one entry per frame.
+
+    ``shear_stress`` is sigma_xy (2D) / sigma_xz (3D) = -P_xy / -P_xz of the LAMMPS
+    virial pressure tensor (NaN where a frame carries none).
+    """
+
+    columns: dict
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def write_csv(self, path):
+        with atomic_path(path) as tmp:
+            with open(tmp, "w", newline="") as fh:
+                w = csv.writer(fh)
+                w.writerow(COLUMNS)
+                for row in zip(*(self.columns[c] for c in COLUMNS)):
+                    w.writerow([repr(float(v)) for v in row])
+
+
+def strain_series(net):
+    rows = {c: [] for c in COLUMNS}
+    for f in net.frames:
+        zc = contact_number(f.n_particles, f.contacts, net.dim)
+        p = f.attrs.get("pressure_tensor")
+        rows["strain"].append(f.strain)
+        rows["z"].append(zc.z)
+        rows["z_single_pass"].append(zc.z_single_pass)
+        rows["z_all"].append(zc.z_all)
+        rows["n_rattlers"].append(zc.n_rattlers)
+        rows["n_contacts"].append(zc.n_contacts)
+        rows["shear_stress"].append(-np.asarray(p)[0, net.dim - 1] if p is not None else np.nan)
+        rows["pressure"].append(f.attrs.get("pressure", np.nan))
+        rows["energy"].append(f.energy)
+    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
+
+
+def read_series_csv(path):
+    with open(path) as fh:
+        reader = csv.reader(fh)
+        header = next(reader)
+        data = np.array([[float(x) for x in row] for row in reader]).reshape(-1, len(header))
+    return StrainSeries({c: data[:, k] for k, c in enumerate(header)})

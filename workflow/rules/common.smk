@@ -1,0 +1,95 @@
+# Scene loading and validation, paths, and the target list of a scene.
+import copy
+from pathlib import Path
+
+import yaml
+from snakemake.utils import validate
+
+SCENE_DIR = Path("workflow/scenes")
+
+
+def _deep_update(base, extra):
+    for key, value in extra.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _deep_update(base[key], value)
+        else:
+            base[key] = value
+    return base
+
+
+# Plain `snakemake` runs the default scene; --config KEY=VALUE overrides apply on top.
+# (No `configfile:` directive: Snakemake would merge it into every other scene.)
+if "scene" not in config:
+    _overrides = copy.deepcopy(dict(config))
+    config.clear()
+    config.update(_deep_update(yaml.safe_load((SCENE_DIR / "default.yaml").read_text()), _overrides))
+
+validate(config, "../schemas/scene.schema.yaml")
+
+
+def _apply_overrides(cfg):
+    systems = cfg["systems"]
+    if "dims" in cfg:
+        missing = [d for d in cfg["dims"] if d not in systems]
+        if missing:
+            raise ValueError(f"scene {cfg['scene']}: dims {missing} not among its systems {list(systems)}")
+        systems = {d: s for d, s in systems.items() if d in cfg["dims"]}
+    if "phi" in cfg:
+        systems = {d: {**s, "phi": list(cfg["phi"])} for d, s in systems.items()}
+    for s in systems.values():
+        if isinstance(s["seeds"], int):
+            s["seeds"] = list(range(1, s["seeds"] + 1))
+    return systems
+
+
+SCENE = config["scene"]
+SYSTEMS = _apply_overrides(config)
+AQS = config["aqs"]
+CONTACTS = config.get("contacts", {"overlap_min": 0.0})
+LAMMPS = config["lammps"]
+
+
+def fmt_phi(phi):
+    """Wildcard text of a density: three decimals (phi0.600), exactly."""
+    text = f"{phi:.3f}"
+    if abs(float(text) - phi) > 1e-12:
+        raise ValueError(f"phi = {phi}: at most three decimals are supported")
+    return text
+
+
+wildcard_constraints:
+    scene=r"[A-Za-z0-9_-]+",
+    dim=r"2d|3d",
+    N=r"\d+",
+    phi=r"0\.\d{3}",
+    seed=r"\d+",
+
+
+RUN = "results/{scene}/{dim}/N{N}/phi{phi}/seed{seed}"
+
+
+def runs(dim):
+    """(N, phi-text, seed) of every run of one system of the scene."""
+    s = SYSTEMS.get(dim)
+    if s is None:
+        return []
+    return [(s["N"], fmt_phi(p), seed) for p in s["phi"] for seed in s["seeds"]]
+
+
+def run_files(dim, name, scene=None):
+    return [RUN.format(scene=scene or SCENE, dim=dim, N=N, phi=p, seed=seed) + "/" + name
+            for N, p, seed in runs(dim)]
+
+
+def lammps_launch(ranks):
+    """The command that starts LAMMPS: plain `lmp`, or under MPI with `ranks` ranks."""
+    if ranks <= 1:
+        return "lmp"
+    return LAMMPS.get("launcher", "mpirun -np {ranks}").format(ranks=ranks) + " lmp"
+
+
+def scene_targets():
+    targets = []
+    if "z_stress" in config["figures"]:
+        targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
+    return targets

@@ -1,0 +1,58 @@
+# LAMMPS jobs: random initial configuration, then AQS shear.  Each template is an
+# input of its rule, so editing it reruns exactly the jobs that used it.
+
+
+def _aqs_vars(wildcards):
+    return (f"-var dim {wildcards.dim[0]} -var min_style {AQS['min_style']} "
+            f"-var ftol {AQS['ftol']} -var epp_tol {AQS['epp_tol']} -var maxiter {AQS['maxiter']}")
+
+
+rule lammps_init:
+    input:
+        template="lammps_inputs/init.lmp",
+        minimize="lammps_inputs/minimize.lmp",
+    output:
+        data=RUN + "/init.data",
+    log:
+        RUN + "/logs/init.log",
+    benchmark:
+        RUN + "/benchmarks/init.tsv"
+    params:
+        vars=_aqs_vars,
+        launch=lammps_launch(LAMMPS["mpi_ranks"]),
+    threads: LAMMPS["mpi_ranks"]
+    resources:
+        tasks=LAMMPS["mpi_ranks"],
+    shell:
+        "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.data})"
+        " --outputs init.data --launch '{params.launch}' --"
+        " -in {input.template} -var minimize {input.minimize} {params.vars}"
+        " -var N {wildcards.N} -var phi {wildcards.phi} -var seed {wildcards.seed}"
+
+
+rule lammps_aqs:
+    input:
+        template="lammps_inputs/aqs.lmp",
+        minimize="lammps_inputs/minimize.lmp",
+        data=RUN + "/init.data",
+    output:
+        atoms=RUN + "/aqs/atoms.dump",
+        contacts=RUN + "/aqs/contacts.dump",
+        steps=RUN + "/aqs/steps.txt",
+    log:
+        RUN + "/logs/aqs.log",
+    benchmark:
+        RUN + "/benchmarks/aqs.tsv"
+    params:
+        vars=_aqs_vars,
+        launch=lammps_launch(LAMMPS["mpi_ranks"]),
+        dgamma=AQS["dgamma"],
+        gamma_max=AQS["gamma_max"],
+    threads: LAMMPS["mpi_ranks"]
+    resources:
+        tasks=LAMMPS["mpi_ranks"],
+    shell:
+        "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
+        " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"
+        " -in {input.template} -var minimize {input.minimize} {params.vars}"
+        " -var data {input.data} -var dgamma {params.dgamma} -var gamma_max {params.gamma_max}"

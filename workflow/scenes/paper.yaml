@@ -1,0 +1,29 @@
+# The paper's sizes and sample counts (Methods): for a cluster, not for CI.
+#   snakemake --configfile workflow/scenes/paper.yaml --workflow-profile workflow/profiles/slurm
+# 3D: N = 256 and 2000 (this scene: 2000), 5-10 samples, phi 0.55-0.63.
+# 2D: N = 2000 ... 10^6; 300 configurations at N = 2000 (scale seeds/N by hand for
+# the larger sizes: one N per scene file).
+scene: paper
+description: Paper sizes - 3D N=2000 (10 seeds), 2D N=2000 (300 seeds).
+figures: [z_stress]
+systems:
+  3d:
+    N: 2000
+    phi: [0.55, 0.56, 0.57, 0.58, 0.59, 0.60, 0.61, 0.62, 0.627, 0.63]
+    seeds: 10
+  2d:
+    N: 2000
+    phi: [0.79, 0.80, 0.81, 0.82, 0.83, 0.835]
+    seeds: 300
+aqs:
+  dgamma: 0.0005
+  gamma_max: 1.0
+  min_style: cg
+  ftol: 1.0e-12
+  epp_tol: 1.0e-16
+  maxiter: 1000000
+contacts:
+  overlap_min: 0.0
+lammps:
+  mpi_ranks: 4
+  launcher: "srun -n {ranks}"

@@ -1,0 +1,24 @@
+# Tiny scene for the test suite: both dimensions, a few strain steps past a tilt flip.
+scene: test
+description: Tiny end-to-end check (N=64 3D, N=64 2D, 2 seeds, 12 strain steps).
+figures: [z_stress]
+systems:
+  3d:
+    N: 64
+    phi: [0.62]
+    seeds: [1, 2]
+  2d:
+    N: 64
+    phi: [0.82]
+    seeds: [1]
+aqs:
+  dgamma: 0.05
+  gamma_max: 0.6
+  min_style: cg
+  ftol: 1.0e-12
+  epp_tol: 1.0e-16
+  maxiter: 100000
+contacts:
+  overlap_min: 0.0
+lammps:
+  mpi_ranks: 1

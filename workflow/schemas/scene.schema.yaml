@@ -1,0 +1,84 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+title: shearjam scene
+description: >
+  A scene names the outputs wanted and the parameter grid; the workflow builds only
+  the jobs those outputs need.  Unknown keys are errors.
+type: object
+additionalProperties: false
+required: [scene, figures, systems, aqs, lammps]
+properties:
+  scene:
+    type: string
+    pattern: "^[A-Za-z0-9_-]+$"
+    description: name; outputs go to results/<scene>/
+  description: {type: string}
+  figures:
+    type: array
+    uniqueItems: true
+    items:
+      enum: [z_stress]
+    description: >
+      z_stress: Z (rattlers removed) and LAMMPS shear stress against strain, one
+      figure per system (results/<scene>/figures/z_stress_<2d|3d>.png)
+  systems:
+    type: object
+    additionalProperties: false
+    minProperties: 1
+    properties:
+      "3d": {$ref: "#/definitions/system"}
+      "2d": {$ref: "#/definitions/system"}
+  phi:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/phi"}
+    description: override (e.g. --config phi=[0.60]) - replaces every system's phi list
+  dims:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {enum: ["2d", "3d"]}
+    description: override (e.g. --config dims=[3d]) - keep only these systems
+  aqs:
+    type: object
+    additionalProperties: false
+    required: [dgamma, gamma_max, min_style, ftol, epp_tol, maxiter]
+    properties:
+      dgamma: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      gamma_max: {type: number, exclusiveMinimum: 0}
+      min_style: {enum: [cg, fire, sd, hftn, quickmin]}
+      ftol: {type: number, exclusiveMinimum: 0, description: "stop when |F| (global 2-norm) < ftol"}
+      epp_tol: {type: number, minimum: 0, description: "stop when energy per particle < epp_tol (0: off)"}
+      maxiter: {type: integer, minimum: 1}
+  contacts:
+    type: object
+    additionalProperties: false
+    properties:
+      overlap_min:
+        type: number
+        minimum: 0
+        default: 0.0
+        description: a pair is a contact when overlap > overlap_min * (r_i + r_j)
+  lammps:
+    type: object
+    additionalProperties: false
+    required: [mpi_ranks]
+    properties:
+      mpi_ranks: {type: integer, minimum: 1, description: "MPI ranks per LAMMPS job"}
+      launcher:
+        type: string
+        default: "mpirun -np {ranks}"
+        description: MPI launcher used when mpi_ranks > 1 ({ranks} is replaced)
+definitions:
+  phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  system:
+    type: object
+    additionalProperties: false
+    required: [N, phi, seeds]
+    properties:
+      N: {type: integer, minimum: 4}
+      phi: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/definitions/phi"}}
+      seeds:
+        description: list of seeds, or a count n meaning seeds 1..n
+        oneOf:
+          - {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+          - {type: integer, minimum: 1}

@@ -1,0 +1,12 @@
+# Snakemake script: Z and shear stress vs strain for every density of one system.
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from analysis.figures import z_stress_figure
+from analysis.strain_series import read_series_csv
+
+series = [read_series_csv(p) for p in snakemake.input.series]
+z_stress_figure(series, [float(p) for p in snakemake.params.phis],
+                dim=int(snakemake.wildcards.dim[0]),
+                png=snakemake.output.png, table=snakemake.output.csv)
