@@ -68,7 +68,10 @@ def cmd_series(args):
     from analysis.network import read_network
     from analysis.strain_series import strain_series
 
-    strain_series(read_network(args.network)).write_csv(args.output)
+    series = strain_series(read_network(args.network))
+    series.write_csv(args.output)
+    z = series["z"]
+    print(f"{args.output}: {len(z)} frames, Z (rattlers removed) {z.min():.4g} .. {z.max():.4g}")
 
 
 def build_parser():

@@ -48,7 +48,7 @@ def z_stress_figure(series, phis, dim, png, table):
     ax_z.axhline(dim + 1, color="maroon", lw=1.5, label=f"Z = D + 1 = {dim + 1}")
     ax_z.set_xlabel(r"strain $\gamma$")
     ax_z.set_ylabel("Z (solid: rattlers removed iteratively; dotted: once)")
-    ax_z.legend(fontsize=8)
+    ax_z.legend(fontsize=7, loc="lower right", framealpha=0.85)
     ax_s.set_xlabel(r"strain $\gamma$")
     ax_s.set_ylabel(rf"LAMMPS shear stress $\sigma_{{{plane}}} = -P_{{{plane}}}$")
     ax_s.set_yscale("symlog", linthresh=1e-12)

@@ -24,6 +24,13 @@ if "scene" not in config:
     config.clear()
     config.update(_deep_update(yaml.safe_load((SCENE_DIR / "default.yaml").read_text()), _overrides))
 
+# `--config phi=[0.600]` arrives as strings: read them as numbers (or fail below).
+if isinstance(config.get("phi"), list):
+    try:
+        config["phi"] = [float(p) for p in config["phi"]]
+    except ValueError as err:
+        raise ValueError(f"--config phi: expected a list of numbers ({err})") from None
+
 validate(config, "../schemas/scene.schema.yaml")
 
 

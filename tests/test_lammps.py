@@ -1,0 +1,105 @@
+"""Real LAMMPS runs (tiny): import, Lees-Edwards images, determinism, failures."""
+
+import numpy as np
+import pytest
+
+from analysis.geometry import image_shift, minimum_image
+from analysis.lammps_dump import import_lammps
+from tests.conftest import TEMPLATES, run_lammps
+
+pytestmark = pytest.mark.slow
+
+
+def _network(folder, dim):
+    return import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_branch_vectors_are_lees_edwards_images_past_a_flip(lammps_runs, dim):
+    net = _network(lammps_runs[(dim, 1)], dim)
+    tilts = np.array([f.box_tilt for f in net.frames])
+    assert np.any(np.diff(tilts) < 0), "the run must pass a tilt flip"
+    crossing = 0
+    for f in net.frames:
+        i, j = f.contacts.T
+        sep = f.position[j] - f.position[i]
+        np.testing.assert_allclose(f.branch, minimum_image(sep, f.box_lengths, f.box_tilt),
+                                   rtol=0, atol=1e-9)
+        n = np.round(image_shift(f.branch, sep, f.box_lengths, f.box_tilt))
+        if f.box_tilt != 0:
+            crossing += int(np.count_nonzero(n[:, dim - 1]))  # crossed the sheared boundary
+    assert crossing > 0
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_contacts_are_exactly_the_overlapping_pairs(lammps_runs, dim):
+    """LAMMPS's pair list against an all-pairs search over positions and radii."""
+    net = _network(lammps_runs[(dim, 1)], dim)
+    for f in net.frames[::3]:
+        a, b = np.triu_indices(f.n_particles, 1)
+        d = minimum_image(f.position[b] - f.position[a], f.box_lengths, f.box_tilt)
+        overlap = f.radius[a] + f.radius[b] - np.linalg.norm(d, axis=1)
+        brute = {(int(x), int(y)) for x, y in zip(a[overlap > 0], b[overlap > 0])}
+        assert {tuple(c) for c in f.contacts.tolist()} == brute
+        assert f.n_contacts > 0
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_contact_virial_reproduces_lammps_pressure_tensor(lammps_runs, dim):
+    net = _network(lammps_runs[(dim, 1)], dim)
+    for f in net.frames:
+        d = f.radius[f.contacts].sum(axis=1)          # d_ij = r_i + r_j
+        r = np.linalg.norm(f.branch, axis=1)
+        force = (d - r) / d**2                        # V = (1/2)(1 - r/d)^2
+        P = np.einsum("c,ca,cb->ab", force / r, f.branch, f.branch) / f.volume
+        lammps = f.attrs["pressure_tensor"]
+        np.testing.assert_allclose(P, lammps, rtol=1e-7, atol=1e-9 * np.abs(lammps).max())
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_same_seed_same_network_other_seed_different(lammps_runs, dim):
+    a = _network(lammps_runs[(dim, 1)], dim)
+    b = _network(lammps_runs[(dim, 1, "again")], dim)
+    c = _network(lammps_runs[(dim, 2)], dim)
+    assert len(a.frames) == len(b.frames)
+    for fa, fb in zip(a.frames, b.frames):
+        np.testing.assert_array_equal(fa.position, fb.position)
+        np.testing.assert_array_equal(fa.contacts, fb.contacts)
+        np.testing.assert_array_equal(fa.branch, fb.branch)
+    assert not np.array_equal(a.frames[0].position, c.frames[0].position)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_mdanalysis_reads_the_same_box_and_positions(lammps_runs, dim):
+    """MDAnalysis's LAMMPS dump reader (float32) as an independent check of ours."""
+    import MDAnalysis as mda
+    from MDAnalysis.lib.mdamath import triclinic_vectors
+
+    folder = lammps_runs[(dim, 1)]
+    net = _network(folder, dim)
+    u = mda.Universe(str(folder / "atoms.dump"), format="LAMMPSDUMP")
+    last = net.frames[-1]
+    u.trajectory[-1]
+    vectors = triclinic_vectors(u.dimensions)[:dim, :dim]
+    np.testing.assert_allclose(vectors, last.box.T, rtol=1e-5, atol=1e-5)
+    theirs = u.atoms.positions[:, :dim].astype(float)
+    diff = minimum_image(theirs - last.position, last.box_lengths, last.box_tilt)
+    assert np.abs(diff).max() < 1e-4
+
+
+def test_failed_run_leaves_no_data_file(tmp_path):
+    r = run_lammps(tmp_path, ["atoms.dump", "contacts.dump", "steps.txt"],
+                   "-in", TEMPLATES / "aqs.lmp", "-var", "minimize", TEMPLATES / "minimize.lmp",
+                   "-var", "data", tmp_path / "missing.data")
+    assert r.returncode != 0
+    assert "LAMMPS failed" in r.stderr and str(tmp_path / "log.txt") in r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["log.txt"]
+
+
+def test_unconverged_minimisation_fails_the_run(tmp_path):
+    r = run_lammps(tmp_path, ["init.data"], "-in", TEMPLATES / "init.lmp",
+                   "-var", "minimize", TEMPLATES / "minimize.lmp", "-var", "N", 64,
+                   "-var", "maxiter", 2, "-var", "epp_tol", 0)
+    assert r.returncode == 3
+    assert "minimiser not converged" in r.stderr
+    assert not (tmp_path / "init.data").exists()

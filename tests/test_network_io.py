@@ -1,0 +1,124 @@
+import h5py
+import numpy as np
+import pytest
+
+from analysis.network import NetworkFormatError, read_network, write_network
+from tests.conftest import run_cli, two_disc_frame
+from analysis.network import Network
+
+
+def test_round_trip(tmp_path, small_network):
+    path = tmp_path / "net.h5"
+    write_network(path, small_network)
+    net = read_network(path)
+    f, g = net.frames[0], small_network.frames[0]
+    for name in ("position", "radius", "contacts", "branch", "box_lengths"):
+        np.testing.assert_array_equal(getattr(f, name), getattr(g, name))
+    assert net.dim == 2 and f.box_tilt == g.box_tilt and net.attrs["phi"] == 0.5
+    assert f.contacts.dtype == np.int64 and f.position.dtype == np.float64
+
+
+def _good_file(tmp_path, small_network):
+    path = tmp_path / "net.h5"
+    write_network(path, small_network)
+    return path
+
+
+def _edit(path, fn):
+    with h5py.File(path, "r+") as h5:
+        fn(h5)
+
+
+def _replace(name, value):
+    def fn(h5):
+        del h5[f"frames/0/{name}"]
+        h5[f"frames/0/{name}"] = value
+    return fn
+
+
+def _set_attr(where, key, value):
+    def fn(h5):
+        h5[where].attrs[key] = value
+    return fn
+
+
+BAD = {
+    "missing frames group": (lambda h5: h5.__delitem__("frames"), "missing group '/frames'"),
+    "wrong format": (_set_attr("/", "format", "other"), "'format'"),
+    "bad dim": (_set_attr("/", "dim", 4), "'dim' = 4"),
+    "missing dataset": (lambda h5: h5.__delitem__("frames/0/branch"), "missing dataset 'branch'"),
+    "missing attribute": (lambda h5: h5["frames/0"].attrs.__delitem__("box_tilt"),
+                          "missing attribute 'box_tilt'"),
+    "wrong position shape": (_replace("position", np.zeros((2, 3))), "'position' has shape (2, 3)"),
+    "wrong contacts dtype": (_replace("contacts", np.array([[0.0, 1.0]])),
+                             "'contacts' has dtype float64, expected int64"),
+    "NaN position": (_replace("position", np.array([[1.0, np.nan], [2.0, 3.0]])),
+                     "'position' has a non-finite value"),
+    "inf branch": (_replace("branch", np.array([[np.inf, 0.5]])), "'branch' has a non-finite value"),
+    "self contact": (_replace("contacts", np.array([[1, 1]])), "to itself (i == j)"),
+    "index out of range": (_replace("contacts", np.array([[0, 5]])), "index out of range [0, 2)"),
+    "i > j": (_replace("contacts", np.array([[1, 0]])), "expected i < j"),
+    "duplicate pair": (lambda h5: (_replace("contacts", np.array([[0, 1], [0, 1]]))(h5),
+                                   _replace("branch", np.array([[0.2, 0.5], [0.2, 0.5]]))(h5)),
+                       "listed more than once"),
+    "branch not a periodic image": (_replace("branch", np.array([[0.2, 0.6]])),
+                                    "not x_j - x_i through any periodic"),
+    "branch ignores the shear": (_replace("branch", np.array([[-2.8, 0.5]])),
+                                 "not x_j - x_i through any periodic"),
+    "control: a valid edit": (_set_attr("frames/0", "box_tilt", 3.0), None),
+    "negative radius": (_replace("radius", np.array([0.3, -0.3])), "'radius' must be > 0"),
+    "frame numbering": (lambda h5: h5.move("frames/0", "frames/7"), "named 0, 1"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_file_rejected_with_named_field(tmp_path, small_network, case):
+    path = _good_file(tmp_path, small_network)
+    edit, message = BAD[case]
+    _edit(path, edit)
+    if message is None:
+        read_network(path)
+        return
+    with pytest.raises(NetworkFormatError) as err:
+        read_network(path)
+    assert message in str(err.value) and str(path) in str(err.value)
+    r = run_cli("info", path)
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and message in r.stderr
+
+
+def test_far_apart_pair_is_not_a_contact(tmp_path):
+    f = two_disc_frame()
+    f.radius = np.array([0.1, 0.1])                   # |branch| = 0.54 > 0.2
+    with pytest.raises(NetworkFormatError, match="not in contact"):
+        write_network(tmp_path / "x.h5", Network(dim=2, frames=[f]))
+    assert not list(tmp_path.iterdir())               # nothing written, not even a temp file
+
+
+def test_frames_must_be_in_strain_order(tmp_path):
+    a, b = two_disc_frame(), two_disc_frame()
+    b.strain = a.strain - 0.1
+    with pytest.raises(NetworkFormatError, match="strain order"):
+        write_network(tmp_path / "x.h5", Network(dim=2, frames=[a, b]))
+
+
+def test_not_hdf5(tmp_path):
+    p = tmp_path / "junk.h5"
+    p.write_text("not hdf5")
+    r = run_cli("info", p)
+    assert r.returncode == 2 and "cannot open as HDF5" in r.stderr
+
+
+def test_import_of_bad_dump_leaves_no_output(tmp_path):
+    atoms = tmp_path / "atoms.dump"
+    atoms.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n"
+                     "0 10\n0 10\n-0.5 0.5\nITEM: ATOMS id type radius x y z\n1 1 0.5 1 1 0\n")
+    contacts = tmp_path / "contacts.dump"
+    contacts.write_text("")
+    (tmp_path / "steps.txt").write_text(
+        "# k timestep strain tilt energy pxx pyy pzz pxy pxz pyz fnorm iterations fire_retry\n"
+        + "0 " * 14 + "\n")
+    out = tmp_path / "net.h5"
+    r = run_cli("import-lammps", atoms, contacts, "-o", out, "--dim", 2)
+    assert r.returncode == 2 and "truncated" in r.stderr and str(atoms) in r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["atoms.dump", "contacts.dump", "steps.txt"]

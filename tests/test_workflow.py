@@ -1,0 +1,114 @@
+"""The Snakemake workflow end to end on the tiny `test` scene, and the DAG of every scene."""
+
+import csv
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from analysis.contacts import contact_number
+from analysis.network import read_network
+from tests.conftest import ROOT
+
+pytestmark = pytest.mark.slow
+
+SCENES = sorted(p.stem for p in (ROOT / "workflow/scenes").glob("*.yaml"))
+
+
+def snakemake(cwd, *args):
+    return subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True)
+
+
+def job_counts(dry_run_output):
+    """{rule: count} from the job-stats table of `snakemake -n`."""
+    table = dry_run_output.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    """A copy of the workflow (no results) to run in."""
+    d = tmp_path_factory.mktemp("wf")
+    for name in ("Snakefile", "workflow", "lammps_inputs"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, d / name)
+    return d
+
+
+@pytest.fixture(scope="module")
+def test_scene_run(workdir):
+    r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test.yaml")
+    assert r.returncode == 0, r.stderr[-3000:]
+    return workdir / "results/test"
+
+
+def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
+    for dim in ("2d", "3d"):
+        assert (test_scene_run / f"figures/z_stress_{dim}.png").stat().st_size > 10_000
+    nets = sorted(test_scene_run.glob("*/N*/phi*/seed*/network.h5"))
+    assert len(nets) == 3
+    for path in nets:
+        net = read_network(path)
+        with open(path.with_name("series.csv")) as fh:
+            rows = list(csv.DictReader(fh))
+        assert len(rows) == len(net.frames) == 13
+        for f, row in zip(net.frames, rows):
+            z = float(row["z"])
+            assert np.isfinite(z) and np.isfinite(float(row["shear_stress"]))
+            assert z == contact_number(f.n_particles, f.contacts, net.dim).z
+            assert float(row["z_all"]) == 2 * f.n_contacts / f.n_particles
+        assert net.attrs["phi"] in (0.62, 0.82) and net.attrs["protocol"] == "aqs"
+    for log in test_scene_run.glob("*/N*/phi*/seed*/logs/*.log"):
+        assert log.stat().st_size > 0
+
+
+def test_editing_a_template_reruns_exactly_its_jobs(workdir, test_scene_run):
+    template = workdir / "lammps_inputs/aqs.lmp"
+    template.write_text(template.read_text() + "\n# edited by a user\n")
+    r = snakemake(workdir, "-n", "--configfile", "workflow/scenes/test.yaml")
+    counts = job_counts(r.stdout)
+    assert counts.get("lammps_aqs") == 3 and "lammps_init" not in counts
+
+
+def test_one_density_point_by_its_target(workdir, test_scene_run):
+    target = "results/test/3d/N64/phi0.600/seed1/network.h5"
+    r = snakemake(workdir, target, "-n", "--configfile", "workflow/scenes/test.yaml")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert job_counts(r.stdout) == {"lammps_init": 1, "lammps_aqs": 1, "import_network": 1}
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
+    import yaml
+
+    cfg = yaml.safe_load((ROOT / f"workflow/scenes/{scene}.yaml").read_text())
+    r = snakemake(workdir, "-n", "--configfile", f"workflow/scenes/{scene}.yaml",
+                  "--forceall")
+    assert r.returncode == 0, r.stderr[-2000:]
+    counts = job_counts(r.stdout)
+    n_runs = 0
+    for dim, s in cfg["systems"].items():
+        seeds = s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"])
+        n_runs += len(s["phi"]) * seeds
+    assert counts["lammps_init"] == counts["lammps_aqs"] == counts["import_network"] == n_runs
+    assert counts["figure_z_stress"] == len(cfg["systems"])
+    for dim in ("2d", "3d"):
+        assert (f"/{dim}/" in r.stdout) == (dim in cfg["systems"])
+
+
+def test_density_override_and_dims(workdir):
+    r = snakemake(workdir, "-n", "--forceall", "--config", "phi=[0.600]", "dims=[3d]")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "phi0.600" in r.stdout and "/2d/" not in r.stdout
+    assert job_counts(r.stdout)["lammps_aqs"] == 2          # default scene: 2 seeds
+
+
+@pytest.mark.parametrize("override, named", [("bogus=1", "bogus"),
+                                             ("aqs={'dgamma': -1}", "dgamma")])
+def test_bad_config_stops_with_a_message_naming_it(workdir, override, named):
+    r = snakemake(workdir, "-n", "--config", override)
+    assert r.returncode != 0
+    assert named in r.stderr + r.stdout
