@@ -9,6 +9,8 @@ rule figure_z_stress:
         csv="results/{scene}/figures/z_stress_{dim}.csv",
     log:
         "results/{scene}/logs/figure_z_stress_{dim}.log",
+    benchmark:
+        "results/{scene}/benchmarks/figure_z_stress_{dim}.tsv"
     params:
         phis=lambda w: [p for _, p, _ in runs(w.dim)],
     script:

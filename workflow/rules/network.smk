@@ -30,5 +30,7 @@ rule strain_series:
         RUN + "/series.csv",
     log:
         RUN + "/logs/series.log",
+    benchmark:
+        RUN + "/benchmarks/series.tsv"
     shell:
         "python -m analysis series {input} -o {output} > {log} 2>&1"
