@@ -1,6 +1,6 @@
 """What the AQS costs and what the stopping rule does to Z.
 
-    python benchmarks/aqs_cost.py            # full matrix (about 5-10 minutes on 2 cores)
+    python benchmarks/aqs_cost.py            # full matrix (about 4 minutes on 2 cores)
     python benchmarks/aqs_cost.py --quick    # N = 256 only
 
 For each case: an initial configuration + AQS run through the workflow's LAMMPS
@@ -39,9 +39,10 @@ def lammps(outdir, outputs, *args):
 def case(dim, N, phi, ftol, epp_tol, dgamma, gamma_max, seed=1):
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp)
-        rule = ["-var", "minimize", T / "minimize.lmp", "-var", "dim", dim, "-var", "ftol", ftol,
-                "-var", "epp_tol", epp_tol]
-        lammps(d, ["init.data"], "-in", T / "init.lmp", *rule, "-var", "N", N, "-var", "phi", phi,
+        base = ["-var", "minimize", T / "minimize.lmp", "-var", "dim", dim]
+        rule = base + ["-var", "ftol", ftol, "-var", "epp_tol", epp_tol]
+        # the same initial configuration (default rule) for every stopping rule of the AQS
+        lammps(d, ["init.data"], "-in", T / "init.lmp", *base, "-var", "N", N, "-var", "phi", phi,
                "-var", "seed", seed)
         t0 = time.perf_counter()
         lammps(d, ["atoms.dump", "contacts.dump", "steps.txt"], "-in", T / "aqs.lmp", *rule,
@@ -70,8 +71,10 @@ def main():
     for N in (256,) if args.quick else (256, 2000):
         cases += [dict(dim=3, N=N, phi=0.60, **default),
                   dict(dim=3, N=N, phi=0.60, ftol=1e-14, epp_tol=1e-16),
-                  dict(dim=3, N=N, phi=0.60, ftol=1e-12, epp_tol=0.0),
-                  dict(dim=3, N=N, phi=0.60, ftol=1e-14, epp_tol=0.0)]
+                  dict(dim=3, N=N, phi=0.60, ftol=1e-12, epp_tol=0.0)]
+    # force rule alone, 100x tighter (N = 256 only: at N = 2000 |F| < 1e-14 is near
+    # round-off for 6000 force components and the minimiser crawls)
+    cases += [dict(dim=3, N=256, phi=0.60, ftol=1e-14, epp_tol=0.0)]
     cases += [dict(dim=3, N=256, phi=p, **default) for p in (0.56, 0.63)]
     cases += [dict(dim=2, N=1000, phi=p, **default) for p in (0.80, 0.82)]
     rows = []

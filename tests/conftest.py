@@ -18,25 +18,25 @@ def run_cli(*args, cwd=None):
                           capture_output=True, text=True)
 
 
-def run_lammps(outdir, outputs, *lammps_args, log=None):
+def run_lammps(outdir, outputs, *lammps_args, log=None, launch="lmp"):
     """Run LAMMPS through the workflow's wrapper (the same call the rules make)."""
     log = log or Path(outdir) / "log.txt"
     return subprocess.run(
         [sys.executable, str(ROOT / "workflow/scripts/run_lammps.py"), "--log", str(log),
-         "--outdir", str(outdir), "--outputs", *outputs, "--",
+         "--outdir", str(outdir), "--outputs", *outputs, "--launch", launch, "--",
          *map(str, lammps_args)], capture_output=True, text=True)
 
 
-def aqs_run(outdir, dim, N, phi, seed, dgamma=0.05, gamma_max=0.7):
+def aqs_run(outdir, dim, N, phi, seed, dgamma=0.05, gamma_max=0.7, launch="lmp"):
     """Initial configuration + AQS for a tiny system; returns the output folder."""
     outdir = Path(outdir)
     common = ["-var", "minimize", TEMPLATES / "minimize.lmp", "-var", "dim", dim]
     r = run_lammps(outdir, ["init.data"], "-in", TEMPLATES / "init.lmp", *common,
-                   "-var", "N", N, "-var", "phi", phi, "-var", "seed", seed)
+                   "-var", "N", N, "-var", "phi", phi, "-var", "seed", seed, launch=launch)
     assert r.returncode == 0, r.stderr
     r = run_lammps(outdir, ["atoms.dump", "contacts.dump", "steps.txt"],
                    "-in", TEMPLATES / "aqs.lmp", *common, "-var", "data", outdir / "init.data",
-                   "-var", "dgamma", dgamma, "-var", "gamma_max", gamma_max)
+                   "-var", "dgamma", dgamma, "-var", "gamma_max", gamma_max, launch=launch)
     assert r.returncode == 0, r.stderr
     return outdir
 

@@ -5,7 +5,7 @@ import pytest
 
 from analysis.geometry import image_shift, minimum_image
 from analysis.lammps_dump import import_lammps
-from tests.conftest import TEMPLATES, run_lammps
+from tests.conftest import TEMPLATES, aqs_run, run_lammps
 
 pytestmark = pytest.mark.slow
 
@@ -85,6 +85,20 @@ def test_mdanalysis_reads_the_same_box_and_positions(lammps_runs, dim):
     theirs = u.atoms.positions[:, :dim].astype(float)
     diff = minimum_image(theirs - last.position, last.box_lengths, last.box_tilt)
     assert np.abs(diff).max() < 1e-4
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_mpi_run_gives_a_valid_network_of_overlapping_pairs(tmp_path, dim):
+    """Two MPI ranks (the wheel's MPICH): contacts gathered from both ranks, none twice."""
+    folder = aqs_run(tmp_path, dim, 96, 0.63 if dim == 3 else 0.84, 3, gamma_max=0.2,
+                     launch="mpirun -np 2 lmp")
+    assert "2 MPI tasks" in (folder / "log.txt").read_text()
+    net = _network(folder, dim)                       # validates every frame
+    f = net.frames[-1]
+    a, b = np.triu_indices(f.n_particles, 1)
+    d = minimum_image(f.position[b] - f.position[a], f.box_lengths, f.box_tilt)
+    n_overlapping = int(np.count_nonzero(f.radius[a] + f.radius[b] > np.linalg.norm(d, axis=1)))
+    assert f.n_contacts == n_overlapping > 0
 
 
 def test_failed_run_leaves_no_data_file(tmp_path):
