@@ -2,9 +2,8 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.network import NetworkFormatError, read_network, write_network
+from analysis.network import Network, NetworkFormatError, read_network, write_network
 from tests.conftest import run_cli, two_disc_frame
-from analysis.network import Network
 
 
 def test_round_trip(tmp_path, small_network):
