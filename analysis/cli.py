@@ -74,6 +74,73 @@ def cmd_series(args):
     print(f"{args.output}: {len(z)} frames, Z (rattlers removed) {z.min():.4g} .. {z.max():.4g}")
 
 
+def _parse_frames(text, n_frames, where):
+    """'all' | 'last' | 'every:K' (0, K, 2K, ... and the last) | 'K,K,...' (negative K
+    counts from the end) -> sorted indices."""
+    if text in ("all", None):
+        return list(range(n_frames))
+    if text == "last":
+        return [n_frames - 1]
+    if text.startswith("every:"):
+        try:
+            step = int(text[6:])
+        except ValueError:
+            step = 0
+        if step < 1:
+            raise NetworkFormatError(f"--frames {text!r}: expected every:K with K >= 1")
+        return sorted(set(range(0, n_frames, step)) | {n_frames - 1})
+    try:
+        picked = [int(t) for t in text.split(",")]
+    except ValueError:
+        raise NetworkFormatError(f"--frames {text!r}: expected all, last or K,K,...") from None
+    out = []
+    for k in picked:
+        kk = k + n_frames if k < 0 else k
+        if not 0 <= kk < n_frames:
+            raise NetworkFormatError(f"{where}: frame {k} requested; the file has frames 0..{n_frames - 1}")
+        out.append(kk)
+    return sorted(set(out))
+
+
+def cmd_forces(args):
+    from analysis.equilibrium import ForceInputError
+    from analysis.force_ensemble import frame_forces
+    from analysis.forces_io import write_forces
+    from analysis.network import read_network
+
+    if args.solutions < 1:
+        raise NetworkFormatError(f"--solutions {args.solutions}: expected >= 1")
+    if not args.mu > 0:
+        raise NetworkFormatError(f"--mu {args.mu}: expected a positive number or inf")
+    full = read_network(args.network)
+    indices = _parse_frames(args.frames, len(full.frames), args.network)
+    net = type(full)(dim=full.dim, frames=[full.frames[k] for k in indices], attrs=full.attrs)
+    results, failed = [], 0
+    for index, frame in zip(indices, net.frames):
+        where = f"{args.network}: /frames/{index}"
+        try:
+            ff = frame_forces(frame, mu=args.mu, method=args.method, solutions=args.solutions,
+                              seed=[args.seed, index], coulomb=args.coulomb, guess=args.guess,
+                              tol=args.tol, with_null_space_dim=args.null_space_dim, where=where)
+        except (ForceInputError, ValueError) as err:   # bad frame or bad --guess: named
+            raise NetworkFormatError(str(err)) from None
+        failed += ff.status not in ("solved", "unjammed")
+        per = ff.per_solution
+        fc = per["mean_force"].mean() if per["mean_force"].size else float("nan")
+        rel = per["rel_residual"].max() if per["rel_residual"].size else float("nan")
+        print(f"  frame {index:>4} strain {frame.strain:<9.5g} {ff.status:<17} "
+              f"<f_c> {fc:<10.4g} max rel residual {rel:.2e}  ({ff.message})")
+        results.append((index, frame.strain, frame.contacts, ff))
+    attrs = {"network": str(args.network), "mu": args.mu, "method": args.method,
+             "coulomb": args.coulomb, "solutions": args.solutions, "seed": args.seed,
+             "guess": args.guess}
+    write_forces(args.output, net.dim, results, attrs)
+    print(f"{args.output}: {len(results)} frames, mu = {args.mu:g}, method {args.method}"
+          + (f"; {failed} frame(s) NOT solved: see their status" if failed else ""))
+    if failed and args.strict:
+        raise SystemExit(1)
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="python -m analysis", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -98,6 +165,24 @@ def build_parser():
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True)
     s.set_defaults(func=cmd_series)
+    s = sub.add_parser("forces", help="force and torque balance solutions (BCM) -> HDF5")
+    s.add_argument("network")
+    s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")
+    s.add_argument("--mu", type=float, default=float("inf"),
+                   help="friction coefficient; inf (default) imposes f_n >= 0 only")
+    s.add_argument("--method", choices=("cone", "nullspace", "direct"), default="cone")
+    s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
+                   help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
+    s.add_argument("--solutions", type=int, default=1, help="independent solutions per frame")
+    s.add_argument("--seed", type=int, default=1, help="seed of the random initial guesses")
+    s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
+    s.add_argument("--guess", choices=("random", "network"), default="random",
+                   help="network: first guess from the frame's force_normal/force_tangential")
+    s.add_argument("--tol", type=float, default=1e-10, help="Clarabel tolerance (method cone)")
+    s.add_argument("--null-space-dim", action="store_true",
+                   help="also compute D_ns by a dense SVD (always done by --method nullspace)")
+    s.add_argument("--strict", action="store_true", help="exit 1 if a frame is not solved")
+    s.set_defaults(func=cmd_forces)
     return p
 
 

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from analysis.contacts import contact_number
+from analysis.forces_io import read_forces
 from analysis.network import read_network
 from tests.conftest import ROOT
 
@@ -61,6 +62,15 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
             assert z == contact_number(f.n_particles, f.contacts, net.dim).z
             assert float(row["z_all"]) == 2 * f.n_contacts / f.n_particles
         assert net.attrs["phi"] in (0.62, 0.82) and net.attrs["protocol"] == "aqs"
+    forces = sorted(test_scene_run.glob("*/N*/phi*/seed*/forces_mu*.h5"))
+    assert {p.name for p in forces} == {"forces_muinf.h5", "forces_mu1.h5"} and len(forces) == 6
+    for path in forces:
+        attrs, frames = read_forces(path)
+        assert [f["network_frame"] for f in frames] == [0, 4, 8, 12]
+        for f in frames:
+            assert f["attrs"]["status"] in ("solved", "unjammed"), f["attrs"]["message"]
+            if f["attrs"]["status"] == "solved":
+                assert f["attrs"]["rel_residual"] <= 1e-12
     for log in test_scene_run.glob("*/N*/phi*/seed*/logs/*.log"):
         assert log.stat().st_size > 0
 
@@ -95,6 +105,10 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         n_runs += len(s["phi"]) * seeds
     assert counts["lammps_init"] == counts["lammps_aqs"] == counts["import_network"] == n_runs
     assert counts["figure_z_stress"] == len(cfg["systems"])
+    if "forces" in cfg:
+        assert counts["forces"] == n_runs * len(cfg["forces"]["mu"])
+    else:
+        assert "forces" not in counts                  # no force balance unless asked for
     for dim in ("2d", "3d"):
         assert (f"/{dim}/" in r.stdout) == (dim in cfg["systems"])
 

@@ -54,6 +54,7 @@ SYSTEMS = _apply_overrides(config)
 AQS = config["aqs"]
 CONTACTS = config.get("contacts", {"overlap_min": 0.0})
 LAMMPS = config["lammps"]
+FORCES = config.get("forces")     # None: the scene solves no force balance
 
 
 def fmt_phi(phi):
@@ -70,6 +71,7 @@ wildcard_constraints:
     N=r"\d+",
     phi=r"0\.\d{3}",
     seed=r"\d+",
+    mu=r"inf|\d+(\.\d+)?(e[+-]?\d+)?",
 
 
 RUN = "results/{scene}/{dim}/N{N}/phi{phi}/seed{seed}"
@@ -95,8 +97,21 @@ def lammps_launch(ranks):
     return LAMMPS.get("launcher", "mpirun -np {ranks}").format(ranks=ranks) + " lmp"
 
 
+def fmt_mu(mu):
+    """Wildcard text of a friction coefficient: inf, or the shortest float text (1, 0.5)."""
+    mu = float(mu)
+    return "inf" if mu == float("inf") else f"{mu:g}"
+
+
+def scene_mus():
+    return [fmt_mu(m) for m in FORCES["mu"]] if FORCES else []
+
+
 def scene_targets():
     targets = []
+    for mu in scene_mus():
+        for dim in SYSTEMS:
+            targets += run_files(dim, f"forces_mu{mu}.h5")
     if "z_stress" in config["figures"]:
         targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
     return targets

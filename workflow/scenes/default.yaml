@@ -20,5 +20,10 @@ aqs:
   maxiter: 1000000
 contacts:
   overlap_min: 0.0
+forces:            # force balance (BCM) on every 25th strain step, mu = inf and 1
+  mu: [.inf, 1.0]
+  method: cone
+  solutions: 1
+  every: 25
 lammps:
   mpi_ranks: 1

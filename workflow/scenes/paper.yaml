@@ -24,6 +24,11 @@ aqs:
   maxiter: 1000000
 contacts:
   overlap_min: 0.0
+forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
+  mu: [.inf, 1.0]
+  method: cone
+  solutions: 10
+  every: 5
 lammps:
   mpi_ranks: 4
   launcher: "srun -n {ranks}"

@@ -20,5 +20,9 @@ aqs:
   maxiter: 100000
 contacts:
   overlap_min: 0.0
+forces:
+  mu: [.inf, 1.0]
+  solutions: 2
+  every: 4
 lammps:
   mpi_ranks: 1

@@ -58,6 +58,28 @@ properties:
         minimum: 0
         default: 0.0
         description: a pair is a contact when overlap > overlap_min * (r_i + r_j)
+  forces:
+    type: object
+    additionalProperties: false
+    required: [mu]
+    description: >
+      force balance (BCM) on every run's network, one file per mu
+      (results/<scene>/<dim>/N<N>/phi<phi>/seed<seed>/forces_mu<mu>.h5); a scene without
+      this section solves no force balance
+    properties:
+      mu:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          anyOf:
+            - {type: number, exclusiveMinimum: 0}
+            - {enum: [inf, .inf]}
+        description: friction coefficients; inf imposes f_n >= 0 only (no Coulomb constraint)
+      method: {enum: [cone, nullspace, direct], default: cone}
+      coulomb: {enum: [exact, linear], default: exact}
+      solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
+      every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
   lammps:
     type: object
     additionalProperties: false

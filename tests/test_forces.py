@@ -1,0 +1,398 @@
+"""Force and torque balance: the matrix M, the three methods, statuses, hard cases."""
+
+import dataclasses
+
+import h5py
+import numpy as np
+import pytest
+
+from analysis.equilibrium import (ForceInputError, contact_basis, contact_force_magnitude,
+                                  equilibrium_matrix, force_on_i, from_lab, particle_residuals,
+                                  pressure_tensor, split)
+from analysis.force_balance import ForceBalance, null_space_dimension, random_guess
+from analysis.force_ensemble import frame_forces, mean_pairwise_angle
+from analysis.forces_io import read_forces
+from analysis.friction import Friction
+from analysis.lammps_dump import import_lammps
+from analysis.network import Network, write_network
+from tests.conftest import run_cli
+from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
+
+INF = float("inf")
+
+
+def _last_frame(folder, dim):
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+    return net.frames[-1]
+
+
+def _most_jammed_frame(folder, dim):
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+    return max(net.frames, key=lambda f: f.attrs["pressure"])
+
+
+def _cross(a, b):
+    if a.shape[-1] == 2:
+        return np.array([a[0] * b[1] - a[1] * b[0]])
+    return np.cross(a, b)
+
+
+def assert_valid(sol, basis, mu, coulomb="exact", rtol=1e-12):
+    """Constraints checked with code independent of M: lab-frame sums and lever arms."""
+    assert sol.status == "solved", sol.message
+    F = sol.F
+    assert np.all(np.isfinite(F))
+    mean = contact_force_magnitude(F, basis).mean()
+    force, torque = particle_residuals(F, basis)
+    assert np.abs(force).max() <= rtol * mean * 2
+    assert np.abs(torque).max() <= rtol * mean * 2
+    fn, ft = split(F, basis)
+    assert fn.min() >= -rtol * mean
+    if np.isfinite(mu):
+        tmag = np.linalg.norm(ft, axis=0)
+        if basis.dim == 3 and coulomb == "linear":
+            tmag = np.abs(ft).sum(axis=0)           # the diamond |f_theta| + |f_phi| <= mu f_n
+        assert np.all(tmag <= mu * fn + 2 * rtol * mean)
+    assert sol.rel_residual <= rtol
+
+
+# ------------------------------------------------------------------ the matrix M
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_third_law_contact_by_contact_and_whole_packing(lammps_runs, dim):
+    """For ANY force vector: each contact's forces and torques on its two particles have
+    zero sum and zero net moment (with the branch vector as the lever between centres)."""
+    frame = _last_frame(lammps_runs[(dim, 1)], dim)
+    basis = contact_basis(frame)
+    M = equilibrium_matrix(basis)
+    R = basis.rows_per_particle
+    rng = np.random.default_rng(3)
+    F = rng.normal(size=M.shape[1])
+    net = (M @ F).reshape(-1, R)
+    assert np.abs(net[:, :dim].sum(axis=0)).max() < 1e-11           # no net internal force
+    for c in rng.choice(basis.n_contacts, 20, replace=False):
+        Fc = np.zeros_like(F)
+        Fc[c::basis.n_contacts] = F[c::basis.n_contacts]
+        out = (M @ Fc).reshape(-1, R)
+        i, j = basis.contacts[c]
+        np.testing.assert_allclose(out[i, :dim] + out[j, :dim], 0, atol=1e-14)
+        tau_i = out[i, dim:] * basis.radius[i]
+        tau_j = out[j, dim:] * basis.radius[j]
+        f_ij = out[i, :dim]
+        moment = _cross(basis.branch[c], -f_ij)                  # j's force about i's centre
+        np.testing.assert_allclose(tau_i + tau_j + moment, 0, atol=1e-13)
+    # the paper's lever R_i instead of R_i - delta/2 breaks this by delta n x f_t
+    c = 0
+    delta = basis.radius[basis.contacts[c]].sum() - np.linalg.norm(basis.branch[c])
+    assert delta > 0
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_matrix_agrees_with_lab_frame_sums_and_sign_convention(lammps_runs, dim):
+    frame = _last_frame(lammps_runs[(dim, 1)], dim)
+    basis = contact_basis(frame)
+    M = equilibrium_matrix(basis)
+    F = np.random.default_rng(0).normal(size=M.shape[1])
+    force, torque = particle_residuals(F, basis)
+    out = (M @ F).reshape(frame.n_particles, -1)
+    np.testing.assert_allclose(out[:, :dim], force, atol=1e-13)
+    np.testing.assert_allclose(out[:, dim:], torque, atol=1e-13)
+    # a positive normal force pushes i away from j (-n) and j along +n
+    only_n = np.zeros_like(F)
+    only_n[0] = 1.0
+    i, j = basis.contacts[0]
+    out = (M @ only_n).reshape(frame.n_particles, -1)
+    np.testing.assert_allclose(out[i, :dim], -basis.normal[0], atol=1e-15)
+    np.testing.assert_allclose(out[j, :dim], basis.normal[0], atol=1e-15)
+    # local bases are orthonormal and right-handed
+    T = np.concatenate([basis.normal[None], basis.tangents])
+    np.testing.assert_allclose(np.einsum("acd,bcd->cab", T, T), np.broadcast_to(np.eye(dim), (basis.n_contacts, dim, dim)), atol=1e-14)
+    if dim == 3:
+        np.testing.assert_allclose(np.cross(basis.normal, T[1]), T[2], atol=1e-14)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_lammps_forces_are_a_solution_and_give_lammps_pressure(lammps_runs, dim):
+    """The harmonic forces of the LAMMPS run as the initial guess (mu = inf): they balance
+    to the minimiser's tolerance, so the projection returns them, and the stress of the
+    solution is LAMMPS's pressure tensor (sign conventions end to end)."""
+    frame = _most_jammed_frame(lammps_runs[(dim, 1)], dim)
+    d = frame.radius[frame.contacts].sum(axis=1)
+    r = np.linalg.norm(frame.branch, axis=1)
+    frame = dataclasses.replace(frame, force_normal=(d - r) / d**2,
+                                force_tangential=np.zeros_like(frame.branch))
+    ff = frame_forces(frame, mu=INF, solutions=1, guess="network")
+    assert ff.status == "solved", ff.message
+    P = ff.per_solution["pressure_tensor"][0]
+    lammps = frame.attrs["pressure_tensor"]
+    np.testing.assert_allclose(P, lammps, rtol=1e-6, atol=1e-8 * np.abs(lammps).max())
+    np.testing.assert_allclose(ff.normal[0], frame.force_normal, atol=1e-6 * frame.force_normal.max())
+
+
+# ------------------------------------------------------------------ networks with known answers
+
+def test_two_particles_only_zero_force_is_balanced():
+    for method in ("cone", "nullspace", "direct"):
+        basis = contact_basis(pair())
+        sol = ForceBalance(basis, mu=1.0, method=method).solve(random_guess(basis, 1.0, np.random.default_rng(0)))
+        assert sol.status == "unjammed", (method, sol.message)
+        assert np.all(sol.F == 0)
+    assert null_space_dimension(equilibrium_matrix(contact_basis(pair(3)))) == 0
+
+
+@pytest.mark.parametrize("theta_deg", [0.0, 20.0, 35.0])
+def test_wrapping_zigzag_chain_has_its_known_self_stress(theta_deg):
+    """A periodic frictional chain with one self-stress: equal forces along x at every
+    contact, |f_t| / f_n = tan(theta); admissible only for mu >= tan(theta)."""
+    theta = np.radians(theta_deg)
+    basis = contact_basis(zigzag_chain(8, theta))
+    assert basis.n_contacts == 8
+    assert null_space_dimension(equilibrium_matrix(basis)) == 1
+    need = np.tan(theta)
+    for method in ("cone", "nullspace"):
+        rng = np.random.default_rng(int(theta_deg))
+        for mu in ([0.9 * need] if need > 0 else []) + [1.1 * need + 1e-3, INF]:
+            sol = ForceBalance(basis, mu=mu, method=method).solve(random_guess(basis, mu, rng))
+            if mu < need:
+                assert sol.status == "unjammed", (method, mu, sol.message)
+                continue
+            assert_valid(sol, basis, mu)
+            fn, ft = split(sol.F, basis)
+            np.testing.assert_allclose(np.abs(ft[0]), need * fn, atol=1e-12 * fn.mean())
+            np.testing.assert_allclose(fn, fn.mean(), rtol=1e-10)
+            f_lab = force_on_i(sol.F, basis)
+            np.testing.assert_allclose(f_lab[:, 1], 0, atol=1e-12 * fn.mean())   # along x
+
+
+def test_no_solution_at_mu_01_but_one_at_mu_1():
+    basis = contact_basis(zigzag_chain(8, np.radians(20)))      # needs mu >= tan 20 = 0.364
+    guess = random_guess(basis, 1.0, np.random.default_rng(0))
+    assert ForceBalance(basis, mu=0.1).solve(guess).status == "unjammed"
+    assert_valid(ForceBalance(basis, mu=1.0).solve(guess), basis, 1.0)
+
+
+@pytest.mark.parametrize("frame", [ring(3), ring(8), pair()], ids=["triangle", "ring8", "pair"])
+def test_clusters_that_do_not_wrap_the_box_carry_no_force(frame):
+    """Virial theorem: for a balanced cluster that does not wrap the box,
+    sum_c f_n |b| = sum_i x_i . F_i = 0, so repulsive forces vanish at any mu."""
+    basis = contact_basis(frame)
+    for method in ("cone", "nullspace", "direct"):
+        sol = ForceBalance(basis, mu=10.0, method=method).solve(random_guess(basis, 10.0, np.random.default_rng(1)))
+        assert sol.status in ("unjammed",) + (("numerical-failure",) if method == "direct" else ()), (method, sol.message)
+        assert sol.F is None or np.all(sol.F == 0)
+
+
+@pytest.mark.parametrize("frame", [triangular_lattice(), fcc_lattice()], ids=["triangular", "fcc"])
+@pytest.mark.parametrize("method", ["cone", "nullspace", "direct"])
+def test_crystals_under_isotropic_compression(frame, method):
+    basis = contact_basis(frame)
+    uniform = np.concatenate([np.ones(basis.n_contacts), np.zeros((basis.dim - 1) * basis.n_contacts)])
+    # the uniform normal-force solution balances exactly ...
+    force, torque = particle_residuals(uniform, basis)
+    assert np.abs(force).max() < 1e-13 and np.abs(torque).max() < 1e-13
+    for mu in (INF, 0.5):
+        fb = ForceBalance(basis, mu=mu, method=method)
+        # ... so it is its own projection
+        if method == "cone":
+            sol = fb.solve(uniform)
+            np.testing.assert_allclose(sol.F, uniform, atol=1e-8)
+        sol = fb.solve(random_guess(basis, mu, np.random.default_rng(2)))
+        assert_valid(sol, basis, mu)
+        P = pressure_tensor(sol.F, basis, frame.volume)
+        np.testing.assert_allclose(P, P.T, atol=1e-12 * np.abs(P).max())   # torque balance
+
+
+# ------------------------------------------------------------------ methods on real networks
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_methods_agree_and_satisfy_each_others_constraints(lammps_runs, dim):
+    frame = _last_frame(lammps_runs[(dim, 1)], dim)
+    basis = contact_basis(frame)
+    for mu in (INF, 1.0):
+        guess = random_guess(basis, mu, np.random.default_rng(5))
+        sols = {m: ForceBalance(basis, mu=mu, method=m).solve(guess) for m in ("cone", "nullspace", "direct")}
+        statuses = {m: s.status for m, s in sols.items()}
+        assert len(set(statuses.values())) == 1, statuses
+        if statuses["cone"] == "solved":
+            for s in sols.values():
+                assert_valid(s, basis, mu)
+
+
+def test_cone_method_is_the_projection_cvxpy_finds(lammps_runs):
+    """Our Clarabel model against an independent cvxpy model of the same problem."""
+    cp = pytest.importorskip("cvxpy")
+    frame = _last_frame(lammps_runs[(3, 1)], 3)
+    basis = contact_basis(frame)
+    C = basis.n_contacts
+    guess = random_guess(basis, 1.0, np.random.default_rng(9))
+    ours = ForceBalance(basis, mu=1.0).solve(guess)
+    assert ours.status == "solved"
+    f = cp.Variable(3 * C)
+    M = equilibrium_matrix(basis)
+    prob = cp.Problem(cp.Minimize(cp.sum_squares(f - guess)),
+                      [M @ f == 0, cp.SOC(f[:C], cp.vstack([f[C:2 * C], f[2 * C:]]), axis=0)])
+    prob.solve(solver=cp.CLARABEL)
+    np.testing.assert_allclose(ours.F, f.value, atol=1e-5 * np.abs(guess).max())
+
+
+def test_linearised_coulomb_is_inside_the_exact_cone(lammps_runs):
+    frame = _last_frame(lammps_runs[(3, 1)], 3)
+    basis = contact_basis(frame)
+    guess = random_guess(basis, 1.0, np.random.default_rng(1))
+    lin = ForceBalance(basis, mu=1.0, coulomb="linear").solve(guess)
+    exact = ForceBalance(basis, mu=1.0, coulomb="exact").solve(guess)
+    if exact.status == "solved":
+        assert_valid(lin, basis, 1.0, coulomb="linear")
+        assert_valid(lin, basis, 1.0, coulomb="exact")        # the diamond is inside the circle
+        # the exact cone is the larger set: its projection is at least as close to the guess
+        assert np.linalg.norm(exact.F - guess) <= np.linalg.norm(lin.F - guess) + 1e-9
+
+
+# ------------------------------------------------------------------ hard cases
+
+@pytest.mark.parametrize("scale", [1e-8, 1e8])
+def test_force_scale_does_not_matter(lammps_runs, scale):
+    frame = _last_frame(lammps_runs[(3, 1)], 3)
+    basis = contact_basis(frame)
+    guess = random_guess(basis, 1.0, np.random.default_rng(4))
+    fb = ForceBalance(basis, mu=1.0)
+    one, scaled = fb.solve(guess), fb.solve(scale * guess)
+    assert one.status == scaled.status
+    if one.status == "solved":
+        assert_valid(scaled, basis, 1.0)
+        np.testing.assert_allclose(scaled.F, scale * one.F, rtol=0, atol=1e-9 * scale)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("mu", [1e-3, 1e6])
+def test_extreme_friction_coefficients(lammps_runs, dim, mu):
+    frame = _last_frame(lammps_runs[(dim, 1)], dim)
+    basis = contact_basis(frame)
+    for method in ("cone", "nullspace"):
+        sol = ForceBalance(basis, mu=mu, method=method).solve(random_guess(basis, mu, np.random.default_rng(6)))
+        assert sol.status in ("solved", "unjammed", "numerical-failure"), sol.status
+        if sol.status == "solved":
+            assert_valid(sol, basis, mu)
+        elif sol.status == "unjammed":
+            assert np.all(sol.F == 0)
+        else:
+            assert sol.F is None and sol.message
+
+
+def test_rattlers_dangling_contacts_and_disconnected_clusters():
+    """A self-stressed wrapping chain, a separate pair and a disc dangling on the chain."""
+    from tests.networks import frame_from_positions
+    chain = zigzag_chain(8, np.radians(20))
+    extra = np.array([[2.0, 2.0], [2.99, 2.0]])                 # a pair far away
+    top = chain.position[1] + [0.0, 0.99]                       # dangling on one chain disc
+    frame = frame_from_positions(np.vstack([chain.position, extra, top]), 0.5, chain.box_lengths)
+    basis = contact_basis(frame)
+    for method in ("cone", "nullspace"):
+        sol = ForceBalance(basis, mu=1.0, method=method).solve(random_guess(basis, 1.0, np.random.default_rng(0)))
+        assert_valid(sol, basis, 1.0)
+        mag = contact_force_magnitude(sol.F, basis)
+        in_chain = np.all(basis.contacts < 8, axis=1)
+        assert np.all(mag[~in_chain] == 0) and np.all(mag[in_chain] > 0)
+
+
+def test_nearly_collinear_chain_is_unjammed_without_nan():
+    from tests.networks import frame_from_positions
+    x = np.array([[10.0, 10.0], [10.99, 10.0 + 1e-7], [11.98, 10.0]])
+    basis = contact_basis(frame_from_positions(x, 0.5, [30.0, 30.0]))
+    for method in ("cone", "nullspace", "direct"):
+        sol = ForceBalance(basis, mu=INF, method=method).solve(random_guess(basis, INF, np.random.default_rng(1)))
+        assert sol.status in ("unjammed", "numerical-failure"), (method, sol.status)
+        assert sol.F is None or np.all(np.isfinite(sol.F))
+
+
+# ------------------------------------------------------------------ ensembles
+
+def test_ensemble_angles_and_derived_quantities(lammps_runs):
+    frame = _last_frame(lammps_runs[(3, 1)], 3)
+    ff = frame_forces(frame, mu=INF, method="nullspace", solutions=4, seed=3)
+    assert ff.status == "solved", ff.message
+    assert ff.null_space_dim == null_space_dimension(equilibrium_matrix(contact_basis(frame)))
+    assert ff.normal.shape == (4, frame.n_contacts)
+    assert 0 < ff.alpha_mean < 90
+    per = ff.per_solution
+    assert np.all(per["rel_residual"] <= 1e-12)
+    assert np.all(per["n_load_bearing"] <= frame.n_contacts)
+    np.testing.assert_allclose(per["shear_stress"], -per["pressure_tensor"][:, 0, 2])
+    # angles: orthogonal vectors 90 deg, equal vectors 0, random positive -> arccos(3/4)
+    assert mean_pairwise_angle(np.eye(3)) == pytest.approx(90)
+    rand = np.random.default_rng(0).uniform(size=(20, 20000))
+    assert mean_pairwise_angle(rand) == pytest.approx(np.degrees(np.arccos(0.75)), abs=0.3)
+
+
+# ------------------------------------------------------------------ command line and bad input
+
+def test_cli_writes_solutions_and_statuses(lammps_runs, tmp_path):
+    folder = lammps_runs[(2, 1)]
+    net = tmp_path / "net.h5"
+    assert run_cli("import-lammps", folder / "atoms.dump", folder / "contacts.dump", "-o", net).returncode == 0
+    out = tmp_path / "forces.h5"
+    r = run_cli("forces", net, "-o", out, "--mu", "1", "--solutions", "3", "--frames", "0,-1")
+    assert r.returncode == 0, r.stderr
+    attrs, frames = read_forces(out)
+    assert attrs["mu"] == 1.0 and len(frames) == 2
+    for f in frames:
+        assert f["attrs"]["status"] in ("solved", "unjammed")
+        assert len(f["status"]) == 3
+        if f["attrs"]["status"] == "solved":
+            assert f["normal"].shape[0] == 3 and f["attrs"]["rel_residual"] <= 1e-12
+    with h5py.File(out) as h5:
+        assert h5["frames/1/forces/tangential"].shape[2] == 2
+
+
+def _write(tmp_path, frame, dim):
+    path = tmp_path / "bad.h5"
+    write_network(path, Network(dim=dim, frames=[frame]))
+    return path
+
+
+def test_bad_input_is_named_and_leaves_no_output(tmp_path):
+    empty = dataclasses.replace(pair(), contacts=np.zeros((0, 2), np.int64), branch=np.zeros((0, 2)))
+    frame = pair()
+    same = dataclasses.replace(frame, position=np.array([frame.position[0]] * 2), branch=np.zeros((1, 2)))
+    for bad, expect in ((empty, "no contacts"), (same, "zero-length branch")):
+        path = _write(tmp_path, bad, 2)
+        out = tmp_path / "forces.h5"
+        r = run_cli("forces", path, "-o", out)
+        assert r.returncode == 2 and expect in r.stderr and "/frames/0" in r.stderr, r.stderr
+        assert not out.exists() and not list(tmp_path.glob(".forces.h5*"))
+    # radii that do not match the branch (not overlapping): rejected by the network reader
+    path = tmp_path / "radii.h5"
+    with h5py.File(_write(tmp_path, pair(), 2), "r") as src, h5py.File(path, "w") as dst:
+        for k, v in src.attrs.items():
+            dst.attrs[k] = v
+        src.copy("frames", dst)
+        dst["frames/0/radius"][...] = [0.1, 0.1]
+    r = run_cli("forces", path, "-o", tmp_path / "f.h5")
+    assert r.returncode == 2 and "radius" in r.stderr.lower() or "r_i + r_j" in r.stderr, r.stderr
+    r = run_cli("forces", path, "-o", tmp_path / "f.h5", "--mu", "-1")
+    assert r.returncode == 2 and "--mu" in r.stderr
+
+
+def test_friction_sets_and_projection():
+    rng = np.random.default_rng(0)
+    f = rng.normal(size=(1000, 3))
+    fr = Friction(3, 0.7)
+    from analysis.friction import project_cone
+    p = project_cone(f, 0.7)
+    assert np.all(fr.distance(p) < 1e-12)
+    np.testing.assert_allclose(np.linalg.norm(f - p, axis=1), fr.distance(f), atol=1e-12)
+    # the projection is the closest point: no random admissible point is closer
+    for k in range(20):
+        q = p[k] + 0.01 * rng.normal(size=(200, 3))
+        ok = fr.distance(q) == 0
+        assert np.all(np.linalg.norm(q[ok] - f[k], axis=1) >= np.linalg.norm(p[k] - f[k]) - 1e-12)
+    with pytest.raises(ValueError):
+        Friction(2, 0.0)
+    # lab-frame round trip of the network format's force datasets
+    basis = contact_basis(fcc_lattice(2))
+    F = rng.normal(size=3 * basis.n_contacts)
+    fn, _ = split(F, basis)
+    ft_lab = force_on_i(F, basis) + fn[:, None] * basis.normal
+    np.testing.assert_allclose(from_lab(fn, ft_lab, basis), F, atol=1e-13)
+    with pytest.raises(ForceInputError):
+        contact_basis(dataclasses.replace(pair(), contacts=np.zeros((0, 2), np.int64), branch=np.zeros((0, 2))))
