@@ -141,6 +141,84 @@ def cmd_forces(args):
         raise SystemExit(1)
 
 
+def cmd_rigidity(args):
+    from analysis.forces_io import read_forces
+    from analysis.network import read_network
+    from analysis.rigidity import rigidity, sliding_contacts
+    from analysis.rigidity_io import write_rigidity
+
+    full = read_network(args.network)
+    if full.dim != 2:
+        raise NetworkFormatError(f"{args.network}: dim = {full.dim}; the (3,3) pebble game is for 2D networks")
+    indices = _parse_frames(args.frames, len(full.frames), args.network)
+    forces = {}
+    if args.forces:
+        if args.mu is None:
+            raise NetworkFormatError("--forces needs --mu (contacts with |f_t| >= mu f_n count as one bond)")
+        _, fframes = read_forces(args.forces)
+        forces = {f["network_frame"]: f for f in fframes}
+    results = []
+    for index in indices:
+        frame = full.frames[index]
+        sliding = np.zeros(frame.n_contacts, bool)
+        if args.forces:
+            f = forces.get(index)
+            if f is None:
+                raise NetworkFormatError(f"{args.forces}: no force solution for network frame {index}")
+            if len(f["contacts"]) != frame.n_contacts or np.any(f["contacts"] != frame.contacts):
+                raise NetworkFormatError(f"{args.forces}: frame {index}: contacts differ from {args.network}")
+            if len(f["normal"]):
+                sliding = sliding_contacts(f["normal"][0], f["tangential"][0], args.mu)
+        r = rigidity(frame, sliding)
+        flags = r.flags()
+        print(f"  frame {index:>4} strain {frame.strain:<9.5g} independent {r.n_independent:>8} "
+              f"redundant {r.n_redundant:>7} clusters {r.n_clusters:>6} largest "
+              f"{int(r.cluster_sizes.max()) if r.n_clusters else 0:>7} percolates rigid/stressed (all): "
+              f"{flags['percolates_rigid_all']}/{flags['percolates_stressed_all']}")
+        results.append((index, frame.strain, frame.contacts, r, sliding))
+    write_rigidity(args.output, results, {"network": str(args.network), "forces": str(args.forces or ""),
+                                          "mu": float(args.mu) if args.mu is not None else float("nan")})
+    print(f"{args.output}: {len(results)} frames")
+
+
+def cmd_percolation(args):
+    import json
+
+    from analysis.percolation_stats import percolation_statistics
+    from analysis.rigidity_io import read_rigidity
+    from analysis.strain_series import read_series_csv
+
+    if len(args.rigidity) != len(args.series):
+        raise NetworkFormatError(f"{len(args.rigidity)} rigidity files but {len(args.series)} --series files")
+    runs = []
+    for rpath, spath in zip(args.rigidity, args.series):
+        _, frames = read_rigidity(rpath)
+        z = read_series_csv(spath)["z"]
+        if max(f["network_frame"] for f in frames) >= len(z):
+            raise NetworkFormatError(f"{spath}: {len(z)} frames, fewer than {rpath} refers to")
+        runs.append((frames, z))
+    st = percolation_statistics(runs)
+    out = Path(args.output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    from analysis.atomic import atomic_path
+
+    def table(path, header, rows):
+        with atomic_path(path) as tmp:
+            np.savetxt(tmp, rows, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+
+    table(out / "percolation_strain.csv", ["strain", "z"] + st.flags,
+          np.column_stack([st.strain, st.z_strain, st.p_strain]))
+    table(out / "percolation_z.csv", ["z", "frames"] + st.flags,
+          np.column_stack([st.z_bins, st.count_z, st.p_z]))
+    table(out / "cluster_sizes.csv", ["s_low", "s_high", "n_s_rigid", "n_s_stressed"],
+          np.column_stack([st.sizes[:-1], st.sizes[1:], st.n_s_rigid, st.n_s_stressed]))
+    with atomic_path(out / "thresholds.json") as tmp:
+        tmp.write_text(json.dumps(st.thresholds, indent=1))
+    t = st.thresholds
+    print(f"{out}: {len(runs)} configurations; P = 1/2 at Z = "
+          f"{t['percolates_rigid_all']['z']:.4g} (rigid, all), {t['percolates_stressed_all']['z']:.4g} (stressed, all)")
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="python -m analysis", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -183,6 +261,20 @@ def build_parser():
                    help="also compute D_ns by a dense SVD (always done by --method nullspace)")
     s.add_argument("--strict", action="store_true", help="exit 1 if a frame is not solved")
     s.set_defaults(func=cmd_forces)
+
+    s = sub.add_parser("rigidity", help="2D (3,3) pebble game: rigid clusters, percolation -> HDF5")
+    s.add_argument("network")
+    s.add_argument("-o", "--output", required=True, help="rigidity file to write (.h5)")
+    s.add_argument("--frames", default="all", help="all | last | every:K | K,K,...")
+    s.add_argument("--forces", help="force file: contacts at the Coulomb limit count as one bond")
+    s.add_argument("--mu", type=float, help="friction coefficient of --forces")
+    s.set_defaults(func=cmd_rigidity)
+
+    s = sub.add_parser("percolation", help="percolation probabilities over configurations -> CSV")
+    s.add_argument("rigidity", nargs="+", help="rigidity files, one per configuration")
+    s.add_argument("--series", nargs="+", required=True, help="series.csv of the same runs, same order")
+    s.add_argument("-o", "--output-dir", required=True)
+    s.set_defaults(func=cmd_percolation)
     return p
 
 

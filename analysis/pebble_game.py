@@ -20,6 +20,9 @@ rigid clusters are vertex-disjoint (a disc shared by two rigid bodies transmits
 rotation and makes them one); a two-disc "cluster" has 2 bonds < 3 and is floppy.
 """
 
+import time
+from dataclasses import dataclass
+
 import numpy as np
 from numba import njit
 
@@ -253,21 +256,35 @@ def _clusters(bonds, independent, adj_ptr, adj_site, g, rep, member_ptr, members
     return site_cluster, n_clusters
 
 
-def pebble_game(n_sites, bonds):
-    """Play the (3,3) game on ``bonds`` (B, 2) between ``n_sites`` sites.
+@dataclass
+class PebbleGame:
+    """Result of ``pebble_game``."""
 
-    Returns (independent (B,) bool, overconstrained (N,) bool, site_cluster (N,) int:
-    the rigid cluster of each site, -1 for floppy sites, n_clusters, free pebbles).
-    """
+    independent: np.ndarray       # (B,) bool per bond
+    overconstrained: np.ndarray   # (N,) bool per site
+    site_cluster: np.ndarray      # (N,) rigid cluster of each site, -1 floppy
+    n_clusters: int
+    free_pebbles: int
+    timings: dict                 # seconds: game, clusters
+
+    def __iter__(self):           # unpack as a tuple
+        return iter((self.independent, self.overconstrained, self.site_cluster,
+                     self.n_clusters, self.free_pebbles))
+
+
+def pebble_game(n_sites, bonds):
+    """Play the (3,3) game on ``bonds`` (B, 2) between ``n_sites`` sites; see PebbleGame."""
     bonds = np.ascontiguousarray(bonds, dtype=np.int64).reshape(-1, 2)
     if bonds.size and (bonds.min() < 0 or bonds.max() >= n_sites):
         raise ValueError("bond sites out of range")
     if np.any(bonds[:, 0] == bonds[:, 1]):
         raise ValueError("a bond joins a site to itself")
+    t0 = time.perf_counter()
     g = _state(n_sites)
     rep = np.arange(n_sites, dtype=np.int64)
     pin = np.zeros(n_sites, np.int64)
     independent, overconstrained = _play(bonds, g, rep, pin)
+    t1 = time.perf_counter()
     root = _roots(rep)
     member_order = np.argsort(root, kind="stable")
     member_ptr = np.zeros(n_sites + 1, np.int64)
@@ -280,7 +297,9 @@ def pebble_game(n_sites, bonds):
     np.cumsum(np.bincount(ends, minlength=n_sites), out=adj_ptr[1:])
     site_cluster, n_clusters = _clusters(bonds, independent, adj_ptr, other[order], g, rep,
                                          member_ptr, member_order, pin)
-    return independent, overconstrained, site_cluster, int(n_clusters), int(g[2].sum())
+    t2 = time.perf_counter()
+    return PebbleGame(independent, overconstrained, site_cluster, int(n_clusters),
+                      int(g[2].sum()), {"game": t1 - t0, "clusters": t2 - t1})
 
 
 @njit(cache=True)

@@ -5,15 +5,18 @@ three definitions (all in the box's lattice frame, fractional coordinates s = H^
 where Lees-Edwards images are the integer lattice):
 
 * ``box``: a connected component made of contacts that do not cross the box boundary
-  spans the box edge to edge: its extent in the coordinate, plus one disc diameter,
-  reaches the box's extent (1 along x and y; 2 along the diagonals s_x +- s_y).
+  spans the box edge to edge: its extent in s_x (or s_y), plus one disc diameter,
+  reaches 1.  Along a diagonal (s_x + s_y or s_x - s_y, extent 2 corner to corner,
+  where a packing has few discs) it must reach 2 x 3/4: within a quarter of each corner.
 * ``extended``: the paper's definition: the box surrounded by its 8 periodic copies
   (Lees-Edwards shifted), contacts across copies included, and a component spanning
-  that 3 x 3 area edge to edge (extent 3 along x, y; 6 along the diagonals).
+  that 3 x 3 area the same way (extent 3 - one diameter along x, y; 6 x 3/4 along the
+  diagonals).
 * ``wrapping``: a component whose unwrapped copy reaches its own image (a cycle of
-  contacts with a non-zero lattice shift n): the infinite-system limit.  Along x:
-  n_x != 0; y: n_y != 0; dilative (s_x + s_y): n_x + n_y != 0; compressive
-  (s_x - s_y): n_x - n_y != 0.
+  contacts with a non-zero lattice shift n): the infinite-system limit.  Along a
+  direction when the lattice of its cycle shifts holds a vector along it: x (k, 0),
+  y (0, k), dilative (k, k), compressive (k, -k); every direction when the cycle
+  shifts span the plane.
 
 Directions: x (flow), y (gradient), dilative and compressive (the principal axes of
 the shear: with the tilt growing, (1, 1) stretches and (1, -1) compresses).  "one":
@@ -27,7 +30,7 @@ from scipy.sparse.csgraph import connected_components
 
 DIRECTIONS = ("x", "y", "dilative", "compressive")
 DEFINITIONS = ("box", "extended", "wrapping")
-_SPAN = {"x": 1.0, "y": 1.0, "dilative": 2.0, "compressive": 2.0}
+DIAGONAL_SLACK = 0.25   # diagonals: reach within a quarter of the span of each corner
 
 
 def _coordinate(s, direction):
@@ -51,18 +54,22 @@ def _spanning(n_nodes, edges, s, tol, scale):
         lo = np.full(label.max() + 1, np.inf)
         np.maximum.at(hi, label, xi)
         np.minimum.at(lo, label, xi)
-        span = _SPAN[d] * scale
-        out[d] = bool(np.any(hi - lo + (2.0 if d in ("dilative", "compressive") else 1.0) * tol >= span))
+        if d in ("x", "y"):
+            need = scale - tol                 # edge to edge, one diameter of slack
+        else:
+            need = 2.0 * scale * (1 - DIAGONAL_SLACK)
+        out[d] = bool(np.any(hi - lo >= need))
     return out
 
 
 @njit(cache=True)
 def _unwrap(n_nodes, ptr, nbr, shift):
-    """BFS lattice offsets; returns per-node component and, per component, the OR of
-    the wrapping tests (x, y, x+y, x-y) over all cycles."""
+    """BFS lattice offsets; per component the first non-zero cycle shift and whether
+    the cycle shifts span the plane (rank 2)."""
     comp = -np.ones(n_nodes, np.int64)
     off = np.zeros((n_nodes, 2), np.int64)
-    wraps = np.zeros((n_nodes, 4), np.bool_)
+    first = np.zeros((n_nodes, 2), np.int64)
+    rank = np.zeros(n_nodes, np.int64)
     queue = np.zeros(n_nodes, np.int64)
     n_comp = 0
     for root in range(n_nodes):
@@ -84,23 +91,27 @@ def _unwrap(n_nodes, ptr, nbr, shift):
                     off[w, 1] = oy
                     queue[tail] = w
                     tail += 1
-                else:
-                    cx = ox - off[w, 0]
-                    cy = oy - off[w, 1]
-                    if cx != 0:
-                        wraps[n_comp, 0] = True
-                    if cy != 0:
-                        wraps[n_comp, 1] = True
-                    if cx + cy != 0:
-                        wraps[n_comp, 2] = True
-                    if cx - cy != 0:
-                        wraps[n_comp, 3] = True
+                    continue
+                cx = ox - off[w, 0]
+                cy = oy - off[w, 1]
+                if cx == 0 and cy == 0:
+                    continue
+                if rank[n_comp] == 0:
+                    first[n_comp, 0] = cx
+                    first[n_comp, 1] = cy
+                    rank[n_comp] = 1
+                elif first[n_comp, 0] * cy - first[n_comp, 1] * cx != 0:
+                    rank[n_comp] = 2
         n_comp += 1
-    return comp, wraps[:n_comp]
+    return comp, first[:n_comp], rank[:n_comp]
 
 
 def wrapping_components(n_nodes, edges, shifts):
-    """(component of each node, (n_comp, 4) bool: wraps along x, y, x+y, x-y)."""
+    """Component of each node and, per component, whether it wraps along x, y, the
+    dilative (1, 1) and the compressive (1, -1) lattice direction: whether the lattice
+    of its cycle shifts holds a non-zero vector along that direction (all of them when
+    the cycles span the plane).  Returns (component (n,), wraps (n_comp, 4) bool, rank
+    (n_comp,): 0 no wrapping, 1 along one lattice vector, 2 both)."""
     edges = np.asarray(edges, np.int64).reshape(-1, 2)
     shifts = np.asarray(shifts, np.int64).reshape(-1, 2)
     ends = np.concatenate([edges[:, 0], edges[:, 1]])
@@ -109,7 +120,15 @@ def wrapping_components(n_nodes, edges, shifts):
     order = np.argsort(ends, kind="stable")
     ptr = np.zeros(n_nodes + 1, np.int64)
     np.cumsum(np.bincount(ends, minlength=n_nodes), out=ptr[1:])
-    return _unwrap(n_nodes, ptr, other[order], sh[order])
+    comp, g, rank = _unwrap(n_nodes, ptr, other[order], sh[order])
+    one = rank == 1
+    wraps = np.zeros((len(rank), 4), bool)
+    wraps[rank == 2] = True
+    wraps[one, 0] = g[one, 1] == 0
+    wraps[one, 1] = g[one, 0] == 0
+    wraps[one, 2] = g[one, 0] == g[one, 1]
+    wraps[one, 3] = g[one, 0] == -g[one, 1]
+    return comp, wraps, rank
 
 
 def percolation(frac, diameter, edges, shifts):
@@ -139,7 +158,7 @@ def percolation(frac, diameter, edges, shifts):
     big_frac = (frac[None, :, :] + copies[:, None, :]).reshape(-1, 2)
     flags["extended"] = _spanning(9 * n, big_edges, big_frac, tol, 3.0)
     if n:
-        _, wraps = wrapping_components(n, edges, shifts)
+        _, wraps, _ = wrapping_components(n, edges, shifts)
         any_wrap = wraps.any(axis=0) if len(wraps) else np.zeros(4, bool)
     else:
         any_wrap = np.zeros(4, bool)

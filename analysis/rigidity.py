@@ -15,6 +15,7 @@ independent, or, with none to spare, the cluster is floppy.  Both counts are rep
 (``n_redundant`` and ``n_redundant_periodic``), and percolation with both cluster sets.
 """
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -43,6 +44,7 @@ class Rigidity:
     free_pebbles: int
     percolation: dict = field(default_factory=dict)            # (3,3) count
     percolation_periodic: dict = field(default_factory=dict)   # wrapping correction
+    timings: dict = field(default_factory=dict)                # seconds per stage
 
     def flags(self):
         """Flat attrs: percolates_<rigid|stressed>_<direction>[_<definition>] (+ _periodic)."""
@@ -85,7 +87,9 @@ def rigidity(frame, sliding=None):
     per = np.where(sliding, 1, 2)
     bond_contact = np.repeat(np.arange(C), per)
     bonds = contacts[bond_contact]
-    independent, overconstrained, site_cluster, n_clusters, pebbles = pebble_game(N, bonds)
+    game = pebble_game(N, bonds)
+    independent, overconstrained, site_cluster, n_clusters, pebbles = game
+    t0 = time.perf_counter()
     same = (site_cluster[contacts[:, 0]] == site_cluster[contacts[:, 1]]) & (site_cluster[contacts[:, 0]] >= 0)
     contact_cluster = np.where(same, site_cluster[contacts[:, 0]], -1)
     sizes = np.bincount(site_cluster[site_cluster >= 0], minlength=n_clusters)
@@ -93,10 +97,10 @@ def rigidity(frame, sliding=None):
     shifts = lattice_shifts(frame, contacts)
     # which rigid clusters wrap the box (a cycle of their contacts with a lattice shift)
     in_cluster = contact_cluster >= 0
-    comp, wraps = wrapping_components(N, contacts[in_cluster], shifts[in_cluster])
+    comp, _, rank = wrapping_components(N, contacts[in_cluster], shifts[in_cluster])
     cluster_wraps = np.zeros(n_clusters, bool)
     has = site_cluster >= 0
-    np.logical_or.at(cluster_wraps, site_cluster[has], wraps[comp[has]].any(axis=1))
+    np.logical_or.at(cluster_wraps, site_cluster[has], rank[comp[has]] > 0)   # any cycle shift
     bond_cluster = contact_cluster[bond_contact]
     redundant_in = np.bincount(bond_cluster[(~independent) & (bond_cluster >= 0)], minlength=n_clusters)
     spare = cluster_wraps & (redundant_in > 0)
@@ -120,6 +124,7 @@ def rigidity(frame, sliding=None):
 
     count = table(np.ones(n_clusters, bool))
     periodic = table(~floppy_when_periodic) if floppy_when_periodic.any() else count
+    timings = {**game.timings, "percolation": time.perf_counter() - t0}
     return Rigidity(n_sites=N, n_contacts=C, n_bonds=len(bonds),
                     n_independent=int(independent.sum()), n_redundant=n_redundant,
                     n_redundant_periodic=n_redundant - int(spare.sum()),
@@ -127,7 +132,7 @@ def rigidity(frame, sliding=None):
                     contact_cluster=contact_cluster, overconstrained=overconstrained,
                     independent=independent, bond_contact=bond_contact, cluster_sizes=sizes,
                     cluster_wraps=cluster_wraps, free_pebbles=int(pebbles),
-                    percolation=count, percolation_periodic=periodic)
+                    percolation=count, percolation_periodic=periodic, timings=timings)
 
 
 def sliding_contacts(force_normal, force_tangential, mu, rtol=1e-9):

@@ -12,6 +12,7 @@ import pytest
 from analysis.contacts import contact_number
 from analysis.forces_io import read_forces
 from analysis.network import read_network
+from analysis.rigidity_io import read_rigidity
 from tests.conftest import ROOT
 
 pytestmark = pytest.mark.slow
@@ -71,6 +72,14 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
             assert f["attrs"]["status"] in ("solved", "unjammed"), f["attrs"]["message"]
             if f["attrs"]["status"] == "solved":
                 assert f["attrs"]["rel_residual"] <= 1e-12
+    rig = sorted(test_scene_run.glob("2d/N*/phi*/seed*/rigidity.h5"))
+    assert len(rig) == 1 and not list(test_scene_run.glob("3d/N*/phi*/seed*/rigidity.h5"))
+    _, frames = read_rigidity(rig[0])
+    assert [f["network_frame"] for f in frames] == list(range(0, 13, 2))
+    with open(next(test_scene_run.glob("2d/N*/phi*/percolation/percolation_strain.csv"))) as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 7
+    assert all(float(row["percolates_rigid_all"]) in (0.0, 1.0) for row in rows)   # one seed
     for log in test_scene_run.glob("*/N*/phi*/seed*/logs/*.log"):
         assert log.stat().st_size > 0
 
@@ -109,6 +118,13 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         assert counts["forces"] == n_runs * len(cfg["forces"]["mu"])
     else:
         assert "forces" not in counts                  # no force balance unless asked for
+    two = cfg["systems"].get("2d")
+    if "rigidity" in cfg and two:
+        seeds = two["seeds"] if isinstance(two["seeds"], int) else len(two["seeds"])
+        assert counts["rigidity"] == len(two["phi"]) * seeds
+        assert counts["percolation"] == len(two["phi"])
+    else:
+        assert "rigidity" not in counts and "percolation" not in counts
     for dim in ("2d", "3d"):
         assert (f"/{dim}/" in r.stdout) == (dim in cfg["systems"])
 

@@ -55,6 +55,7 @@ AQS = config["aqs"]
 CONTACTS = config.get("contacts", {"overlap_min": 0.0})
 LAMMPS = config["lammps"]
 FORCES = config.get("forces")     # None: the scene solves no force balance
+RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
 
 
 def fmt_phi(phi):
@@ -112,6 +113,10 @@ def scene_targets():
     for mu in scene_mus():
         for dim in SYSTEMS:
             targets += run_files(dim, f"forces_mu{mu}.h5")
+    if RIGIDITY and "2d" in SYSTEMS:
+        s = SYSTEMS["2d"]
+        targets += [f"results/{SCENE}/2d/N{s['N']}/phi{fmt_phi(p)}/percolation/thresholds.json"
+                    for p in s["phi"]]
     if "z_stress" in config["figures"]:
         targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
     return targets

@@ -16,5 +16,7 @@ aqs:
   maxiter: 1000000
 contacts:
   overlap_min: 0.0
+rigidity:
+  every: 2
 lammps:
   mpi_ranks: 1

@@ -10,7 +10,7 @@ systems:
   2d:
     N: 1000
     phi: [0.79, 0.80, 0.82, 0.835]
-    seeds: [1]
+    seeds: [1, 2]
 aqs:
   dgamma: 0.002
   gamma_max: 1.0
@@ -25,5 +25,7 @@ forces:            # force balance (BCM) on every 25th strain step, mu = inf and
   method: cone
   solutions: 1
   every: 25
+rigidity:          # 2D: pebble game on every 5th strain step, percolation over seeds
+  every: 5
 lammps:
   mpi_ranks: 1

@@ -29,6 +29,8 @@ forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   method: cone
   solutions: 10
   every: 5
+rigidity:
+  every: 1
 lammps:
   mpi_ranks: 4
   launcher: "srun -n {ranks}"

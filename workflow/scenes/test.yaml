@@ -24,5 +24,7 @@ forces:
   mu: [.inf, 1.0]
   solutions: 2
   every: 4
+rigidity:
+  every: 2
 lammps:
   mpi_ranks: 1

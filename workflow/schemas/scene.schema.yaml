@@ -80,6 +80,22 @@ properties:
       coulomb: {enum: [exact, linear], default: exact}
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
+  rigidity:
+    type: object
+    additionalProperties: false
+    description: >
+      2D only: the (3,3) pebble game on every run's network (rigidity.h5) and percolation
+      probabilities over the seeds per density (percolation/*.csv, thresholds.json); a
+      scene without this section plays no pebble game
+    properties:
+      every: {type: integer, minimum: 1, default: 1, description: "every k-th frame (and the last)"}
+      forces_mu:
+        anyOf:
+          - {type: number, exclusiveMinimum: 0}
+          - {enum: [inf, .inf]}
+        description: >
+          optional: contacts at the Coulomb limit of the forces at this mu (which must be
+          in forces.mu) count as one bond (Henkes et al. 2016)
   lammps:
     type: object
     additionalProperties: false

@@ -1,0 +1,46 @@
+# Rigidity (2D only): the (3,3) pebble game per run, then percolation over configurations.
+
+
+def _rigidity_forces(w):
+    mu = RIGIDITY.get("forces_mu")
+    return [RUN.format(**w) + f"/forces_mu{fmt_mu(mu)}.h5"] if mu is not None else []
+
+
+rule rigidity:
+    input:
+        network=RUN + "/network.h5",
+        forces=_rigidity_forces,
+    output:
+        RUN + "/rigidity.h5",
+    log:
+        RUN + "/logs/rigidity.log",
+    benchmark:
+        RUN + "/benchmarks/rigidity.tsv"
+    wildcard_constraints:
+        dim="2d",
+    params:
+        every=lambda w: RIGIDITY.get("every", 1),
+        forces=lambda w, input: f"--forces {input.forces[0]} --mu {RIGIDITY['forces_mu']}" if input.forces else "",
+    shell:
+        "python -m analysis rigidity {input.network} -o {output} --frames every:{params.every}"
+        " {params.forces} > {log} 2>&1"
+
+
+rule percolation:
+    input:
+        rigidity=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/rigidity.h5"
+                            for s in SYSTEMS["2d"]["seeds"]],
+        series=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/series.csv"
+                          for s in SYSTEMS["2d"]["seeds"]],
+    output:
+        strain="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_strain.csv",
+        z="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_z.csv",
+        sizes="results/{scene}/2d/N{N}/phi{phi}/percolation/cluster_sizes.csv",
+        thresholds="results/{scene}/2d/N{N}/phi{phi}/percolation/thresholds.json",
+    log:
+        "results/{scene}/2d/N{N}/phi{phi}/logs/percolation.log",
+    params:
+        outdir=lambda w, output: str(Path(output.strain).parent),
+    shell:
+        "python -m analysis percolation {input.rigidity} --series {input.series}"
+        " -o {params.outdir} > {log} 2>&1"
