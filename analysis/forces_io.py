@@ -24,7 +24,7 @@ import h5py
 import numpy as np
 
 from analysis.atomic import atomic_path
-from analysis.network import NetworkFormatError
+from analysis.result_files import read_frames_file
 
 FORMAT = "shearjam-forces"
 VERSION = 1
@@ -62,36 +62,9 @@ def write_forces(path, dim, frames, attrs):
                     f.create_dataset(name, data=value)
 
 
-def _value(v):
-    if isinstance(v, bytes):
-        return v.decode()
-    if isinstance(v, np.generic):
-        return v.item()
-    return v
-
-
 def read_forces(path):
     """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
-    where = str(path)
-    try:
-        h5 = h5py.File(path, "r")
-    except (OSError, ValueError) as err:
-        raise NetworkFormatError(f"{where}: cannot open as HDF5 ({err})") from None
-    with h5:
-        attrs = {k: _value(v) for k, v in h5.attrs.items()}
-        if attrs.get("format") != FORMAT:
-            raise NetworkFormatError(f"{where}: root attribute 'format' = {attrs.get('format')!r}, "
-                                     f"expected {FORMAT!r}")
-        if attrs.get("version") != VERSION:
-            raise NetworkFormatError(f"{where}: root attribute 'version' = {attrs.get('version')!r}, "
-                                     f"expected {VERSION}")
-        out = []
-        for k in range(len(h5["frames"])):
-            g = h5[f"frames/{k}"]
-            f = g["forces"]
-            data = {name: f[name][()] for name in f}
-            data["status"] = [_value(s) for s in data["status"]]
-            out.append({"strain": float(g.attrs["strain"]),
-                        "network_frame": int(g.attrs["network_frame"]),
-                        "attrs": {a: _value(v) for a, v in f.attrs.items()}, **data})
-    return attrs, out
+    attrs, frames = read_frames_file(path, FORMAT, VERSION, "forces")
+    for f in frames:
+        f["status"] = [s.decode() if isinstance(s, bytes) else s for s in f["status"]]
+    return attrs, frames

@@ -24,7 +24,7 @@ import h5py
 import numpy as np
 
 from analysis.atomic import atomic_path
-from analysis.network import NetworkFormatError
+from analysis.result_files import read_frames_file
 
 FORMAT = "shearjam-rigidity"
 VERSION = 1
@@ -62,21 +62,4 @@ def write_rigidity(path, frames, attrs):
 
 def read_rigidity(path):
     """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
-    where = str(path)
-    try:
-        h5 = h5py.File(path, "r")
-    except (OSError, ValueError) as err:
-        raise NetworkFormatError(f"{where}: cannot open as HDF5 ({err})") from None
-    with h5:
-        attrs = dict(h5.attrs)
-        if attrs.get("format") != FORMAT:
-            raise NetworkFormatError(f"{where}: root attribute 'format' = {attrs.get('format')!r}, "
-                                     f"expected {FORMAT!r}")
-        out = []
-        for k in range(len(h5["frames"])):
-            g = h5[f"frames/{k}"]
-            f = g["rigidity"]
-            out.append({"strain": float(g.attrs["strain"]), "network_frame": int(g.attrs["network_frame"]),
-                        "attrs": {a: (v.item() if isinstance(v, np.generic) else v) for a, v in f.attrs.items()},
-                        **{name: f[name][()] for name in f}})
-    return attrs, out
+    return read_frames_file(path, FORMAT, VERSION, "rigidity")
