@@ -193,7 +193,10 @@ def cmd_percolation(args):
     runs = []
     for rpath, spath in zip(args.rigidity, args.series):
         _, frames = read_rigidity(rpath)
-        z = read_series_csv(spath)["z"]
+        series = read_series_csv(spath)
+        if args.z_column not in series.columns:
+            raise NetworkFormatError(f"{spath}: no column {args.z_column!r}")
+        z = series[args.z_column]
         if max(f["network_frame"] for f in frames) >= len(z):
             raise NetworkFormatError(f"{spath}: {len(z)} frames, fewer than {rpath} refers to")
         runs.append((frames, z))
@@ -248,7 +251,9 @@ def build_parser():
     s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")
     s.add_argument("--mu", type=float, default=float("inf"),
                    help="friction coefficient; inf (default) imposes f_n >= 0 only")
-    s.add_argument("--method", choices=("cone", "nullspace", "direct"), default="cone")
+    s.add_argument("--method", choices=("dual", "cone", "nullspace", "direct"), default="dual",
+                   help="dual (default) and cone: the projection of the guess, by L-BFGS on its "
+                        "dual / by Clarabel; nullspace, direct: the paper's methods")
     s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
     s.add_argument("--solutions", type=int, default=1, help="independent solutions per frame")
@@ -274,6 +279,9 @@ def build_parser():
     s.add_argument("rigidity", nargs="+", help="rigidity files, one per configuration")
     s.add_argument("--series", nargs="+", required=True, help="series.csv of the same runs, same order")
     s.add_argument("-o", "--output-dir", required=True)
+    s.add_argument("--z-column", default="z_all", choices=("z_all", "z_single_pass", "z"),
+                   help="which Z of series.csv (default z_all = 2C/N: the (D+1)-core Z removes "
+                        "discs with 2 contacts, which rigid triangles are made of)")
     s.set_defaults(func=cmd_percolation)
     return p
 

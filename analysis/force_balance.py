@@ -4,11 +4,14 @@ force scale, as in the paper.
 
 Methods (``method=``):
 
-* ``cone`` (default): the projection ``min |F - F0|^2  s.t.  M F = 0, F_c in K_mu``,
-  solved by Clarabel's interior-point method through its own API (cvxpy's
-  canonicalisation of the same model costs more than the solve: see
-  ``benchmarks/force_cost.py``).  3D Coulomb: the exact second-order cone, or the
-  paper's linearisation with ``coulomb="linear"``.
+* ``dual`` (default) and ``cone`` solve the same projection
+  ``min |F - F0|^2  s.t.  M F = 0, F_c in K_mu`` (3D Coulomb: the exact second-order
+  cone).  ``dual``: L-BFGS on the smooth dual, whose iterates are admissible exactly
+  (first order; one sparse product with M and M^T and a closed-form cone projection per
+  step).  ``cone``: Clarabel's interior-point method through its own API (cvxpy's
+  canonicalisation of the vectorised model costs little, the KKT factorisations cost
+  the time: see ``benchmarks/force_cost.py``); it also takes the paper's linearised
+  3D Coulomb set (``coulomb="linear"``).
 * ``nullspace``: the paper's null-space method.  An orthonormal basis X of null(M) from
   a dense SVD (so M X = 0 to rounding), then the coefficients x of F = X x from the
   bound-constrained minimisation of the paper's energy E' (its auxiliary variables
@@ -40,11 +43,12 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from threadpoolctl import threadpool_limits
 
 from analysis.equilibrium import contact_force_magnitude, equilibrium_matrix, max_residual
 from analysis.friction import Friction, project_cone
 
-METHODS = ("cone", "nullspace", "direct")
+METHODS = ("dual", "cone", "nullspace", "direct")
 RTOL = 1e-12             # stored solutions: residual and violations <= RTOL x <f_c>
 UNJAMMED = 1e-8          # <f_c> of a solver's answer below UNJAMMED x scale: only F = 0
 
@@ -209,6 +213,109 @@ def _solve_direct(M, F0, friction, C):
     return _lbfgsb(energy, x0, bounds=bounds)
 
 
+def contact_norm_mean(F, D, C):
+    """Mean |F_c| of a component-major force vector."""
+    return float(np.sqrt(np.sum(F.reshape(D, C) ** 2, axis=0)).mean())
+
+
+def _project(F, friction, D, C):
+    """Every contact force projected onto its admissible set (component-major)."""
+    f = _contacts_view(F, D, C)
+    if friction.is_cone or (D == 2 and np.isfinite(friction.mu)):
+        from analysis.friction import project_cone
+        return project_cone(f, friction.mu).T.ravel()
+    if not np.isfinite(friction.mu):
+        out = f.copy()
+        out[:, 0] = np.maximum(out[:, 0], 0.0)
+        return out.T.ravel()
+    raise ValueError("method dual: the linearised 3D Coulomb set is not supported; use --coulomb exact")
+
+
+def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
+    """The projection min |F - F0|^2 s.t. M F = 0, F in K through its dual.
+
+    With F(lam) = P_K(F0 - M^T lam) (P_K: the exact per-contact projection), the dual
+    phi(lam) = |F(lam)|^2 / 2 is convex and smooth with gradient -M F(lam): every iterate
+    F(lam) is admissible exactly, and the balance residual M F is the only error.  phi is
+    minimised by L-BFGS with a line search on the directional derivative alone (phi's
+    own values lose the small changes to rounding near the optimum), until
+    max |M F| <= tol x scale.
+    """
+    D = friction.dim
+    A = M[np.diff(M.indptr) > 0].tocsr()
+    AT = A.T.tocsr()
+    lam = np.zeros(A.shape[0])
+    F = _project(F0, friction, D, C)
+    g = -(A @ F)
+    S, Y, R = [], [], []
+    evals = 1
+    nit = 0
+    dot = np.dot
+    mean_cap = UNJAMMED * contact_norm_mean(F0, D, C)
+    for nit in range(1, max_iter + 1):
+        if np.abs(g).max() <= tol:
+            break
+        if contact_norm_mean(F, D, C) <= mean_cap:
+            break                                  # the projection is F = 0 (unjammed)
+        q = g.copy()                               # two-loop recursion: d = -H g
+        alpha = []
+        for s_, y_, r_ in zip(reversed(S), reversed(Y), reversed(R)):
+            a = r_ * dot(s_, q)
+            alpha.append(a)
+            q -= a * y_
+        if S:
+            q *= dot(S[-1], Y[-1]) / dot(Y[-1], Y[-1])
+        for (s_, y_, r_), a in zip(zip(S, Y, R), reversed(alpha)):
+            q += (a - r_ * dot(y_, q)) * s_
+        d = -q
+        h0 = dot(d, g)
+        if h0 >= 0:                                # not a descent direction: restart
+            S, Y, R = [], [], []
+            d, h0 = -g, -dot(g, g)
+        w = AT @ d
+        v = F0 - AT @ lam
+
+        def slope(t):
+            Ft = _project(v - t * w, friction, D, C)
+            return -dot(d, A @ Ft), Ft
+
+        # h(t) = d . grad phi(lam + t d) grows with t (phi convex): bracket its zero
+        lo, h_lo, hi, h_hi = 0.0, h0, None, None
+        t = 1.0
+        for _ in range(30):
+            h, Ft = slope(t)
+            evals += 1
+            if abs(h) <= 0.5 * abs(h0):
+                break
+            if h < 0:
+                lo, h_lo = t, h
+                t = 2 * t if hi is None else 0.5 * (lo + hi)
+            else:
+                hi, h_hi = t, h
+                t = lo - h_lo * (hi - lo) / (h_hi - h_lo)        # secant (h piecewise linear)
+                if not lo < t < hi:
+                    t = 0.5 * (lo + hi)
+        step = t * d
+        lam = lam + step
+        F = Ft
+        g_new = -(A @ F)
+        y = g_new - g
+        sy = dot(step, y)
+        if sy > 1e-300:
+            S.append(step)
+            Y.append(y)
+            R.append(1.0 / sy)
+            if len(S) > memory:
+                S.pop(0), Y.pop(0), R.pop(0)
+        g = g_new
+    converged = np.abs(g).max() <= tol
+    state = "converged" if converged else ("forces collapse" if contact_norm_mean(F, D, C) <= mean_cap
+                                           else "iteration limit")
+    msg = (f"dual L-BFGS: {state} after {nit} iterations, "
+           f"{evals} projections, max |M F| = {np.abs(g).max():.3g}")
+    return F, msg, nit
+
+
 # ----------------------------------------------------------------------------- polish
 
 def min_norm_solution(A, r, target):
@@ -342,13 +449,16 @@ _CLARABEL_FAIL = {"PrimalInfeasible": "infeasible", "AlmostPrimalInfeasible": "i
 class ForceBalance:
     """Force balance on one frame's contact basis, with reusable set-up for ensembles.
 
-    ``fb = ForceBalance(basis, mu=1.0, method="cone"); sol = fb.solve(F0)``.
+    ``fb = ForceBalance(basis, mu=1.0, method="dual"); sol = fb.solve(F0)``.
     """
 
-    def __init__(self, basis, mu=float("inf"), method="cone", coulomb="exact", tol=1e-10,
+    def __init__(self, basis, mu=float("inf"), method="dual", coulomb="exact", tol=1e-10,
                  rtol=RTOL):
         if method not in METHODS:
             raise ValueError(f"method = {method!r}: expected one of {', '.join(METHODS)}")
+        if method == "dual" and coulomb == "linear" and basis.dim == 3 and np.isfinite(mu):
+            raise ValueError("method dual projects onto the exact cone; the linearised 3D "
+                             "Coulomb set needs --method cone (or nullspace, direct)")
         t0 = time.perf_counter()
         self.basis, self.method, self.rtol = basis, method, rtol
         self.friction = Friction(basis.dim, float(mu), coulomb)
@@ -382,6 +492,9 @@ class ForceBalance:
                                      timings={"setup": self.setup_time,
                                               "solve": time.perf_counter() - t0})
             status_msg = f"Clarabel: {status_msg}"
+        elif self.method == "dual":
+            with threadpool_limits(limits=1, user_api="blas"):
+                F, status_msg, nit = _solve_dual(self.M, guess, self.friction, C)
         elif self.method == "nullspace":
             F, status_msg, nit = _solve_nullspace(self._nullspace, guess, self.friction, C)
         else:
@@ -395,7 +508,8 @@ class ForceBalance:
             # the projection collapsed: the forces left are the solver's rounding
             F, res, viol, ok, note = np.zeros(D * C), 0.0, 0.0, True, "forces collapse to zero"
         else:
-            F, res, viol, ok, note = polish(F, self.M, self.basis, self.friction, 1.0, self.rtol)
+            with threadpool_limits(limits=1, user_api="blas"):
+                F, res, viol, ok, note = polish(F, self.M, self.basis, self.friction, 1.0, self.rtol)
         t2 = time.perf_counter()
         mean = float(contact_force_magnitude(F, self.basis).mean())
         timings = {"setup": self.setup_time, "solve": t1 - t0, "polish": t2 - t1,

@@ -61,7 +61,7 @@ def _frame_status(statuses):
     return "solved"
 
 
-def frame_forces(frame, mu=float("inf"), method="cone", solutions=1, seed=1, coulomb="exact",
+def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, coulomb="exact",
                  guess="random", tol=1e-10, with_null_space_dim=False, where="frame"):
     """Solve one frame S times from independent initial guesses (see module docstring).
 

@@ -3,7 +3,8 @@
     python benchmarks/force_cost.py NET.h5 [NET.h5 ...] [--frame -1] [--dense]
 
 For each network (its frame ``--frame``) and mu in (inf, 1), side by side in one run:
-* ``cone`` (the default method: Clarabel's own API + polish) at Clarabel tolerances
+* ``dual`` (the default method: L-BFGS on the dual of the projection + polish);
+* ``cone`` (the same projection by Clarabel's own API + polish) at Clarabel tolerances
   1e-6, 1e-8, 1e-10: residual before and after the polish, seconds in set-up, the
   interior-point solve and the polish;
 * the straightforward cvxpy + Clarabel model of the same projection (canonicalisation
@@ -79,9 +80,10 @@ def main():
         for mu in (float("inf"), 1.0):
             guess = random_guess(basis, mu, np.random.default_rng(1))
             rows = []
+            rows.append(one(ForceBalance(basis, mu=mu, method="dual"), guess, "dual (default)"))
             for tol in (1e-6, 1e-8, 1e-10):
-                rows.append(one(ForceBalance(basis, mu=mu, tol=tol), guess, f"cone tol={tol:g}"))
-            fb = ForceBalance(basis, mu=mu)
+                rows.append(one(ForceBalance(basis, mu=mu, method="cone", tol=tol), guess, f"cone tol={tol:g}"))
+            fb = ForceBalance(basis, mu=mu, method="dual")
             rows.append(cvxpy_model(basis, fb.M, mu, guess))
             if not args.skip_nullspace:
                 rows.append(one(ForceBalance(basis, mu=mu, method="nullspace"), guess, "nullspace"))
@@ -95,7 +97,7 @@ def main():
             t0 = time.perf_counter()
             rng = np.random.default_rng(2)
             ens = [fb.solve(random_guess(basis, mu, rng)) for _ in range(5)]
-            rows.append({"method": "cone ensemble of 5", "seconds_per_solution": (time.perf_counter() - t0) / 5,
+            rows.append({"method": "dual ensemble of 5", "seconds_per_solution": (time.perf_counter() - t0) / 5,
                          "statuses": [s.status for s in ens]})
             for r in rows:
                 print(json.dumps({**case, "mu": mu, **r}), flush=True)

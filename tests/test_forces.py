@@ -132,7 +132,7 @@ def test_lammps_forces_are_a_solution_and_give_lammps_pressure(lammps_runs, dim)
 # ------------------------------------------------------------------ networks with known answers
 
 def test_two_particles_only_zero_force_is_balanced():
-    for method in ("cone", "nullspace", "direct"):
+    for method in ("dual", "cone", "nullspace", "direct"):
         basis = contact_basis(pair())
         sol = ForceBalance(basis, mu=1.0, method=method).solve(random_guess(basis, 1.0, np.random.default_rng(0)))
         assert sol.status == "unjammed", (method, sol.message)
@@ -149,7 +149,7 @@ def test_wrapping_zigzag_chain_has_its_known_self_stress(theta_deg):
     assert basis.n_contacts == 8
     assert null_space_dimension(equilibrium_matrix(basis)) == 1
     need = np.tan(theta)
-    for method in ("cone", "nullspace"):
+    for method in ("dual", "cone", "nullspace"):
         rng = np.random.default_rng(int(theta_deg))
         for mu in ([0.9 * need] if need > 0 else []) + [1.1 * need + 1e-3, INF]:
             sol = ForceBalance(basis, mu=mu, method=method).solve(random_guess(basis, mu, rng))
@@ -176,14 +176,14 @@ def test_clusters_that_do_not_wrap_the_box_carry_no_force(frame):
     """Virial theorem: for a balanced cluster that does not wrap the box,
     sum_c f_n |b| = sum_i x_i . F_i = 0, so repulsive forces vanish at any mu."""
     basis = contact_basis(frame)
-    for method in ("cone", "nullspace", "direct"):
+    for method in ("dual", "cone", "nullspace", "direct"):
         sol = ForceBalance(basis, mu=10.0, method=method).solve(random_guess(basis, 10.0, np.random.default_rng(1)))
         assert sol.status in ("unjammed",) + (("numerical-failure",) if method == "direct" else ()), (method, sol.message)
         assert sol.F is None or np.all(sol.F == 0)
 
 
 @pytest.mark.parametrize("frame", [triangular_lattice(), fcc_lattice()], ids=["triangular", "fcc"])
-@pytest.mark.parametrize("method", ["cone", "nullspace", "direct"])
+@pytest.mark.parametrize("method", ["dual", "cone", "nullspace", "direct"])
 def test_crystals_under_isotropic_compression(frame, method):
     basis = contact_basis(frame)
     uniform = np.concatenate([np.ones(basis.n_contacts), np.zeros((basis.dim - 1) * basis.n_contacts)])
@@ -193,7 +193,7 @@ def test_crystals_under_isotropic_compression(frame, method):
     for mu in (INF, 0.5):
         fb = ForceBalance(basis, mu=mu, method=method)
         # ... so it is its own projection
-        if method == "cone":
+        if method in ("cone", "dual"):
             sol = fb.solve(uniform)
             np.testing.assert_allclose(sol.F, uniform, atol=1e-8)
         sol = fb.solve(random_guess(basis, mu, np.random.default_rng(2)))
@@ -210,7 +210,7 @@ def test_methods_agree_and_satisfy_each_others_constraints(lammps_runs, dim):
     basis = contact_basis(frame)
     for mu in (INF, 1.0):
         guess = random_guess(basis, mu, np.random.default_rng(5))
-        sols = {m: ForceBalance(basis, mu=mu, method=m).solve(guess) for m in ("cone", "nullspace", "direct")}
+        sols = {m: ForceBalance(basis, mu=mu, method=m).solve(guess) for m in ("dual", "cone", "nullspace", "direct")}
         statuses = {m: s.status for m, s in sols.items()}
         assert len(set(statuses.values())) == 1, statuses
         if statuses["cone"] == "solved":
@@ -233,14 +233,18 @@ def test_cone_method_is_the_projection_cvxpy_finds(lammps_runs):
                       [M @ f == 0, cp.SOC(f[:C], cp.vstack([f[C:2 * C], f[2 * C:]]), axis=0)])
     prob.solve(solver=cp.CLARABEL)
     np.testing.assert_allclose(ours.F, f.value, atol=1e-5 * np.abs(guess).max())
+    dual = ForceBalance(basis, mu=1.0, method="dual").solve(guess)
+    np.testing.assert_allclose(dual.F, f.value, atol=1e-5 * np.abs(guess).max())
 
 
 def test_linearised_coulomb_is_inside_the_exact_cone(lammps_runs):
     frame = _last_frame(lammps_runs[(3, 1)], 3)
     basis = contact_basis(frame)
     guess = random_guess(basis, 1.0, np.random.default_rng(1))
-    lin = ForceBalance(basis, mu=1.0, coulomb="linear").solve(guess)
-    exact = ForceBalance(basis, mu=1.0, coulomb="exact").solve(guess)
+    lin = ForceBalance(basis, mu=1.0, method="cone", coulomb="linear").solve(guess)
+    exact = ForceBalance(basis, mu=1.0, method="cone", coulomb="exact").solve(guess)
+    with pytest.raises(ValueError, match="linear"):
+        ForceBalance(basis, mu=1.0, method="dual", coulomb="linear")
     if exact.status == "solved":
         assert_valid(lin, basis, 1.0, coulomb="linear")
         assert_valid(lin, basis, 1.0, coulomb="exact")        # the diamond is inside the circle
@@ -268,7 +272,7 @@ def test_force_scale_does_not_matter(lammps_runs, scale):
 def test_extreme_friction_coefficients(lammps_runs, dim, mu):
     frame = _last_frame(lammps_runs[(dim, 1)], dim)
     basis = contact_basis(frame)
-    for method in ("cone", "nullspace"):
+    for method in ("dual", "cone", "nullspace"):
         sol = ForceBalance(basis, mu=mu, method=method).solve(random_guess(basis, mu, np.random.default_rng(6)))
         assert sol.status in ("solved", "unjammed", "numerical-failure"), sol.status
         if sol.status == "solved":
@@ -287,7 +291,7 @@ def test_rattlers_dangling_contacts_and_disconnected_clusters():
     top = chain.position[1] + [0.0, 0.99]                       # dangling on one chain disc
     frame = frame_from_positions(np.vstack([chain.position, extra, top]), 0.5, chain.box_lengths)
     basis = contact_basis(frame)
-    for method in ("cone", "nullspace"):
+    for method in ("dual", "cone", "nullspace"):
         sol = ForceBalance(basis, mu=1.0, method=method).solve(random_guess(basis, 1.0, np.random.default_rng(0)))
         assert_valid(sol, basis, 1.0)
         mag = contact_force_magnitude(sol.F, basis)
@@ -299,7 +303,7 @@ def test_nearly_collinear_chain_is_unjammed_without_nan():
     from tests.networks import frame_from_positions
     x = np.array([[10.0, 10.0], [10.99, 10.0 + 1e-7], [11.98, 10.0]])
     basis = contact_basis(frame_from_positions(x, 0.5, [30.0, 30.0]))
-    for method in ("cone", "nullspace", "direct"):
+    for method in ("dual", "cone", "nullspace", "direct"):
         sol = ForceBalance(basis, mu=INF, method=method).solve(random_guess(basis, INF, np.random.default_rng(1)))
         assert sol.status in ("unjammed", "numerical-failure"), (method, sol.status)
         assert sol.F is None or np.all(np.isfinite(sol.F))

@@ -11,7 +11,7 @@ rule forces:
     benchmark:
         RUN + "/benchmarks/forces_mu{mu}.tsv"
     params:
-        method=lambda w: FORCES.get("method", "cone"),
+        method=lambda w: FORCES.get("method", "dual"),
         coulomb=lambda w: FORCES.get("coulomb", "exact"),
         solutions=lambda w: FORCES.get("solutions", 1),
         every=lambda w: FORCES.get("every", 1),

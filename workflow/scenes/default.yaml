@@ -22,7 +22,7 @@ contacts:
   overlap_min: 0.0
 forces:            # force balance (BCM) on every 25th strain step, mu = inf and 1
   mu: [.inf, 1.0]
-  method: cone
+  method: dual
   solutions: 1
   every: 25
 rigidity:          # 2D: pebble game on every 5th strain step, percolation over seeds

@@ -26,7 +26,7 @@ contacts:
   overlap_min: 0.0
 forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   mu: [.inf, 1.0]
-  method: cone
+  method: dual
   solutions: 10
   every: 5
 rigidity:

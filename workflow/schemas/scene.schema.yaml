@@ -76,7 +76,7 @@ properties:
             - {type: number, exclusiveMinimum: 0}
             - {enum: [inf, .inf]}
         description: friction coefficients; inf imposes f_n >= 0 only (no Coulomb constraint)
-      method: {enum: [cone, nullspace, direct], default: cone}
+      method: {enum: [dual, cone, nullspace, direct], default: dual}
       coulomb: {enum: [exact, linear], default: exact}
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
