@@ -217,7 +217,11 @@ def cmd_percolation(args):
           np.column_stack([st.sizes[:-1], st.sizes[1:], st.n_s_rigid, st.n_s_stressed]))
     with atomic_path(out / "thresholds.json") as tmp:
         tmp.write_text(json.dumps(st.thresholds, indent=1))
+    with atomic_path(out / "periodic_correction.json") as tmp:
+        tmp.write_text(json.dumps(st.periodic_changes, indent=1))
     t = st.thresholds
+    changed = st.periodic_changes.get("percolates_rigid_all", 0.0)
+    print(f"{out}: wrapping correction changes 'rigid, all' in {100 * changed:.1f} % of frames")
     print(f"{out}: {len(runs)} configurations; P = 1/2 at Z = "
           f"{t['percolates_rigid_all']['z']:.4g} (rigid, all), {t['percolates_stressed_all']['z']:.4g} (stressed, all)")
 

@@ -322,17 +322,32 @@ def min_norm_solution(A, r, target):
     """Minimum-norm delta with |A delta - r|_inf <= target (A sparse, r in its range).
 
     LSQR from zero converges to the minimum-norm solution of a consistent system; the
-    residual it has to remove is small (the solver's), so a few hundred iterations do.
+    residual it has to remove is small (the solver's), so a few hundred iterations
+    usually do.  Where LSQR stalls (ill-conditioned, near-isostatic networks): a dense
+    least-squares solve for small systems, else regularised normal equations factorised
+    once with iterative refinement on the true residual.
     """
     delta = np.zeros(A.shape[1])
     res = np.asarray(r, float).copy()
     for _ in range(4):
-        now = np.linalg.norm(res, np.inf)
-        if now <= target:
-            break
+        if np.linalg.norm(res, np.inf) <= target:
+            return delta
         step = spla.lsqr(A, res, atol=0.0, btol=1e-3 * target / max(np.linalg.norm(res), 1e-300),
                          iter_lim=max(1000, 2 * A.shape[1]))[0]
         delta += step
+        res = r - A @ delta
+    if np.linalg.norm(res, np.inf) <= target:
+        return delta
+    if A.shape[1] <= 3000:
+        delta += np.linalg.lstsq(A.toarray(), res, rcond=None)[0]
+        return delta
+    AAt = (A @ A.T).tocsc()
+    eps = 1e-12 * max(float(AAt.diagonal().max()), 1e-300)
+    lu = spla.splu((AAt + eps * sp.identity(AAt.shape[0], format="csc")).tocsc())
+    for _ in range(20):
+        if np.linalg.norm(res, np.inf) <= target:
+            break
+        delta += A.T @ lu.solve(res)
         res = r - A @ delta
     return delta
 
@@ -340,7 +355,7 @@ def min_norm_solution(A, r, target):
 def _structure(f, friction, tau):
     """Per contact: orthonormal basis (D, k_c) of the directions the polish may move in.
 
-    ``apex`` (k = 0): force of size <= tau outside the admissible set: set to zero.
+    ``apex`` (k = 0): a force of size <= tau on or past the boundary: set to zero.
     Linear sets: active rows (a . f <= tau) become equalities (the face through f).
     Exact cone: a force within tau of the surface moves in the cone's tangent plane
     at f (a first-order move: it leaves the cone by |delta|^2 / |f| only, removed by
@@ -348,12 +363,14 @@ def _structure(f, friction, tau):
     """
     C, D = f.shape
     mag = np.linalg.norm(f, axis=1)
-    apex = (mag <= tau) & (friction.distance(f) > 0)
+    small = mag <= tau
     bases = [None] * C
     if friction.is_cone:
         r = np.linalg.norm(f[:, 1:], axis=1)
         margin = friction.mu * f[:, 0] - r
-        surface = ~apex & (margin <= tau * np.sqrt(1 + friction.mu ** 2)) & (r > 0)
+        near = margin <= tau * np.sqrt(1 + friction.mu ** 2)
+        apex = small & near                    # a tiny force at (or past) the surface: zero
+        surface = ~apex & near & (r > 0)
         for c in np.flatnonzero(surface):
             u = f[c, 1:] / r[c]
             outward = np.concatenate([[-friction.mu], u]) / np.sqrt(1 + friction.mu ** 2)
@@ -363,6 +380,7 @@ def _structure(f, friction, tau):
         A = friction.rows
         g = f @ A.T / np.linalg.norm(A, axis=1)
         active = g <= tau
+        apex = small & active.any(axis=1)
         for c in np.flatnonzero(~apex & active.any(axis=1)):
             rows = A[active[c]]
             _, s, vt = np.linalg.svd(rows)

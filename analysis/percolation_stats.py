@@ -25,6 +25,8 @@ class PercolationStats:
     p_z: np.ndarray                    # (B, n_flags)
     count_z: np.ndarray                # (B,) frames per bin
     thresholds: dict                   # flag -> {"strain": x, "z": x} (NaN: never reached)
+    periodic_changes: dict             # flag -> fraction of frames where the wrapping
+                                       # correction changes its answer
     sizes: np.ndarray                  # cluster size bin edges (log)
     n_s_rigid: np.ndarray
     n_s_stressed: np.ndarray
@@ -108,7 +110,11 @@ def percolation_statistics(runs, z_bin=0.02, dz=0.05):
         s = np.concatenate(chunks) if chunks else np.zeros(0)
         h, _ = np.histogram(s, bins=bins)
         return h / np.diff(bins) / max(n_sites, 1)
+    col = {name: i for i, name in enumerate(flags)}
+    changes = {name: float(np.mean(value[:, :, col[name]] != value[:, :, col[name + "_periodic"]]))
+               for name in flags if name + "_periodic" in col}
     return PercolationStats(flags=flags, strain=strain, z_strain=z.mean(axis=0), p_strain=p_strain,
+                            periodic_changes=changes,
                             z_bins=centres, p_z=p_z, count_z=count, thresholds=thresholds,
                             sizes=bins, n_s_rigid=density(rigid_sizes),
                             n_s_stressed=density(stressed_sizes))

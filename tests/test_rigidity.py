@@ -205,5 +205,7 @@ def test_percolation_probability_across_configurations(tmp_path):
     assert min(z) < zc < max(z)
     with open(out / "cluster_sizes.csv") as fh:
         assert sum(float(row["n_s_rigid"]) for row in csv.DictReader(fh)) > 0
+    changes = json.loads((out / "periodic_correction.json").read_text())
+    assert 0.0 <= changes["percolates_rigid_all"] <= 1.0
     r = run_cli("percolation", *rig, "--series", ser[0], "-o", out)
     assert r.returncode == 2 and "--series" in r.stderr

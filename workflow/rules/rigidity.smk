@@ -37,6 +37,7 @@ rule percolation:
         z="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_z.csv",
         sizes="results/{scene}/2d/N{N}/phi{phi}/percolation/cluster_sizes.csv",
         thresholds="results/{scene}/2d/N{N}/phi{phi}/percolation/thresholds.json",
+        periodic="results/{scene}/2d/N{N}/phi{phi}/percolation/periodic_correction.json",
     log:
         "results/{scene}/2d/N{N}/phi{phi}/logs/percolation.log",
     params:
