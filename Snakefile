@@ -11,6 +11,7 @@ include: "workflow/rules/lammps.smk"
 include: "workflow/rules/network.smk"
 include: "workflow/rules/forces.smk"
 include: "workflow/rules/rigidity.smk"
+include: "workflow/rules/dem.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -16,6 +16,18 @@ def _pyplot():
     return plt
 
 
+def _save(plt, fig, png, table, header, rows):
+    """Write the figure and the table of its numbers, each under a temporary name."""
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, dpi=120, format="png")
+    plt.close(fig)
+    with atomic_path(table) as tmp:
+        with open(tmp, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(header)
+            w.writerows(rows)
+
+
 def mean_by_density(series, phis, column):
     """Average one column over the seeds of each density, on the common strain grid."""
     out = {}
@@ -53,16 +65,37 @@ def z_stress_figure(series, phis, dim, png, table):
     ax_s.set_ylabel(rf"LAMMPS shear stress $\sigma_{{{plane}}} = -P_{{{plane}}}$")
     ax_s.set_yscale("symlog", linthresh=1e-12)
     fig.suptitle(f"{dim}D AQS: contact number and shear stress")
-    with atomic_path(png) as tmp:
-        fig.savefig(tmp, dpi=120, format="png")
-    plt.close(fig)
-    with atomic_path(table) as tmp:
-        with open(tmp, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["phi", "n_seeds", "strain", "z_mean", "z_std", "z_single_pass_mean",
-                        "shear_stress_mean", "shear_stress_std"])
-            for phi in z:
-                strain, zm, zs, n = z[phi]
-                for k in range(len(strain)):
-                    w.writerow([phi, n, strain[k], zm[k], zs[k], zsp[phi][1][k],
-                                stress[phi][1][k], stress[phi][2][k]])
+    rows = [[phi, z[phi][3], z[phi][0][k], z[phi][1][k], z[phi][2][k], zsp[phi][1][k],
+             stress[phi][1][k], stress[phi][2][k]] for phi in z for k in range(len(z[phi][0]))]
+    _save(plt, fig, png, table, ["phi", "n_seeds", "strain", "z_mean", "z_std", "z_single_pass_mean",
+                                 "shear_stress_mean", "shear_stress_std"], rows)
+
+
+def dem_figure(comparisons, labels, png, table):
+    """BCM against DEM forces, f_n and |f_t|, one colour per system/density (SI Fig. S2).
+
+    ``comparisons``: DemComparison objects; ``table`` gets the statistics per label.
+    """
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5), constrained_layout=True)
+    for ax, kind in zip(axes, ("normal", "tangential")):
+        hi = 0.0
+        for cmp_, label in zip(comparisons, labels):
+            x, y = getattr(cmp_, f"dem_{kind}"), getattr(cmp_, f"bcm_{kind}")
+            r = getattr(cmp_, f"corr_{kind}")
+            m = getattr(cmp_, f"median_rel_{kind}")
+            text = (f"r = {r:.6f}, median |diff| / <f_n> = {m:.1e}" if cmp_.status == "solved"
+                    else f"BCM {cmp_.status}; DEM <f_n> = {cmp_.dem_normal.mean():.1e}")
+            ax.plot(x, y, ".", ms=3, label=f"{label}: {text}")
+            hi = max(hi, float(np.max(x, initial=0)), float(np.max(y, initial=0)))
+        ax.plot([0, hi], [0, hi], color="k", lw=0.8)
+        sym = "f_n" if kind == "normal" else "|f_t|"
+        ax.set_xlabel(f"DEM ${sym}$")
+        ax.set_ylabel(f"BCM ${sym}$ (started from the DEM forces)")
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle("Frictional DEM (Hertz-Mindlin, mu = 1) vs force balance on the DEM network")
+    rows = [[label, c.dem_normal.size, c.status, c.dem_normal.mean(), c.corr_normal,
+             c.corr_tangential, c.median_rel_normal, c.median_rel_tangential]
+            for c, label in zip(comparisons, labels)]
+    _save(plt, fig, png, table, ["system", "contacts", "bcm_status", "dem_mean_normal", "corr_normal",
+                                 "corr_tangential", "median_rel_normal", "median_rel_tangential"], rows)

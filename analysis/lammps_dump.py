@@ -170,9 +170,9 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atom
                           f"{steps['tilt'][row]}")
 
     cols = pair_frame["columns"]
-    if len(cols) != 6:
-        _fail(contacts_path, f"timestep {ts}: expected 6 columns (patom1 patom2 dist dx dy dz), "
-                             f"found {len(cols)}")
+    if len(cols) not in (6, 10):
+        _fail(contacts_path, f"timestep {ts}: expected 6 columns (patom1 patom2 dist dx dy dz) "
+                             f"or 10 (... fn ftx fty ftz, from dem.lmp), found {len(cols)}")
     data = pair_frame["data"]
     a = data[:, 0].astype(np.int64) - 1
     b = data[:, 1].astype(np.int64) - 1
@@ -183,12 +183,22 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atom
     reach = radius[a] + radius[b]
     keep = reach - dist > overlap_min * reach
     a, b, branch = a[keep], b[keep], branch[keep]
+    forces = len(cols) == 10
+    if forces:
+        # dem.lmp: fn (> 0 repulsive) and the tangential force on patom1, lab frame;
+        # on the other particle of a swapped pair the tangential force is -ft
+        fn = data[keep, 6]
+        ft = data[keep, 7:7 + dim].copy()
     swap = a > b
     a[swap], b[swap] = b[swap].copy(), a[swap].copy()
     branch[swap] *= -1
     order = np.lexsort((b, a))
     contacts = np.column_stack([a, b])[order]
     branch = branch[order]
+    extra = {}
+    if forces:
+        ft[swap] *= -1
+        extra = {"force_normal": fn[order], "force_tangential": ft[order]}
 
     p = {c: float(steps[c][row]) for c in ("pxx", "pyy", "pzz", "pxy", "pxz", "pyz")}
     if dim == 3:
@@ -206,4 +216,4 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atom
     }
     return Frame(strain=float(steps["strain"][row]), box_lengths=box_lengths, box_tilt=box_tilt,
                  position=position, radius=radius, contacts=contacts, branch=branch,
-                 energy=float(steps["energy"][row]), attrs=attrs)
+                 energy=float(steps["energy"][row]), attrs=attrs, **extra)

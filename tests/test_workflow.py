@@ -49,6 +49,14 @@ def test_scene_run(workdir):
 def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
     for dim in ("2d", "3d"):
         assert (test_scene_run / f"figures/z_stress_{dim}.png").stat().st_size > 10_000
+        assert (test_scene_run / f"figures/dem_{dim}.png").stat().st_size > 10_000
+        with open(test_scene_run / f"figures/dem_{dim}.csv") as fh:
+            rows = list(csv.DictReader(fh))
+        assert len(rows) == (2 if dim == "3d" else 1)            # one per run
+        for row in rows:
+            assert row["bcm_status"] in ("solved", "unjammed")
+            if row["bcm_status"] == "solved":                   # (how close: tests/test_dem.py)
+                assert 0 < float(row["corr_normal"]) <= 1
     nets = sorted(test_scene_run.glob("*/N*/phi*/seed*/network.h5"))
     assert len(nets) == 3
     for path in nets:
@@ -111,8 +119,13 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     for dim, s in cfg["systems"].items():
         seeds = s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"])
         n_runs += len(s["phi"]) * seeds
-    assert counts["lammps_init"] == counts["lammps_aqs"] == counts["import_network"] == n_runs
-    assert counts["figure_z_stress"] == len(cfg["systems"])
+    assert counts["lammps_init"] == counts["lammps_aqs"] == n_runs
+    needs_network = "z_stress" in cfg["figures"] or "forces" in cfg or "rigidity" in cfg
+    assert counts.get("import_network", 0) == (n_runs if needs_network else 0)
+    for fig in ("z_stress", "dem"):
+        assert counts.get(f"figure_{fig}", 0) == (len(cfg["systems"]) if fig in cfg["figures"] else 0)
+    for rule in ("lammps_dem", "import_dem", "forces_dem"):    # DEM only when asked for
+        assert counts.get(rule, 0) == (n_runs if "dem" in cfg["figures"] else 0)
     if "forces" in cfg:
         assert counts["forces"] == n_runs * len(cfg["forces"]["mu"])
     else:

@@ -56,6 +56,7 @@ CONTACTS = config.get("contacts", {"overlap_min": 0.0})
 LAMMPS = config["lammps"]
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
+DEM = {"mu": 1.0, **config.get("dem", {})}   # used only when figures include "dem"
 
 
 def fmt_phi(phi):
@@ -119,4 +120,6 @@ def scene_targets():
                     for p in s["phi"]]
     if "z_stress" in config["figures"]:
         targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
+    if "dem" in config["figures"]:
+        targets += [f"results/{SCENE}/figures/dem_{dim}.png" for dim in SYSTEMS]
     return targets

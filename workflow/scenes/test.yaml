@@ -1,7 +1,7 @@
 # Tiny scene for the test suite: both dimensions, a few strain steps past a tilt flip.
 scene: test
 description: Tiny end-to-end check (N=64 3D, N=64 2D, 2 seeds, 12 strain steps).
-figures: [z_stress]
+figures: [z_stress, dem]
 systems:
   3d:
     N: 64
@@ -26,5 +26,9 @@ forces:
   every: 4
 rigidity:
   every: 2
+dem:
+  mu: 1.0
+  relax: 4000
+  gamma_dem: 0.005
 lammps:
   mpi_ranks: 1

@@ -16,10 +16,12 @@ properties:
     type: array
     uniqueItems: true
     items:
-      enum: [z_stress]
+      enum: [z_stress, dem]
     description: >
       z_stress: Z (rattlers removed) and LAMMPS shear stress against strain, one
-      figure per system (results/<scene>/figures/z_stress_<2d|3d>.png)
+      figure per system (results/<scene>/figures/z_stress_<2d|3d>.png);
+      dem: frictional DEM on the last AQS frame of every run and BCM vs DEM forces
+      (results/<scene>/figures/dem_<2d|3d>.png); only this figure runs DEM jobs
   systems:
     type: object
     additionalProperties: false
@@ -96,6 +98,19 @@ properties:
         description: >
           optional: contacts at the Coulomb limit of the forces at this mu (which must be
           in forces.mu) count as one bond (Henkes et al. 2016)
+  dem:
+    type: object
+    additionalProperties: false
+    description: DEM settings (variables of lammps_inputs/dem.lmp); used by the dem figure
+    properties:
+      mu: {type: number, exclusiveMinimum: 0, default: 1.0}
+      youngs: {type: number, exclusiveMinimum: 0}
+      restitution: {type: number, exclusiveMinimum: 0, maximum: 1}
+      dt: {type: number, exclusiveMinimum: 0}
+      viscous: {type: number, minimum: 0}
+      relax: {type: integer, minimum: 0}
+      gamma_dem: {type: number, minimum: 0}
+      erate: {type: number, exclusiveMinimum: 0}
   lammps:
     type: object
     additionalProperties: false

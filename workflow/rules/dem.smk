@@ -1,0 +1,74 @@
+# Frictional DEM validation: granular Hertz-Mindlin on the last AQS frame of each run,
+# then force balance started from the DEM forces and the comparison (SI Fig. S2).
+# Only scenes whose figures include "dem" create these jobs.
+
+
+rule lammps_dem:
+    input:
+        template="lammps_inputs/dem.lmp",
+        data=RUN + "/init.data",
+        atoms=RUN + "/aqs/atoms.dump",
+        steps=RUN + "/aqs/steps.txt",
+    output:
+        atoms=RUN + "/dem/atoms.dump",
+        contacts=RUN + "/dem/contacts.dump",
+        steps=RUN + "/dem/steps.txt",
+    log:
+        RUN + "/logs/dem.log",
+    benchmark:
+        RUN + "/benchmarks/dem.tsv"
+    params:
+        dem=lambda w: " ".join(f"-var {k} {v}" for k, v in DEM.items()),
+        launch=lammps_launch(LAMMPS["mpi_ranks"]),
+    threads: LAMMPS["mpi_ranks"]
+    resources:
+        tasks=LAMMPS["mpi_ranks"],
+    shell:
+        "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
+        " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"
+        " -in {input.template} -var dim {wildcards.dim[0]} -var data {input.data}"
+        # the last AQS frame: its timestep and strain from the steps table's last row
+        " -var dump {input.atoms} -var frame $(tail -n 1 {input.steps} | awk '{{print $2}}')"
+        " -var strain0 $(tail -n 1 {input.steps} | awk '{{print $3}}')"
+        " {params.dem}"
+
+
+rule import_dem:
+    input:
+        atoms=RUN + "/dem/atoms.dump",
+        contacts=RUN + "/dem/contacts.dump",
+        steps=RUN + "/dem/steps.txt",
+    output:
+        RUN + "/dem/network.h5",
+    log:
+        RUN + "/logs/import_dem.log",
+    shell:
+        "python -m analysis import-lammps {input.atoms} {input.contacts} --steps {input.steps}"
+        " --dim {wildcards.dim[0]} --meta protocol=dem --meta mu={DEM[mu]} -o {output} > {log} 2>&1"
+
+
+rule forces_dem:
+    input:
+        RUN + "/dem/network.h5",
+    output:
+        RUN + "/dem/forces.h5",
+    log:
+        RUN + "/logs/forces_dem.log",
+    shell:
+        "python -m analysis forces {input} -o {output} --mu {DEM[mu]} --guess network"
+        " --frames last > {log} 2>&1"
+
+
+rule figure_dem:
+    input:
+        networks=lambda w: run_files(w.dim, "dem/network.h5", w.scene),
+        forces=lambda w: run_files(w.dim, "dem/forces.h5", w.scene),
+    output:
+        png="results/{scene}/figures/dem_{dim}.png",
+        csv="results/{scene}/figures/dem_{dim}.csv",
+    log:
+        "results/{scene}/logs/figure_dem_{dim}.log",
+    params:
+        labels=lambda w: [f"phi {p} seed {s}" for _, p, s in runs(w.dim)],
+    script:
+        "../scripts/figure_dem.py"
