@@ -28,6 +28,14 @@ def _save(plt, fig, png, table, header, rows):
             w.writerows(rows)
 
 
+def _z_axis(ax, dim, ylabel):
+    """A Z-against-strain panel: the line Z = D + 1, labels, legend."""
+    ax.axhline(dim + 1, color="maroon", lw=1.5, label=f"Z = D + 1 = {dim + 1}")
+    ax.set_xlabel(r"strain $\gamma$")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7, loc="lower right", framealpha=0.85)
+
+
 def mean_by_density(series, phis, column):
     """Average one column over the seeds of each density, on the common strain grid."""
     out = {}
@@ -57,10 +65,7 @@ def z_stress_figure(series, phis, dim, png, table):
         ax_z.plot(strain, zm, color=color, label=f"$\\phi$ = {phi:.3f} ({n} seeds)")
         ax_z.plot(strain, zsp[phi][1], color=color, ls=":", lw=1)
         ax_s.plot(stress[phi][0], stress[phi][1], color=color)
-    ax_z.axhline(dim + 1, color="maroon", lw=1.5, label=f"Z = D + 1 = {dim + 1}")
-    ax_z.set_xlabel(r"strain $\gamma$")
-    ax_z.set_ylabel("Z (solid: rattlers removed iteratively; dotted: once)")
-    ax_z.legend(fontsize=7, loc="lower right", framealpha=0.85)
+    _z_axis(ax_z, dim, "Z (solid: rattlers removed iteratively; dotted: once)")
     ax_s.set_xlabel(r"strain $\gamma$")
     ax_s.set_ylabel(rf"LAMMPS shear stress $\sigma_{{{plane}}} = -P_{{{plane}}}$")
     ax_s.set_yscale("symlog", linthresh=1e-12)
@@ -99,3 +104,37 @@ def dem_figure(comparisons, labels, png, table):
             for c, label in zip(comparisons, labels)]
     _save(plt, fig, png, table, ["system", "contacts", "bcm_status", "dem_mean_normal", "corr_normal",
                                  "corr_tangential", "median_rel_normal", "median_rel_tangential"], rows)
+
+
+def dem_shear_figure(series, phis, dim, png, table):
+    """Z and <f_c> against strain under the DEM shear protocol (mu = 1), per density,
+    with the jamming strain from the jump in <f_c> (``analysis.jamming``)."""
+    from analysis.jamming import JUMP_FRACTION, jamming_strain
+    plt = _pyplot()
+    # Z over all particles (2C/N) and with discs of < D + 1 contacts dropped once: the
+    # iterative (D+1)-core of these frictional networks is empty at most strains
+    z = mean_by_density(series, phis, "z_all")
+    zsp = mean_by_density(series, phis, "z_single_pass")
+    fc = mean_by_density(series, phis, "mean_force")
+    fig, (ax_z, ax_f) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    colors = plt.cm.viridis(np.linspace(0, 0.9, len(z)))
+    rows = []
+    for color, phi in zip(colors, z):
+        strain, zm, _, n = z[phi]
+        gj = jamming_strain(fc[phi][0], fc[phi][1])
+        ax_z.plot(strain, zm, color=color, label=f"$\\phi$ = {phi:.3f} ({n} seeds), "
+                  + (f"$\\gamma_J$ = {gj:.3f}" if np.isfinite(gj) else "no jump"))
+        ax_z.plot(strain, zsp[phi][1], color=color, ls=":", lw=1)
+        ax_f.plot(fc[phi][0], fc[phi][1], color=color)
+        if np.isfinite(gj):
+            for ax in (ax_z, ax_f):
+                ax.axvline(gj, color=color, ls="--", lw=0.8)
+        rows += [[phi, n, gj, strain[k], zm[k], fc[phi][1][k]] for k in range(len(strain))]
+    _z_axis(ax_z, dim, "Z (solid: 2C/N; dotted: discs with < D + 1 contacts dropped once)")
+    ax_f.set_xlabel(r"strain $\gamma$")
+    ax_f.set_ylabel(r"DEM $\langle f_c \rangle$")
+    ax_f.set_yscale("log")
+    fig.suptitle(f"{dim}D DEM shear, mu = 1: jamming strain where <f_c> reaches "
+                 f"{JUMP_FRACTION:g} of its plateau (dashed)")
+    _save(plt, fig, png, table, ["phi", "n_seeds", "jamming_strain", "strain", "z_all_mean",
+                                 "mean_force_mean"], rows)

@@ -1,4 +1,5 @@
-"""Per-frame observables of one network along the strain: Z and the LAMMPS stress."""
+"""Per-frame observables of one network along the strain: Z, the LAMMPS stress and, for
+networks that carry forces (DEM), the mean contact force."""
 
 import csv
 from dataclasses import dataclass
@@ -9,7 +10,9 @@ from analysis.atomic import atomic_path
 from analysis.contacts import contact_number
 
 COLUMNS = ("strain", "z", "z_single_pass", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
-           "energy")
+           "energy", "mean_force", "mean_normal")
+# mean_force = <|F_c|> and mean_normal = <f_n> over all contacts, from the network's own
+# forces (DEM); NaN for networks without forces (AQS: use the force files)
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,13 @@ def strain_series(net):
         rows["shear_stress"].append(-np.asarray(p)[0, net.dim - 1] if p is not None else np.nan)
         rows["pressure"].append(f.attrs.get("pressure", np.nan))
         rows["energy"].append(f.energy)
+        if f.force_normal is not None and f.n_contacts:
+            ft = f.force_tangential if f.force_tangential is not None else np.zeros_like(f.branch)
+            rows["mean_force"].append(float(np.hypot(f.force_normal, np.linalg.norm(ft, axis=1)).mean()))
+            rows["mean_normal"].append(float(f.force_normal.mean()))
+        else:
+            rows["mean_force"].append(np.nan)
+            rows["mean_normal"].append(np.nan)
     return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
 
 

@@ -28,7 +28,8 @@ def _pair_inputs(folder, overlap=0.01, axis=(1.0, 0.0, 0.0)):
 
 def _dem(folder, data, dump, frame=0, dim=3, **vars_):
     args = ["-in", TEMPLATES / "dem.lmp", "-var", "dim", dim, "-var", "data", data,
-            "-var", "dump", dump, "-var", "frame", frame]
+            "-var", "dump", dump, "-var", "frame", frame,
+            "-var", "contacts_model", TEMPLATES / "dem_contacts.lmp", "-var", "row", TEMPLATES / "dem_row.lmp"]
     for k, v in vars_.items():
         args += ["-var", k, v]
     r = run_lammps(folder, ["atoms.dump", "contacts.dump", "steps.txt"], *args)
@@ -77,3 +78,24 @@ def test_dem_forces_balance_obey_coulomb_and_match_bcm(lammps_runs, tmp_path, di
     aqs = import_lammps(src / "atoms.dump", src / "contacts.dump", src / "steps.txt", dim).frames[-1]
     lost, of_rattlers = lost_contacts(aqs, frame)
     assert len(lost) == len(of_rattlers) <= aqs.n_contacts
+
+
+def test_dem_shear_protocol_frames_are_consistent(lammps_runs, tmp_path):
+    """The shear protocol's frames import as valid networks (positions, Lees-Edwards box
+    and branch vectors of one state), strain grows by dgamma_out, Coulomb holds."""
+    from analysis.strain_series import strain_series
+    src = lammps_runs[(3, 1)]
+    args = ["-in", TEMPLATES / "dem_shear.lmp", "-var", "dim", 3, "-var", "data", src / "init.data",
+            "-var", "contacts_model", TEMPLATES / "dem_contacts.lmp", "-var", "row", TEMPLATES / "dem_row.lmp",
+            "-var", "gamma_max", 0.04, "-var", "dgamma_out", 0.01, "-var", "erate", 0.01]
+    r = run_lammps(tmp_path, ["atoms.dump", "contacts.dump", "steps.txt"], *args)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    net = import_lammps(tmp_path / "atoms.dump", tmp_path / "contacts.dump", tmp_path / "steps.txt", 3)
+    from analysis.network import validate_network
+    validate_network(net)
+    np.testing.assert_allclose([f.strain for f in net.frames], [0, 0.01, 0.02, 0.03, 0.04])
+    for f in net.frames:
+        ft = np.linalg.norm(f.force_tangential, axis=1)
+        assert np.all(ft <= f.force_normal * (1 + 1e-9) + 1e-15)
+    s = strain_series(net)
+    assert np.all(np.isfinite(s["mean_force"])) and s["mean_force"][-1] > 0

@@ -57,6 +57,7 @@ LAMMPS = config["lammps"]
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
 DEM = {"mu": 1.0, **config.get("dem", {})}   # used only when figures include "dem"
+DEM_SHEAR = config.get("dem_shear", {})        # used only by the "dem_shear" figure
 
 
 def fmt_phi(phi):
@@ -120,6 +121,7 @@ def scene_targets():
                     for p in s["phi"]]
     if "z_stress" in config["figures"]:
         targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
-    if "dem" in config["figures"]:
-        targets += [f"results/{SCENE}/figures/dem_{dim}.png" for dim in SYSTEMS]
+    for fig in ("dem", "dem_shear"):
+        if fig in config["figures"]:
+            targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS]
     return targets

@@ -6,6 +6,8 @@
 rule lammps_dem:
     input:
         template="lammps_inputs/dem.lmp",
+        contacts_model="lammps_inputs/dem_contacts.lmp",
+        row="lammps_inputs/dem_row.lmp",
         data=RUN + "/init.data",
         atoms=RUN + "/aqs/atoms.dump",
         steps=RUN + "/aqs/steps.txt",
@@ -27,6 +29,7 @@ rule lammps_dem:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
         " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"
         " -in {input.template} -var dim {wildcards.dim[0]} -var data {input.data}"
+        " -var contacts_model {input.contacts_model} -var row {input.row}"
         # the last AQS frame: its timestep and strain from the steps table's last row
         " -var dump {input.atoms} -var frame $(tail -n 1 {input.steps} | awk '{{print $2}}')"
         " -var strain0 $(tail -n 1 {input.steps} | awk '{{print $3}}')"
@@ -72,3 +75,64 @@ rule figure_dem:
         labels=lambda w: [f"phi {p} seed {s}" for _, p, s in runs(w.dim)],
     script:
         "../scripts/figure_dem.py"
+
+
+# The DEM shear protocol from each run's initial configuration (Z and <f_c> vs strain).
+rule lammps_dem_shear:
+    input:
+        template="lammps_inputs/dem_shear.lmp",
+        contacts_model="lammps_inputs/dem_contacts.lmp",
+        row="lammps_inputs/dem_row.lmp",
+        data=RUN + "/init.data",
+    output:
+        atoms=RUN + "/dem_shear/atoms.dump",
+        contacts=RUN + "/dem_shear/contacts.dump",
+        steps=RUN + "/dem_shear/steps.txt",
+    log:
+        RUN + "/logs/dem_shear.log",
+    benchmark:
+        RUN + "/benchmarks/dem_shear.tsv"
+    params:
+        dem=lambda w: " ".join(f"-var {k} {v}" for k, v in DEM.items()      # the contact model
+                               if k not in ("relax", "gamma_dem") and k not in DEM_SHEAR),
+        shear=lambda w: " ".join(f"-var {k} {v}" for k, v in DEM_SHEAR.items()),
+        launch=lammps_launch(LAMMPS["mpi_ranks"]),
+    threads: LAMMPS["mpi_ranks"]
+    resources:
+        tasks=LAMMPS["mpi_ranks"],
+    shell:
+        "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
+        " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"
+        " -in {input.template} -var dim {wildcards.dim[0]} -var data {input.data}"
+        " -var contacts_model {input.contacts_model} -var row {input.row}"
+        " {params.dem} {params.shear}"
+
+
+rule dem_shear_series:
+    input:
+        atoms=RUN + "/dem_shear/atoms.dump",
+        contacts=RUN + "/dem_shear/contacts.dump",
+        steps=RUN + "/dem_shear/steps.txt",
+    output:
+        network=RUN + "/dem_shear/network.h5",
+        series=RUN + "/dem_shear/series.csv",
+    log:
+        RUN + "/logs/dem_shear_series.log",
+    shell:
+        "(python -m analysis import-lammps {input.atoms} {input.contacts} --steps {input.steps}"
+        " --dim {wildcards.dim[0]} --meta protocol=dem_shear --meta mu={DEM[mu]} -o {output.network}"
+        " && python -m analysis series {output.network} -o {output.series}) > {log} 2>&1"
+
+
+rule figure_dem_shear:
+    input:
+        series=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene),
+    output:
+        png="results/{scene}/figures/dem_shear_{dim}.png",
+        csv="results/{scene}/figures/dem_shear_{dim}.csv",
+    log:
+        "results/{scene}/logs/figure_dem_shear_{dim}.log",
+    params:
+        phis=lambda w: [p for _, p, _ in runs(w.dim)],
+    script:
+        "../scripts/figure_dem_shear.py"

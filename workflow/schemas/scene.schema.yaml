@@ -16,12 +16,14 @@ properties:
     type: array
     uniqueItems: true
     items:
-      enum: [z_stress, dem]
+      enum: [z_stress, dem, dem_shear]
     description: >
       z_stress: Z (rattlers removed) and LAMMPS shear stress against strain, one
       figure per system (results/<scene>/figures/z_stress_<2d|3d>.png);
       dem: frictional DEM on the last AQS frame of every run and BCM vs DEM forces
-      (results/<scene>/figures/dem_<2d|3d>.png); only this figure runs DEM jobs
+      (results/<scene>/figures/dem_<2d|3d>.png); dem_shear: Z and <f_c> against strain
+      under the DEM shear protocol from each run's initial configuration, with the
+      jamming strain (dem_shear_<2d|3d>.png); only these figures run DEM jobs
   systems:
     type: object
     additionalProperties: false
@@ -111,6 +113,15 @@ properties:
       relax: {type: integer, minimum: 0}
       gamma_dem: {type: number, minimum: 0}
       erate: {type: number, exclusiveMinimum: 0}
+  dem_shear:
+    type: object
+    additionalProperties: false
+    description: the DEM shear protocol (variables of lammps_inputs/dem_shear.lmp)
+    properties:
+      erate: {type: number, exclusiveMinimum: 0}
+      gamma_max: {type: number, exclusiveMinimum: 0}
+      dgamma_out: {type: number, exclusiveMinimum: 0}
+      relax: {type: integer, minimum: 0}
   lammps:
     type: object
     additionalProperties: false

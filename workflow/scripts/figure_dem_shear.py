@@ -1,0 +1,12 @@
+# Snakemake script: Z and <f_c> vs strain under the DEM shear protocol, per density.
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from analysis.figures import dem_shear_figure
+from analysis.strain_series import read_series_csv
+
+series = [read_series_csv(p) for p in snakemake.input.series]
+dem_shear_figure(series, [float(p) for p in snakemake.params.phis],
+                 dim=int(snakemake.wildcards.dim[0]),
+                 png=snakemake.output.png, table=snakemake.output.csv)
