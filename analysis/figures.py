@@ -138,3 +138,35 @@ def dem_shear_figure(series, phis, dim, png, table):
                  f"{JUMP_FRACTION:g} of its plateau (dashed)")
     _save(plt, fig, png, table, ["phi", "n_seeds", "jamming_strain", "strain", "z_all_mean",
                                  "mean_force_mean"], rows)
+
+
+def force_strain_figure(series, forces, phis, dim, png, table):
+    """Z (network), BCM shear stress and <f_c> against strain per density (Fig. 1(a)-(c)),
+    one line style per mu; ``forces``: {mu text: [force_series of each run]}."""
+    plt = _pyplot()
+    z = mean_by_density(series, phis, "z")
+    fig, (ax_z, ax_s, ax_f) = plt.subplots(1, 3, figsize=(14, 4), constrained_layout=True)
+    colors = dict(zip(sorted(z), plt.cm.viridis(np.linspace(0, 0.9, len(z)))))
+    for phi in z:
+        strain, zm, _, n = z[phi]
+        ax_z.plot(strain, zm, color=colors[phi], label=f"$\\phi$ = {phi:.3f} ({n} seeds)")
+    _z_axis(ax_z, dim, "Z (rattlers removed iteratively)")
+    plane = "xz" if dim == 3 else "xy"
+    rows = []
+    for style, (mu, runs_) in zip(("-", "--", ":"), forces.items()):
+        stress = mean_by_density(runs_, phis, "shear_stress")
+        fc = mean_by_density(runs_, phis, "mean_force")
+        for phi in stress:
+            ax_s.plot(stress[phi][0], stress[phi][1], style, color=colors[phi])
+            ax_f.plot(fc[phi][0], fc[phi][1], style, color=colors[phi],
+                      label=f"mu = {mu}" if phi == min(stress) else None)
+            rows += [[mu, phi, stress[phi][3], stress[phi][0][k], stress[phi][1][k], fc[phi][1][k]]
+                     for k in range(len(stress[phi][0]))]
+    for ax, name in ((ax_s, rf"BCM shear stress $\sigma_{{{plane}}}$"), (ax_f, r"BCM $\langle f_c \rangle$")):
+        ax.set_xlabel(r"strain $\gamma$")
+        ax.set_ylabel(name + " (0: unjammed)")
+    ax_f.legend(fontsize=8)
+    fig.suptitle(f"{dim}D AQS networks: force balance, one line style per mu (legend); "
+                 "force scale set by the guesses, <|F0|> = 1")
+    _save(plt, fig, png, table, ["mu", "phi", "n_seeds", "strain", "shear_stress_mean",
+                                 "mean_force_mean"], rows)

@@ -346,6 +346,13 @@ def test_cli_writes_solutions_and_statuses(lammps_runs, tmp_path):
             assert f["normal"].shape[0] == 3 and f["attrs"]["rel_residual"] <= 1e-12
     with h5py.File(out) as h5:
         assert h5["frames/1/forces/tangential"].shape[2] == 2
+    from analysis.force_series import force_series
+    fs = force_series(out)
+    for k, f in enumerate(frames):
+        if f["attrs"]["status"] == "solved":
+            assert fs["mean_force"][k] == pytest.approx(f["mean_force"].mean()) and fs["solved"][k] == 1
+        else:                                   # unjammed: only F = 0 balances
+            assert fs["mean_force"][k] == 0 and fs["shear_stress"][k] == 0
 
 
 def _write(tmp_path, frame, dim):

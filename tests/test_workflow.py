@@ -50,6 +50,7 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
     for dim in ("2d", "3d"):
         assert (test_scene_run / f"figures/z_stress_{dim}.png").stat().st_size > 10_000
         assert (test_scene_run / f"figures/dem_{dim}.png").stat().st_size > 10_000
+        assert (test_scene_run / f"figures/force_strain_{dim}.png").stat().st_size > 10_000
         with open(test_scene_run / f"figures/dem_{dim}.csv") as fh:
             rows = list(csv.DictReader(fh))
         assert len(rows) == (2 if dim == "3d" else 1)            # one per run
@@ -122,7 +123,7 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     assert counts["lammps_init"] == counts["lammps_aqs"] == n_runs
     needs_network = "z_stress" in cfg["figures"] or "forces" in cfg or "rigidity" in cfg
     assert counts.get("import_network", 0) == (n_runs if needs_network else 0)
-    for fig in ("z_stress", "dem"):
+    for fig in ("z_stress", "force_strain", "dem", "dem_shear"):
         assert counts.get(f"figure_{fig}", 0) == (len(cfg["systems"]) if fig in cfg["figures"] else 0)
     for rule in ("lammps_dem", "import_dem", "forces_dem"):    # DEM only when asked for
         assert counts.get(rule, 0) == (n_runs if "dem" in cfg["figures"] else 0)

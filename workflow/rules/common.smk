@@ -121,6 +121,10 @@ def scene_targets():
                     for p in s["phi"]]
     if "z_stress" in config["figures"]:
         targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
+    if "force_strain" in config["figures"]:
+        if not FORCES:
+            raise ValueError(f"scene {SCENE}: the force_strain figure needs a 'forces' section")
+        targets += [f"results/{SCENE}/figures/force_strain_{dim}.png" for dim in SYSTEMS]
     for fig in ("dem", "dem_shear"):
         if fig in config["figures"]:
             targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS]

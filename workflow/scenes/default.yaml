@@ -1,7 +1,7 @@
 # Default scene: every figure built so far, at reduced size (minutes on 2 cores).
 scene: default
 description: Z and shear stress vs strain in 3D (N=256) and 2D (N=1000), AQS.
-figures: [z_stress]
+figures: [z_stress, force_strain]
 systems:
   3d:
     N: 256

@@ -5,7 +5,7 @@
 # the larger sizes: one N per scene file).
 scene: paper
 description: Paper sizes - 3D N=2000 (10 seeds), 2D N=2000 (300 seeds).
-figures: [z_stress]
+figures: [z_stress, force_strain]
 systems:
   3d:
     N: 2000

@@ -1,7 +1,7 @@
 # Tiny scene for the test suite: both dimensions, a few strain steps past a tilt flip.
 scene: test
 description: Tiny end-to-end check (N=64 3D, N=64 2D, 2 seeds, 12 strain steps).
-figures: [z_stress, dem]
+figures: [z_stress, force_strain, dem]
 systems:
   3d:
     N: 64

@@ -16,10 +16,12 @@ properties:
     type: array
     uniqueItems: true
     items:
-      enum: [z_stress, dem, dem_shear]
+      enum: [z_stress, force_strain, dem, dem_shear]
     description: >
       z_stress: Z (rattlers removed) and LAMMPS shear stress against strain, one
       figure per system (results/<scene>/figures/z_stress_<2d|3d>.png);
+      force_strain: Z, BCM shear stress and <f_c> against strain per density and mu
+      (needs the forces section; force_strain_<2d|3d>.png);
       dem: frictional DEM on the last AQS frame of every run and BCM vs DEM forces
       (results/<scene>/figures/dem_<2d|3d>.png); dem_shear: Z and <f_c> against strain
       under the DEM shear protocol from each run's initial configuration, with the

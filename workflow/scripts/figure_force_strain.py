@@ -1,0 +1,17 @@
+# Snakemake script: Z, BCM shear stress and <f_c> vs strain, every density, every mu.
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from analysis.figures import force_strain_figure
+from analysis.force_series import force_series
+from analysis.strain_series import read_series_csv
+
+series = [read_series_csv(p) for p in snakemake.input.series]
+n = len(series)
+paths = list(snakemake.input.forces)
+forces = {mu: [force_series(p) for p in paths[k * n:(k + 1) * n]]
+          for k, mu in enumerate(snakemake.params.mus)}
+force_strain_figure(series, forces, [float(p) for p in snakemake.params.phis],
+                    dim=int(snakemake.wildcards.dim[0]),
+                    png=snakemake.output.png, table=snakemake.output.csv)
