@@ -1,4 +1,4 @@
-"""Contact numbers: rattler removal and the mean contact number Z."""
+"""Contact numbers (rattler removal, the mean contact number Z) and the fabric anisotropy."""
 
 from dataclasses import dataclass
 
@@ -50,3 +50,15 @@ def contact_number(n_particles, contacts, dim):
     z_single = float(degree[enough].mean()) if enough.any() else 0.0
     return ContactNumber(z=z, z_single_pass=z_single, z_all=z_all,
                          n_rattlers=int(rattler.sum()), n_contacts=n_kept)
+
+
+def fabric_anisotropy(branch):
+    """(l_1 - l_D) / (l_1 + ... + l_D) of the fabric tensor <n (x) n> over contacts
+    (eigenvalues l_1 >= ... >= l_D): 0 for an isotropic network, 1 when every contact
+    points one way; the same form as the stress anisotropy (NaN without contacts)."""
+    b = np.asarray(branch, float)
+    if b.shape[0] == 0:
+        return float("nan")
+    n = b / np.linalg.norm(b, axis=1, keepdims=True)
+    ev = np.linalg.eigvalsh(n.T @ n / n.shape[0])
+    return float((ev[-1] - ev[0]) / ev.sum())

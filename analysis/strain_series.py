@@ -7,12 +7,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.atomic import atomic_path
-from analysis.contacts import contact_number
+from analysis.contacts import contact_number, fabric_anisotropy
 
 COLUMNS = ("strain", "z", "z_single_pass", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
-           "energy", "mean_force", "mean_normal")
+           "energy", "mean_force", "mean_normal", "fabric_anisotropy")
 # mean_force = <|F_c|> and mean_normal = <f_n> over all contacts, from the network's own
-# forces (DEM); NaN for networks without forces (AQS: use the force files)
+# forces (DEM); NaN for networks without forces (AQS: use the force files);
+# fabric_anisotropy of all contacts (contacts.fabric_anisotropy)
 
 
 @dataclass(frozen=True)
@@ -51,6 +52,7 @@ def strain_series(net):
         rows["shear_stress"].append(-np.asarray(p)[0, net.dim - 1] if p is not None else np.nan)
         rows["pressure"].append(f.attrs.get("pressure", np.nan))
         rows["energy"].append(f.energy)
+        rows["fabric_anisotropy"].append(fabric_anisotropy(f.branch))
         if f.force_normal is not None and f.n_contacts:
             ft = f.force_tangential if f.force_tangential is not None else np.zeros_like(f.branch)
             rows["mean_force"].append(float(np.hypot(f.force_normal, np.linalg.norm(ft, axis=1)).mean()))
