@@ -114,6 +114,11 @@ def cmd_forces(args):
         raise NetworkFormatError(f"--mu {args.mu}: expected a positive number or inf")
     full = read_network(args.network)
     indices = _parse_frames(args.frames, len(full.frames), args.network)
+    if args.strain_min is not None:
+        indices = [k for k in indices if full.frames[k].strain >= args.strain_min]
+        if not indices:
+            raise NetworkFormatError(f"{args.network}: no frame of --frames {args.frames} has "
+                                     f"strain >= --strain-min {args.strain_min}")
     net = type(full)(dim=full.dim, frames=[full.frames[k] for k in indices], attrs=full.attrs)
     results, failed = [], 0
     for index, frame in zip(indices, net.frames):
@@ -263,6 +268,8 @@ def build_parser():
     s.add_argument("--solutions", type=int, default=1, help="independent solutions per frame")
     s.add_argument("--seed", type=int, default=1, help="seed of the random initial guesses")
     s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
+    s.add_argument("--strain-min", type=float, metavar="GAMMA",
+                   help="keep only the selected frames with strain >= GAMMA (steady state)")
     s.add_argument("--guess", choices=("random", "network"), default="random",
                    help="network: first guess from the frame's force_normal/force_tangential")
     s.add_argument("--tol", type=float, default=1e-10, help="Clarabel tolerance (method cone)")

@@ -36,6 +36,14 @@ def _z_axis(ax, dim, ylabel):
     ax.legend(fontsize=7, loc="lower right", framealpha=0.85)
 
 
+def group_by_density(phis, items):
+    """{phi: [items of the runs at that density]} (runs listed in the scene's order)."""
+    out = {}
+    for phi, item in zip(phis, items):
+        out.setdefault(float(phi), []).append(item)
+    return dict(sorted(out.items()))
+
+
 def mean_by_density(series, phis, column):
     """Average one column over the seeds of each density, on the common strain grid."""
     out = {}

@@ -68,3 +68,12 @@ def force_distribution(solutions, theta_range=THETA_RANGE, theta_b_range=THETA_B
     f = np.concatenate(pooled) if pooled else np.empty(0)
     return ForceDistribution(f, n_zero, n_sol, fit_power_law(f, *theta_range),
                              fit_power_law(f, *theta_b_range))
+
+
+def solved_magnitudes(force_file_frames):
+    """|F_c| of every stored solution of the solved frames of a read force file."""
+    out = []
+    for f in force_file_frames:
+        if f["attrs"]["status"] == "solved":
+            out += list(force_magnitudes(f["normal"], f["tangential"]))
+    return out

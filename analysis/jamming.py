@@ -52,3 +52,27 @@ def isostatic_transition(strain, z, dim):
     if above[0] == 0:
         return Transition(float("nan"), "from-start")
     return Transition(float(strain[above[0]]), "found")
+
+
+@dataclass(frozen=True)
+class TransitionSummary:
+    """One threshold over the runs (seeds) of a density."""
+
+    mean: float          # over the runs where it was found (NaN if none)
+    std: float
+    n_found: int
+    n_from_start: int
+    n_never: int
+
+    @property
+    def n_runs(self):
+        return self.n_found + self.n_from_start + self.n_never
+
+
+def summarize_transitions(transitions):
+    found = np.array([t.strain for t in transitions if t.kind == "found"], float)
+    return TransitionSummary(float(found.mean()) if found.size else float("nan"),
+                             float(found.std()) if found.size else float("nan"),
+                             int(found.size),
+                             sum(t.kind == "from-start" for t in transitions),
+                             sum(t.kind == "never" for t in transitions))

@@ -58,6 +58,28 @@ FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
 DEM = {"mu": 1.0, **config.get("dem", {})}   # used only when figures include "dem"
 DEM_SHEAR = config.get("dem_shear", {})        # used only by the "dem_shear" figure
+ENSEMBLE = {"strain_min": 0.5, "every": 100, "solutions": 8, **config.get("ensemble", {})}
+METHODS = {"strain_min": 0.5, "every": 250, **config.get("methods", {})}
+DISTRIBUTIONS = {"theta_range": [0.05, 0.7], "theta_b_range": [1e-4, 0.02],
+                 "gap_range": [1e-4, 0.05], "windows": 4, **config.get("distributions", {})}
+OVERLAY = {"panels": 4, "seed": None, "phi": None, **config.get("overlay", {})}
+
+# figure -> (systems it is drawn for, scene sections it needs besides systems)
+FIGURES = {
+    "z_stress": (("3d", "2d"), ()),
+    "force_strain": (("3d", "2d"), ("forces",)),
+    "phase_diagram": (("3d", "2d"), ("forces",)),
+    "force_distributions": (("3d", "2d"), ()),
+    "marginal_stability": (("3d", "2d"), ("forces",)),
+    "ensemble": (("3d", "2d"), ()),
+    "anisotropy": (("3d", "2d"), ("forces",)),
+    "stress_correlation": (("3d",), ()),
+    "methods": (("3d",), ()),
+    "percolation": (("2d",), ("rigidity",)),
+    "overlay": (("2d",), ("rigidity", "forces")),
+    "dem": (("3d", "2d"), ()),
+    "dem_shear": (("3d", "2d"), ()),
+}
 
 
 def fmt_phi(phi):
@@ -110,6 +132,28 @@ def scene_mus():
     return [fmt_mu(m) for m in FORCES["mu"]] if FORCES else []
 
 
+def forces_files(dim, mu, scene):
+    """Force files of every run of a system at one mu (which must be in the scene's forces)."""
+    if mu not in scene_mus():
+        raise ValueError(f"scene {SCENE}: this figure needs mu = {mu} in forces.mu (has {scene_mus()})")
+    return run_files(dim, f"forces_mu{mu}.h5", scene)
+
+
+# Figure outputs: every PNG (and Table 1) is registered for `snakemake --report`.
+FIG = "results/{scene}/figures/"
+FIG_LOG = "results/{scene}/logs/figure_"
+FIG_BENCH = "results/{scene}/benchmarks/figure_"
+
+
+def fig_report(name, ext="png"):
+    return report(FIG + name + "_{dim}." + ext, caption=f"../report/{name}.rst",
+                  category="Figures" if ext == "png" else "Tables", subcategory="{dim}")
+
+
+def phis_of(w):
+    return [p for _, p, _ in runs(w.dim)]
+
+
 def scene_targets():
     targets = []
     for mu in scene_mus():
@@ -119,13 +163,14 @@ def scene_targets():
         s = SYSTEMS["2d"]
         targets += [f"results/{SCENE}/2d/N{s['N']}/phi{fmt_phi(p)}/percolation/thresholds.json"
                     for p in s["phi"]]
-    if "z_stress" in config["figures"]:
-        targets += [f"results/{SCENE}/figures/z_stress_{dim}.png" for dim in SYSTEMS]
-    if "force_strain" in config["figures"]:
-        if not FORCES:
-            raise ValueError(f"scene {SCENE}: the force_strain figure needs a 'forces' section")
-        targets += [f"results/{SCENE}/figures/force_strain_{dim}.png" for dim in SYSTEMS]
-    for fig in ("dem", "dem_shear"):
-        if fig in config["figures"]:
-            targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS]
+    for fig in config["figures"]:
+        dims, needs = FIGURES[fig]
+        missing = [n for n in needs if not config.get(n)]
+        if missing:
+            raise ValueError(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
+        if fig == "overlay" and "inf" not in scene_mus():
+            raise ValueError(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
+        targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS if dim in dims]
+        if fig == "force_distributions":
+            targets += [f"results/{SCENE}/figures/table1_{dim}.md" for dim in SYSTEMS]
     return targets

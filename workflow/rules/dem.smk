@@ -67,7 +67,7 @@ rule figure_dem:
         networks=lambda w: run_files(w.dim, "dem/network.h5", w.scene),
         forces=lambda w: run_files(w.dim, "dem/forces.h5", w.scene),
     output:
-        png="results/{scene}/figures/dem_{dim}.png",
+        png=fig_report("dem"),
         csv="results/{scene}/figures/dem_{dim}.csv",
     log:
         "results/{scene}/logs/figure_dem_{dim}.log",
@@ -128,7 +128,7 @@ rule figure_dem_shear:
     input:
         series=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene),
     output:
-        png="results/{scene}/figures/dem_shear_{dim}.png",
+        png=fig_report("dem_shear"),
         csv="results/{scene}/figures/dem_shear_{dim}.csv",
     log:
         "results/{scene}/logs/figure_dem_shear_{dim}.log",

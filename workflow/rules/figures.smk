@@ -1,18 +1,18 @@
-# Figures: each one only plots what analysis computed.
-
+# Figures: each one only plots what analysis computed.  Every PNG (and its table) goes
+# into `snakemake --report report.html` with the caption in workflow/report/<figure>.rst.
 
 rule figure_z_stress:
     input:
         series=lambda w: run_files(w.dim, "series.csv", w.scene),
     output:
-        png="results/{scene}/figures/z_stress_{dim}.png",
-        csv="results/{scene}/figures/z_stress_{dim}.csv",
+        png=fig_report("z_stress"),
+        csv=FIG + "z_stress_{dim}.csv",
     log:
-        "results/{scene}/logs/figure_z_stress_{dim}.log",
+        FIG_LOG + "z_stress_{dim}.log",
     benchmark:
-        "results/{scene}/benchmarks/figure_z_stress_{dim}.tsv"
+        FIG_BENCH + "z_stress_{dim}.tsv"
     params:
-        phis=lambda w: [p for _, p, _ in runs(w.dim)],
+        phis=phis_of,
     script:
         "../scripts/figure_z_stress.py"
 
@@ -22,12 +22,192 @@ rule figure_force_strain:
         series=lambda w: run_files(w.dim, "series.csv", w.scene),
         forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene)],
     output:
-        png="results/{scene}/figures/force_strain_{dim}.png",
-        csv="results/{scene}/figures/force_strain_{dim}.csv",
+        png=fig_report("force_strain"),
+        csv=FIG + "force_strain_{dim}.csv",
     log:
-        "results/{scene}/logs/figure_force_strain_{dim}.log",
+        FIG_LOG + "force_strain_{dim}.log",
     params:
-        phis=lambda w: [p for _, p, _ in runs(w.dim)],
+        phis=phis_of,
         mus=lambda w: scene_mus(),
     script:
         "../scripts/figure_force_strain.py"
+
+
+def _percolation_dir(w):
+    s = SYSTEMS["2d"]
+    return [f"results/{w.scene}/2d/N{s['N']}/phi{fmt_phi(p)}/percolation/" for p in s["phi"]]
+
+
+rule figure_phase_diagram:
+    input:
+        series=lambda w: run_files(w.dim, "series.csv", w.scene),
+        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene)],
+        dem=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene) if "dem_shear" in config["figures"] else [],
+        thresholds=lambda w: [d + "thresholds.json" for d in _percolation_dir(w)]
+                             if w.dim == "2d" and RIGIDITY else [],
+    output:
+        png=fig_report("phase_diagram"),
+        csv=FIG + "phase_diagram_{dim}.csv",
+    log:
+        FIG_LOG + "phase_diagram_{dim}.log",
+    params:
+        phis=phis_of,
+        mus=lambda w: scene_mus(),
+        threshold_phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]] if w.dim == "2d" and RIGIDITY else [],
+        gamma_max=AQS["gamma_max"],
+    script:
+        "../scripts/figure_phase_diagram.py"
+
+
+rule figure_force_distributions:
+    input:
+        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene),
+        networks=lambda w: run_files(w.dim, "network.h5", w.scene),
+    output:
+        png=fig_report("force_distributions"),
+        csv=FIG + "force_distributions_{dim}.csv",
+        table1=report(FIG + "table1_{dim}.md", caption="../report/table1.rst", category="Tables",
+                      subcategory="{dim}"),
+    log:
+        FIG_LOG + "force_distributions_{dim}.log",
+    benchmark:
+        FIG_BENCH + "force_distributions_{dim}.tsv"
+    params:
+        phis=phis_of,
+        strain_min=ENSEMBLE["strain_min"],
+        ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
+                "gap": DISTRIBUTIONS["gap_range"]},
+    script:
+        "../scripts/figure_force_distributions.py"
+
+
+rule figure_marginal_stability:
+    input:
+        forces=lambda w: forces_files(w.dim, "inf", w.scene),
+        networks=lambda w: run_files(w.dim, "network.h5", w.scene),
+        series=lambda w: run_files(w.dim, "series.csv", w.scene),
+    output:
+        png=fig_report("marginal_stability"),
+        csv=FIG + "marginal_stability_{dim}.csv",
+    log:
+        FIG_LOG + "marginal_stability_{dim}.log",
+    benchmark:
+        FIG_BENCH + "marginal_stability_{dim}.tsv"
+    params:
+        phis=phis_of,
+        windows=DISTRIBUTIONS["windows"],
+        ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
+                "gap": DISTRIBUTIONS["gap_range"]},
+    script:
+        "../scripts/figure_marginal_stability.py"
+
+
+rule figure_ensemble:
+    input:
+        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene),
+    output:
+        png=fig_report("ensemble"),
+        csv=FIG + "ensemble_{dim}.csv",
+    log:
+        FIG_LOG + "ensemble_{dim}.log",
+    params:
+        phis=phis_of,
+        N=lambda w: SYSTEMS[w.dim]["N"],
+    script:
+        "../scripts/figure_ensemble.py"
+
+
+rule figure_anisotropy:
+    input:
+        series=lambda w: run_files(w.dim, "series.csv", w.scene),
+        forces=lambda w: forces_files(w.dim, "inf", w.scene),
+    output:
+        png=fig_report("anisotropy"),
+        csv=FIG + "anisotropy_{dim}.csv",
+    log:
+        FIG_LOG + "anisotropy_{dim}.log",
+    params:
+        phis=phis_of,
+    script:
+        "../scripts/figure_anisotropy.py"
+
+
+rule figure_stress_correlation:
+    input:
+        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene),
+        networks=lambda w: run_files(w.dim, "network.h5", w.scene),
+    output:
+        png=fig_report("stress_correlation"),
+        csv=FIG + "stress_correlation_{dim}.csv",
+    log:
+        FIG_LOG + "stress_correlation_{dim}.log",
+    benchmark:
+        FIG_BENCH + "stress_correlation_{dim}.tsv"
+    params:
+        phis=phis_of,
+    script:
+        "../scripts/figure_stress_correlation.py"
+
+
+rule figure_methods:
+    input:
+        forces=lambda w: [f for m in ("nullspace", "direct") for f in run_files(w.dim, f"methods/forces_{m}.h5", w.scene)],
+    output:
+        png=fig_report("methods"),
+        csv=FIG + "methods_{dim}.csv",
+    log:
+        FIG_LOG + "methods_{dim}.log",
+    wildcard_constraints:
+        dim="3d",
+    params:
+        phis=phis_of,
+        methods=["nullspace", "direct"],
+    script:
+        "../scripts/figure_methods.py"
+
+
+rule figure_percolation:
+    input:
+        strain=lambda w: [d + "percolation_strain.csv" for d in _percolation_dir(w)],
+        z=lambda w: [d + "percolation_z.csv" for d in _percolation_dir(w)],
+        sizes=lambda w: [d + "cluster_sizes.csv" for d in _percolation_dir(w)],
+    output:
+        png=fig_report("percolation"),
+        csv=FIG + "percolation_{dim}.csv",
+    log:
+        FIG_LOG + "percolation_{dim}.log",
+    wildcard_constraints:
+        dim="2d",
+    params:
+        phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]],
+        showcase=lambda w: OVERLAY["phi"],
+    script:
+        "../scripts/figure_percolation.py"
+
+
+def _overlay_run(w):
+    """The run drawn by the overlay figure: overlay.phi / overlay.seed of the scene, or the
+    second-densest density and the first seed."""
+    s = SYSTEMS["2d"]
+    phi = OVERLAY["phi"] if OVERLAY["phi"] is not None else sorted(s["phi"])[max(0, len(s["phi"]) - 2)]
+    seed = OVERLAY["seed"] if OVERLAY["seed"] is not None else s["seeds"][0]
+    return RUN.format(scene=w.scene, dim="2d", N=s["N"], phi=fmt_phi(phi), seed=seed)
+
+
+rule figure_overlay:
+    input:
+        network=lambda w: _overlay_run(w) + "/network.h5",
+        rigidity=lambda w: _overlay_run(w) + "/rigidity.h5",
+        forces=lambda w: _overlay_run(w) + "/forces_muinf.h5",
+        series=lambda w: _overlay_run(w) + "/series.csv",
+    output:
+        png=fig_report("overlay"),
+        csv=FIG + "overlay_{dim}.csv",
+    log:
+        FIG_LOG + "overlay_{dim}.log",
+    wildcard_constraints:
+        dim="2d",
+    params:
+        panels=OVERLAY["panels"],
+    script:
+        "../scripts/figure_overlay.py"

@@ -1,7 +1,9 @@
-# Default scene: every figure built so far, at reduced size (minutes on 2 cores).
+# Default scene: every figure and table of the paper at reduced size (3D N = 256, 2D
+# N = 1000, 2 seeds per density; the paper: N = 256 and 2000, 5-15 seeds).
 scene: default
-description: Z and shear stress vs strain in 3D (N=256) and 2D (N=1000), AQS.
-figures: [z_stress, force_strain]
+description: Every figure of the paper at reduced size, 3D (N=256) and 2D (N=1000), AQS + BCM + rigidity + DEM.
+figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
+          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear]
 systems:
   3d:
     N: 256
@@ -27,5 +29,28 @@ forces:            # force balance (BCM) on every 25th strain step, mu = inf and
   every: 25
 rigidity:          # 2D: pebble game on every 5th strain step, percolation over seeds
   every: 5
+ensemble:          # steady state (strain >= 0.5): 8 solutions on every 100th step, D_ns in 3D
+  strain_min: 0.5
+  every: 100
+  solutions: 8
+methods:           # the paper's null-space and direct methods on two steady-state steps
+  strain_min: 0.5
+  every: 250
+distributions:     # fit ranges of theta, theta_b (f / <f_c>) and gamma_g (gap h)
+  theta_range: [0.05, 0.7]
+  theta_b_range: [1.0e-4, 0.02]
+  gap_range: [1.0e-4, 0.05]
+  windows: 4
+overlay:           # the 2D run drawn with its rigid clusters and strong forces
+  phi: 0.82
+  seed: 1
+dem:               # frictional DEM validation on the last AQS frame (mu = 1)
+  mu: 1.0
+  relax: 20000
+  gamma_dem: 0.01
+dem_shear:         # the DEM shear protocol from each run's initial configuration
+  erate: 1.0e-3
+  gamma_max: 0.3
+  dgamma_out: 0.01
 lammps:
   mpi_ranks: 1

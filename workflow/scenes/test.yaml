@@ -1,7 +1,8 @@
 # Tiny scene for the test suite: both dimensions, a few strain steps past a tilt flip.
 scene: test
 description: Tiny end-to-end check (N=64 3D, N=64 2D, 2 seeds, 12 strain steps).
-figures: [z_stress, force_strain, dem]
+figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
+          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear]
 systems:
   3d:
     N: 64
@@ -26,9 +27,21 @@ forces:
   every: 4
 rigidity:
   every: 2
+ensemble:
+  strain_min: 0.3
+  every: 3
+  solutions: 3
+methods:
+  strain_min: 0.5
+  every: 12
+distributions:
+  windows: 2
 dem:
   mu: 1.0
   relax: 4000
   gamma_dem: 0.005
+dem_shear:
+  gamma_max: 0.04
+  dgamma_out: 0.01
 lammps:
   mpi_ranks: 1

@@ -16,16 +16,22 @@ properties:
     type: array
     uniqueItems: true
     items:
-      enum: [z_stress, force_strain, dem, dem_shear]
+      enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
+             ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
+             dem_shear]
     description: >
-      z_stress: Z (rattlers removed) and LAMMPS shear stress against strain, one
-      figure per system (results/<scene>/figures/z_stress_<2d|3d>.png);
-      force_strain: Z, BCM shear stress and <f_c> against strain per density and mu
-      (needs the forces section; force_strain_<2d|3d>.png);
-      dem: frictional DEM on the last AQS frame of every run and BCM vs DEM forces
-      (results/<scene>/figures/dem_<2d|3d>.png); dem_shear: Z and <f_c> against strain
-      under the DEM shear protocol from each run's initial configuration, with the
-      jamming strain (dem_shear_<2d|3d>.png); only these figures run DEM jobs
+      Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
+      numbers; the README's figure table says what each shows and which paper figure it
+      reproduces.  z_stress: Z and LAMMPS shear stress vs strain; force_strain: Z, BCM
+      shear stress and <f_c> vs strain per mu (needs forces); phase_diagram: jamming,
+      Z = D + 1, DEM and (2D) rigidity-percolation strains vs phi (needs forces);
+      force_distributions: steady-state P(f), theta, theta_b, gamma_g and table1_<dim>.md;
+      marginal_stability: the exponents in strain windows and the marginal strain (needs
+      forces with mu = inf); ensemble: alpha_mean and D_ns vs phi; anisotropy: stress
+      (mu = inf) and fabric anisotropy vs strain; stress_correlation (3D): contact-stress
+      correlation; methods (3D): the paper's null-space vs direct minimisation; percolation
+      and overlay (2D, need rigidity; overlay also forces with mu = inf); dem, dem_shear:
+      the frictional DEM validation and shear protocol (the only figures that run DEM)
   systems:
     type: object
     additionalProperties: false
@@ -124,6 +130,45 @@ properties:
       gamma_max: {type: number, exclusiveMinimum: 0}
       dgamma_out: {type: number, exclusiveMinimum: 0}
       relax: {type: integer, minimum: 0}
+  ensemble:
+    type: object
+    additionalProperties: false
+    description: >
+      steady-state force ensembles (mu = inf, random guesses) per run, ensemble.h5: used by
+      the ensemble, force_distributions and stress_correlation figures
+    properties:
+      strain_min: {type: number, minimum: 0, default: 0.5, description: "steady state: strain >= this"}
+      every: {type: integer, minimum: 1, default: 100, description: "every k-th frame (and the last)"}
+      solutions: {type: integer, minimum: 2, default: 8, description: "independent solutions per frame"}
+      null_space_dims:
+        type: array
+        items: {enum: ["2d", "3d"]}
+        default: ["3d"]
+        description: systems whose frames also get D_ns by a dense SVD of M (O(N^3))
+  methods:
+    type: object
+    additionalProperties: false
+    description: the paper's null-space and direct methods on steady-state frames (methods figure)
+    properties:
+      strain_min: {type: number, minimum: 0, default: 0.5}
+      every: {type: integer, minimum: 1, default: 250}
+  distributions:
+    type: object
+    additionalProperties: false
+    description: fit ranges of the exponents (shown on the figures) and strain windows
+    properties:
+      theta_range: {$ref: "#/definitions/range", description: "f / <f_c> range of theta (default [0.05, 0.7])"}
+      theta_b_range: {$ref: "#/definitions/range", description: "f / <f_c> range of theta_b (default [1e-4, 0.02])"}
+      gap_range: {$ref: "#/definitions/range", description: "gap h range of gamma_g (default [1e-4, 0.05])"}
+      windows: {type: integer, minimum: 1, default: 4, description: "strain windows per density (marginal_stability)"}
+  overlay:
+    type: object
+    additionalProperties: false
+    description: which 2D run the overlay figure draws (default the second-densest phi, first seed)
+    properties:
+      phi: {$ref: "#/definitions/phi"}
+      seed: {type: integer, minimum: 1}
+      panels: {type: integer, minimum: 1, maximum: 8, default: 4}
   lammps:
     type: object
     additionalProperties: false
@@ -136,6 +181,11 @@ properties:
         description: MPI launcher used when mpi_ranks > 1 ({ranks} is replaced)
 definitions:
   phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  range:
+    type: array
+    minItems: 2
+    maxItems: 2
+    items: {type: number, exclusiveMinimum: 0}
   system:
     type: object
     additionalProperties: false

@@ -1,0 +1,43 @@
+# Snakemake script: threshold strains against density (Fig. 1(d), 5(a), S10(a)).
+import json
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from analysis.figures import group_by_density
+from analysis.figures_thresholds import phase_diagram_figure
+from analysis.force_series import force_series
+from analysis.jamming import Transition, isostatic_transition, jamming_transition, summarize_transitions
+from analysis.strain_series import read_series_csv
+
+dim = int(snakemake.wildcards.dim[0])
+phis = [float(p) for p in snakemake.params.phis]
+
+
+def summary(transitions):
+    return {phi: summarize_transitions(ts) for phi, ts in group_by_density(phis, transitions).items()}
+
+
+series = [read_series_csv(p) for p in snakemake.input.series]
+summaries = {f"Z = D + 1 = {dim + 1}": summary([isostatic_transition(s["strain"], s["z"], dim) for s in series])}
+n = len(series)
+paths = list(snakemake.input.forces)
+for k, mu in enumerate(snakemake.params.mus):
+    fs = [force_series(p) for p in paths[k * n:(k + 1) * n]]
+    summaries[f"BCM jamming, mu = {mu}"] = summary([jamming_transition(f["strain"], f["mean_force"]) for f in fs])
+if snakemake.input.dem:
+    dem = [read_series_csv(p) for p in snakemake.input.dem]
+    summaries["DEM jamming, mu = 1"] = summary([jamming_transition(s["strain"], s["mean_force"]) for s in dem])
+# 2D: rigid and rigid+stress percolation ("all" = x and y) at P = 1/2, over the seeds
+for label, key in (("rigid percolation", "percolates_rigid_all"),
+                   ("rigid + stress percolation", "percolates_stressed_all")):
+    by_phi = {}
+    for phi, path in zip(snakemake.params.threshold_phis, snakemake.input.thresholds):
+        g = json.load(open(path))[key]["strain"]
+        t = (Transition(float("nan"), "never") if g is None or g != g else
+             Transition(float("nan"), "from-start") if g == 0 else Transition(float(g), "found"))
+        by_phi[float(phi)] = summarize_transitions([t])
+    if by_phi:
+        summaries[label] = by_phi
+phase_diagram_figure(summaries, sorted(set(phis)), dim, snakemake.params.gamma_max,
+                     png=snakemake.output.png, table=snakemake.output.csv)
