@@ -63,17 +63,17 @@ def _loglog_fit(ax, fit, scale, color):
     ax.plot(x, scale * (x / fit.hi) ** fit.exponent, color=color, lw=2.5, alpha=0.5)
 
 
-def marginal_stability_figure(by_phi, showcase, thresholds, dim, png, table):
-    """``by_phi``: {phi: [window dicts: strain_lo, strain_hi, z_lo, z_hi, forces
-    (ForceDistribution), gaps (GapStatistics), row (StabilityRow)]}; ``thresholds``:
-    {label: {phi: strain}} including "marginal"."""
+def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png, table):
+    """``by_phi``: {phi: [window dicts: strain_lo, strain_hi, z_lo, z_hi (load-bearing Z),
+    forces (ForceDistribution), gaps (GapStatistics), row (StabilityRow)]};
+    ``thresholds``: {label: {phi: TransitionSummary}} including the marginal strain."""
     plt = _pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
     (ax_p, ax_t), (ax_g, ax_d) = axes
     windows = by_phi.get(showcase, [])
     colors = plt.cm.plasma(np.linspace(0, 0.85, max(len(windows), 1)))
     for color, w in zip(colors, windows):
-        label = (f"$\\gamma$ {w['strain_lo']:.3f}-{w['strain_hi']:.3f}, Z {w['z_lo']:.2f}-{w['z_hi']:.2f}")
+        label = (f"$\\gamma$ {w['strain_lo']:.3f}-{w['strain_hi']:.3f}, Z_lb {w['z_lo']:.2f}-{w['z_hi']:.2f}")
         x, p = w["forces"].histogram(bins=30, log=True)
         ax_p.loglog(x[p > 0], p[p > 0], "o-", ms=3, color=color, label=label)
         fit = w["forces"].theta
@@ -107,12 +107,14 @@ def marginal_stability_figure(by_phi, showcase, thresholds, dim, png, table):
     ax_t.set_title("extended-mode stability: theta > 1/gamma_g - 2", fontsize=9)
     ax_t.legend(fontsize=6)
     phis = sorted(by_phi)
+    tcolors = plt.cm.tab10(np.arange(len(thresholds)))
     for k, (label, values) in enumerate(thresholds.items()):
-        y = [values.get(phi, np.nan) for phi in phis]
-        ax_d.plot(phis, y, MARKERS[k] + "-", label=label)
+        _threshold_points(ax_d, phis, values, label, MARKERS[k % len(MARKERS)], tcolors[k], gamma_max)
     ax_d.set_xlabel(r"packing fraction $\phi$")
     ax_d.set_ylabel(r"strain $\gamma$")
-    ax_d.set_title("jamming strain, Z = D + 1 and marginal strain (missing: not found)", fontsize=9)
+    ax_d.set_ylim(-0.03 * gamma_max, 1.05 * gamma_max)
+    ax_d.set_title("jamming strain, Z = D + 1 and marginal strain; open circles at 0: from the first "
+                   f"frame, open triangles at {gamma_max:g}: never", fontsize=8)
     ax_d.legend(fontsize=7)
     fig.suptitle(f"{dim}D marginal stability along the strain (BCM, mu = inf)")
     _save(plt, fig, png, table, ["phi", "strain_lo", "strain_hi", "z_lo", "z_hi", *TABLE_HEADER[1:]], rows)

@@ -61,6 +61,23 @@ def _frame_status(statuses):
     return "solved"
 
 
+def _empty_frame(D, mu, method, coulomb, solutions):
+    """A frame without contacts (e.g. a dilute DEM state): only F = 0, i.e. unjammed."""
+    zeros = np.zeros(solutions)
+    per = {k: zeros.copy() for k in ("residual", "rel_residual", "violation", "residual_unpolished",
+                                     "wall_time_s", "scale", "mean_force", "mean_normal",
+                                     "mean_tangential", "z_load_bearing", "pressure", "shear_stress")}
+    per["stress_anisotropy"] = np.full(solutions, np.nan)
+    per["n_load_bearing"] = np.zeros(solutions, np.int64)
+    per["pressure_tensor"] = np.zeros((solutions, D, D))
+    message = "no contacts: only F = 0"
+    return FrameForces(status="unjammed", message=message, mu=float(mu), method=method,
+                       coulomb=coulomb, statuses=["unjammed"] * solutions,
+                       messages=[message] * solutions, normal=np.zeros((solutions, 0)),
+                       tangential=np.zeros((solutions, 0, D)), per_solution=per,
+                       attrs={"setup_time_s": 0.0})
+
+
 def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, coulomb="exact",
                  guess="random", tol=1e-10, with_null_space_dim=False, where="frame"):
     """Solve one frame S times from independent initial guesses (see module docstring).
@@ -68,6 +85,8 @@ def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, cou
     ``guess="network"``: the first initial guess is the frame's own forces
     (force_normal / force_tangential, e.g. DEM), the others random.
     """
+    if frame.n_contacts == 0:
+        return _empty_frame(frame.dim, mu, method, coulomb, solutions)
     basis = contact_basis(frame, where)
     fb = ForceBalance(basis, mu=mu, method=method, coulomb=coulomb, tol=tol)
     rng = np.random.default_rng(seed)

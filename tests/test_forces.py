@@ -365,7 +365,12 @@ def test_bad_input_is_named_and_leaves_no_output(tmp_path):
     empty = dataclasses.replace(pair(), contacts=np.zeros((0, 2), np.int64), branch=np.zeros((0, 2)))
     frame = pair()
     same = dataclasses.replace(frame, position=np.array([frame.position[0]] * 2), branch=np.zeros((1, 2)))
-    for bad, expect in ((empty, "no contacts"), (same, "zero-length branch")):
+    # no contacts at all (a dilute state) is not bad input: only F = 0, unjammed
+    r = run_cli("forces", _write(tmp_path, empty, 2), "-o", tmp_path / "empty.h5", "--solutions", "2")
+    assert r.returncode == 0, r.stderr
+    _, frames = read_forces(tmp_path / "empty.h5")
+    assert frames[0]["attrs"]["status"] == "unjammed" and frames[0]["normal"].shape == (2, 0)
+    for bad, expect in ((same, "zero-length branch"),):
         path = _write(tmp_path, bad, 2)
         out = tmp_path / "forces.h5"
         r = run_cli("forces", path, "-o", out)

@@ -17,6 +17,9 @@ from tests.conftest import ROOT
 pytestmark = pytest.mark.slow
 
 SCENES = sorted(p.stem for p in (ROOT / "workflow/scenes").glob("*.yaml"))
+FIGURE_NAMES = ("z_stress", "force_strain", "phase_diagram", "force_distributions", "marginal_stability",
+                "ensemble", "anisotropy", "stress_correlation", "methods", "percolation", "overlay",
+                "dem", "dem_shear")
 
 
 def snakemake(cwd, *args):
@@ -92,6 +95,34 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
         assert log.stat().st_size > 0
 
 
+def test_test_scene_builds_every_figure_and_table_1(test_scene_run):
+    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d"}
+    for fig in FIGURE_NAMES:
+        for dim in ("2d", "3d"):
+            if only.get(fig, dim) != dim:
+                assert not (test_scene_run / f"figures/{fig}_{dim}.png").exists()
+                continue
+            assert (test_scene_run / f"figures/{fig}_{dim}.png").stat().st_size > 10_000, fig
+            with open(test_scene_run / f"figures/{fig}_{dim}.csv") as fh:
+                assert len(list(csv.reader(fh))) >= 2, fig            # a header and numbers
+    for dim in ("2d", "3d"):
+        table = (test_scene_run / f"figures/table1_{dim}.md").read_text().splitlines()
+        assert table[0].startswith("Table 1 analog") and len(table) == 5   # one density each
+    # ensembles: 3 solutions on steady-state frames, D_ns in 3D only
+    for path in test_scene_run.glob("*/N*/phi*/seed*/ensemble.h5"):
+        attrs, frames = read_forces(path)
+        assert attrs["solutions"] == 3 and all(f["strain"] >= 0.3 for f in frames)
+        for f in frames:
+            assert (f["attrs"]["null_space_dim"] >= 0) == ("/3d/" in str(path))
+
+
+def test_report_collects_the_figures(workdir, test_scene_run):
+    r = snakemake(workdir, "--configfile", "workflow/scenes/test.yaml", "--report", "report.html")
+    assert r.returncode == 0, r.stderr[-2000:]
+    html = (workdir / "report.html").read_text(errors="replace")
+    assert len(html) > 100_000 and "marginal_stability_3d.png" in html
+
+
 def test_editing_a_template_reruns_exactly_its_jobs(workdir, test_scene_run):
     template = workdir / "lammps_inputs/aqs.lmp"
     template.write_text(template.read_text() + "\n# edited by a user\n")
@@ -123,8 +154,15 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     assert counts["lammps_init"] == counts["lammps_aqs"] == n_runs
     needs_network = "z_stress" in cfg["figures"] or "forces" in cfg or "rigidity" in cfg
     assert counts.get("import_network", 0) == (n_runs if needs_network else 0)
-    for fig in ("z_stress", "force_strain", "dem", "dem_shear"):
-        assert counts.get(f"figure_{fig}", 0) == (len(cfg["systems"]) if fig in cfg["figures"] else 0)
+    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d"}
+    for fig in FIGURE_NAMES:
+        drawn = [d for d in cfg["systems"] if only.get(fig, d) == d] if fig in cfg["figures"] else []
+        assert counts.get(f"figure_{fig}", 0) == len(drawn), fig
+    three = cfg["systems"].get("3d")
+    n_3d = len(three["phi"]) * (three["seeds"] if isinstance(three["seeds"], int) else len(three["seeds"])) if three else 0
+    ensembles = {"ensemble", "force_distributions", "stress_correlation"} & set(cfg["figures"])
+    assert counts.get("forces_ensemble", 0) == (n_runs if ensembles else 0)
+    assert counts.get("forces_method", 0) == (2 * n_3d if "methods" in cfg["figures"] else 0)
     for rule in ("lammps_dem", "import_dem", "forces_dem"):    # DEM only when asked for
         assert counts.get(rule, 0) == (n_runs if "dem" in cfg["figures"] else 0)
     if "forces" in cfg:

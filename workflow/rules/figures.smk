@@ -96,6 +96,7 @@ rule figure_marginal_stability:
     params:
         phis=phis_of,
         windows=DISTRIBUTIONS["windows"],
+        gamma_max=AQS["gamma_max"],
         ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
                 "gap": DISTRIBUTIONS["gap_range"]},
     script:
@@ -187,10 +188,13 @@ rule figure_percolation:
 
 def _overlay_run(w):
     """The run drawn by the overlay figure: overlay.phi / overlay.seed of the scene, or the
-    second-densest density and the first seed."""
+    densest density and the first seed."""
     s = SYSTEMS["2d"]
-    phi = OVERLAY["phi"] if OVERLAY["phi"] is not None else sorted(s["phi"])[max(0, len(s["phi"]) - 2)]
+    phi = OVERLAY["phi"] if OVERLAY["phi"] is not None else max(s["phi"])
     seed = OVERLAY["seed"] if OVERLAY["seed"] is not None else s["seeds"][0]
+    if phi not in s["phi"] or seed not in s["seeds"]:
+        raise ValueError(f"scene {SCENE}: overlay phi {phi} / seed {seed} is not a 2D run of the scene "
+                         f"(phi {s['phi']}, seeds {s['seeds']})")
     return RUN.format(scene=w.scene, dim="2d", N=s["N"], phi=fmt_phi(phi), seed=seed)
 
 

@@ -41,8 +41,8 @@ distributions:     # fit ranges of theta, theta_b (f / <f_c>) and gamma_g (gap h
   theta_b_range: [1.0e-4, 0.02]
   gap_range: [1.0e-4, 0.05]
   windows: 4
-overlay:           # the 2D run drawn with its rigid clusters and strong forces
-  phi: 0.82
+overlay:           # the 2D run drawn with its rigid clusters and strong forces (the paper:
+  phi: 0.835       # phi 0.82, which carries no force solution with our networks)
   seed: 1
 dem:               # frictional DEM validation on the last AQS frame (mu = 1)
   mu: 1.0

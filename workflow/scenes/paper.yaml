@@ -5,7 +5,8 @@
 # the larger sizes: one N per scene file).
 scene: paper
 description: Paper sizes - 3D N=2000 (10 seeds), 2D N=2000 (300 seeds).
-figures: [z_stress, force_strain]
+figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
+          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear]
 systems:
   3d:
     N: 2000
@@ -31,6 +32,24 @@ forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   every: 5
 rigidity:
   every: 1
+ensemble:          # Fig. 3(a): all solutions of 5-6 steady-state configurations; S8: 500 solutions
+  strain_min: 0.5
+  every: 200
+  solutions: 100
+  null_space_dims: [3d]
+methods:
+  strain_min: 0.5
+  every: 1000
+distributions:
+  windows: 6
+dem:
+  mu: 1.0
+  relax: 20000
+  gamma_dem: 0.01
+dem_shear:
+  erate: 1.0e-4
+  gamma_max: 0.3
+  dgamma_out: 0.005
 lammps:
   mpi_ranks: 4
   launcher: "srun -n {ranks}"

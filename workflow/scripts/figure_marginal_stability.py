@@ -9,12 +9,12 @@ from analysis.figures import group_by_density
 from analysis.figures_thresholds import marginal_stability_figure
 from analysis.force_distribution import force_distribution, solved_magnitudes
 from analysis.forces_io import read_forces
-from analysis.jamming import isostatic_transition, jamming_transition, summarize_transitions
+from analysis.jamming import Transition, isostatic_transition, jamming_transition, summarize_transitions
 from analysis.network import read_network
 from analysis.pair_correlation import gap_statistics
 from analysis.stability import StabilityRow, marginal_strain, strain_windows
-from analysis.strain_series import read_series_csv
 from analysis.force_series import force_series
+from analysis.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]
@@ -22,7 +22,7 @@ ranges = snakemake.params.ranges
 runs = group_by_density(phis, zip(snakemake.input.forces, snakemake.input.networks, snakemake.input.series))
 by_phi, thresholds = {}, {"BCM jamming, mu = inf": {}, f"Z = D + 1 = {dim + 1}": {}, "marginal": {}}
 for phi, files in runs.items():
-    solved = []                   # (strain, Z, magnitudes of the frame's solutions, network path, frame)
+    solved = []     # (strain, load-bearing Z, magnitudes of the frame's solutions, network path, frame)
     jam, iso = [], []
     for forces_path, net_path, series_path in files:
         series = read_series_csv(series_path)
@@ -33,9 +33,9 @@ for phi, files in runs.items():
             mags = solved_magnitudes([f])
             if mags and np.mean(mags[0]) > 0:
                 k = f["network_frame"]
-                solved.append((f["strain"], series["z"][k], mags, net_path, k))
-    thresholds["BCM jamming, mu = inf"][phi] = summarize_transitions(jam).mean
-    thresholds[f"Z = D + 1 = {dim + 1}"][phi] = summarize_transitions(iso).mean
+                solved.append((f["strain"], float(np.mean(f["z_load_bearing"])), mags, net_path, k))
+    thresholds["BCM jamming, mu = inf"][phi] = summarize_transitions(jam)
+    thresholds[f"Z = D + 1 = {dim + 1}"][phi] = summarize_transitions(iso)
     windows = []
     for idx in strain_windows([s[0] for s in solved], snakemake.params.windows) if solved else []:
         rows = [solved[i] for i in idx]
@@ -51,9 +51,10 @@ for phi, files in runs.items():
                             row=StabilityRow(f"{phi:.3f}", gs.gamma_g, gs.gamma_g_error, fd.theta.exponent,
                                              fd.theta.error, fd.theta_b.exponent, fd.theta_b.error)))
     by_phi[phi] = windows
-    thresholds["marginal"][phi] = marginal_strain([w["strain_lo"] for w in windows],
-                                                  [w["row"].stable for w in windows])
+    g = marginal_strain([w["strain_lo"] for w in windows], [w["row"].stable for w in windows])
+    thresholds["marginal"][phi] = summarize_transitions(
+        [Transition(g, "found") if np.isfinite(g) else Transition(g, "never")])
 # the showcase: the lowest density with at least two windows (closest to the transition)
 candidates = [phi for phi, ws in by_phi.items() if len(ws) >= 2] or list(by_phi)
-marginal_stability_figure(by_phi, min(candidates), thresholds, dim,
+marginal_stability_figure(by_phi, min(candidates), thresholds, dim, snakemake.params.gamma_max,
                           png=snakemake.output.png, table=snakemake.output.csv)
