@@ -18,6 +18,7 @@ include: "workflow/rules/rigidity.smk"
 include: "workflow/rules/dem.smk"
 include: "workflow/rules/observables.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/accuracy.smk"
 
 
 rule all:

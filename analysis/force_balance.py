@@ -482,16 +482,36 @@ class ForceBalance:
         self.friction = Friction(basis.dim, float(mu), coulomb)
         self.M = equilibrium_matrix(basis)
         self.C = basis.n_contacts
+        self.tol = tol
         self._cone = ConeSolver(self.M, self.friction, self.C, tol) if method == "cone" else None
         self._nullspace = NullSpace(self.M) if method == "nullspace" else None
         self.setup_time = time.perf_counter() - t0
+
+    def solve(self, F0):
+        """Solve from the initial guess F0.  ``dual`` falls back to the interior-point
+        ``cone`` solve of the same projection when it fails: on nearly degenerate
+        admissible sets (a thin cone of solutions, e.g. close to the frictional jamming
+        threshold) the dual's L-BFGS can stall where Clarabel still converges."""
+        sol = self._solve(F0, self.method)
+        if self.method == "dual" and sol.status == "numerical-failure":
+            if self._cone is None:
+                t0 = time.perf_counter()
+                self._cone = ConeSolver(self.M, self.friction, self.C, self.tol)
+                self.setup_time += time.perf_counter() - t0
+            first = sol
+            sol = self._solve(F0, "cone")
+            sol.message = f"dual failed ({first.message}); cone fallback: {sol.message}"
+            for k, v in first.timings.items():
+                if k in ("solve", "polish"):
+                    sol.timings[k] = sol.timings.get(k, 0.0) + v
+        return sol
 
     @property
     def null_space_dim(self):
         """D_ns when the method computed it (nullspace), else None."""
         return self._nullspace.dimension if self._nullspace is not None else None
 
-    def solve(self, F0):
+    def _solve(self, F0, method):
         D, C = self.basis.dim, self.C
         F0 = np.asarray(F0, float).reshape(D * C)
         if not np.all(np.isfinite(F0)):
@@ -502,7 +522,7 @@ class ForceBalance:
         t0 = time.perf_counter()
         guess = F0 / scale         # solve at unit scale: results are scale-invariant
         status_msg = ""
-        if self.method == "cone":
+        if method == "cone":
             F, status_msg, nit = self._cone.solve(guess)
             if status_msg in _CLARABEL_FAIL or not np.all(np.isfinite(F)):
                 return ForceSolution(_CLARABEL_FAIL.get(status_msg, "numerical-failure"),
@@ -510,10 +530,10 @@ class ForceBalance:
                                      timings={"setup": self.setup_time,
                                               "solve": time.perf_counter() - t0})
             status_msg = f"Clarabel: {status_msg}"
-        elif self.method == "dual":
+        elif method == "dual":
             with threadpool_limits(limits=1, user_api="blas"):
                 F, status_msg, nit = _solve_dual(self.M, guess, self.friction, C)
-        elif self.method == "nullspace":
+        elif method == "nullspace":
             F, status_msg, nit = _solve_nullspace(self._nullspace, guess, self.friction, C)
         else:
             F, status_msg, nit = _solve_direct(self.M, guess, self.friction, C)

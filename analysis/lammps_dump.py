@@ -214,6 +214,8 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atom
         "min_iterations": int(steps["iterations"][row]),
         "timestep": int(ts),
     }
+    if "fire_retry" in steps:    # 0 converged, 1 after a FIRE retry, 2 not converged (kept)
+        attrs["min_retry"] = int(steps["fire_retry"][row])
     return Frame(strain=float(steps["strain"][row]), box_lengths=box_lengths, box_tilt=box_tilt,
                  position=position, radius=radius, contacts=contacts, branch=branch,
                  energy=float(steps["energy"][row]), attrs=attrs, **extra)

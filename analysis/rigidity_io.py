@@ -6,6 +6,7 @@
 /frames/<k>/rigidity/  attrs: n_sites, n_contacts, n_bonds, n_independent, n_redundant,
                               n_redundant_periodic, n_clusters, free_pebbles,
                               n_overconstrained, largest_cluster, largest_cluster_wraps,
+                              time_game_s, time_clusters_s, time_percolation_s (seconds),
                               percolates_<rigid|stressed>_<x|y|dilative|compressive|one|all>
                               (the paper's extended-system definition), the same with
                               _box and _wrapping, and each with _periodic (wrapping
@@ -50,6 +51,7 @@ def write_rigidity(path, frames, attrs):
                     "n_overconstrained": int(r.overconstrained.sum()),
                     "largest_cluster": int(r.cluster_sizes[largest]) if largest >= 0 else 0,
                     "largest_cluster_wraps": bool(r.cluster_wraps[largest]) if largest >= 0 else False,
+                    **{f"time_{k}_s": float(v) for k, v in r.timings.items()},
                     **r.flags()})
                 f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
                 f.create_dataset("contact_cluster", data=r.contact_cluster)

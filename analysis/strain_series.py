@@ -10,10 +10,12 @@ from analysis.atomic import atomic_path
 from analysis.contacts import contact_number, fabric_anisotropy
 
 COLUMNS = ("strain", "z", "z_single_pass", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
-           "energy", "mean_force", "mean_normal", "fabric_anisotropy")
+           "energy", "mean_force", "mean_normal", "fabric_anisotropy", "fnorm", "min_retry")
 # mean_force = <|F_c|> and mean_normal = <f_n> over all contacts, from the network's own
 # forces (DEM); NaN for networks without forces (AQS: use the force files);
-# fabric_anisotropy of all contacts (contacts.fabric_anisotropy)
+# fabric_anisotropy of all contacts (contacts.fabric_anisotropy); fnorm: LAMMPS's global
+# force 2-norm where the minimiser stopped, min_retry: 0 converged, 1 after a FIRE
+# retry, 2 not converged (NaN for networks not from the AQS templates)
 
 
 @dataclass(frozen=True)
@@ -53,6 +55,8 @@ def strain_series(net):
         rows["pressure"].append(f.attrs.get("pressure", np.nan))
         rows["energy"].append(f.energy)
         rows["fabric_anisotropy"].append(fabric_anisotropy(f.branch))
+        rows["fnorm"].append(f.attrs.get("fnorm", np.nan))
+        rows["min_retry"].append(f.attrs.get("min_retry", np.nan))
         if f.force_normal is not None and f.n_contacts:
             ft = f.force_tangential if f.force_tangential is not None else np.zeros_like(f.branch)
             rows["mean_force"].append(float(np.hypot(f.force_normal, np.linalg.norm(ft, axis=1)).mean()))

@@ -14,8 +14,8 @@ from analysis.force_ensemble import frame_forces, mean_pairwise_angle
 from analysis.forces_io import read_forces
 from analysis.friction import Friction
 from analysis.lammps_dump import import_lammps
-from analysis.network import Network, write_network
-from tests.conftest import run_cli
+from analysis.network import Network, read_network, write_network
+from tests.conftest import ROOT, run_cli
 from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
 
 INF = float("inf")
@@ -412,3 +412,18 @@ def test_friction_sets_and_projection():
     np.testing.assert_allclose(from_lab(fn, ft_lab, basis), F, atol=1e-13)
     with pytest.raises(ForceInputError):
         contact_basis(dataclasses.replace(pair(), contacts=np.zeros((0, 2), np.int64), branch=np.zeros((0, 2))))
+
+
+def test_hard_case_from_the_accuracy_sweep_is_solved():
+    """A real steady-state network (3D N = 256, phi 0.62, strain 0.45, mu = 1: tests/data)
+    on which the dual's L-BFGS stalls at |M F| ~ 2e-3 after 20 000 iterations; the
+    interior-point fallback solves it, and the solution is balanced and admissible."""
+    frame = read_network(ROOT / "tests/data/hard_mu1_3d.h5").frames[0]
+    ff = frame_forces(frame, mu=1.0, method="dual", seed=[2, 225])
+    assert ff.status == "solved" and "cone fallback" in ff.messages[0]
+    assert ff.per_solution["rel_residual"].max() <= 1e-12
+    fn, ft = ff.normal[0], np.linalg.norm(ff.tangential[0], axis=1)
+    scale = ff.per_solution["mean_force"][0]
+    assert fn.min() >= -1e-12 * scale and np.all(ft <= fn + 1e-12 * scale)
+    cone = frame_forces(frame, mu=1.0, method="cone", seed=[2, 225])
+    assert cone.status == "solved"

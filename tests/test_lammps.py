@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from analysis.geometry import image_shift, minimum_image
-from analysis.lammps_dump import import_lammps
+from analysis.lammps_dump import import_lammps, read_steps
 from tests.conftest import TEMPLATES, aqs_run, run_lammps
 
 pytestmark = pytest.mark.slow
@@ -117,3 +117,22 @@ def test_unconverged_minimisation_fails_the_run(tmp_path):
     assert r.returncode == 3
     assert "minimiser not converged" in r.stderr
     assert not (tmp_path / "init.data").exists()
+
+
+def test_allow_unconverged_keeps_and_flags_the_steps(tmp_path):
+    """Accuracy sweeps: a step whose minimiser meets neither stopping rule is kept,
+    flagged fire_retry = 2 in the steps table and min_retry = 2 in the network."""
+    start = aqs_run(tmp_path / "start", 3, 64, 0.62, 1, dgamma=0.05, gamma_max=0.1)
+    out = tmp_path / "loose"
+    r = run_lammps(out, ["atoms.dump", "contacts.dump", "steps.txt"], "-in", TEMPLATES / "aqs.lmp",
+                   "-var", "minimize", TEMPLATES / "minimize.lmp", "-var", "dim", 3,
+                   "-var", "data", start / "init.data", "-var", "dgamma", 0.05, "-var", "gamma_max", 0.1,
+                   "-var", "maxiter", 3, "-var", "epp_tol", 0, "-var", "allow_unconverged", 1)
+    assert r.returncode == 0, r.stderr
+    steps = read_steps(out / "steps.txt")
+    assert np.all(steps["fire_retry"] == 2) and np.all(steps["fnorm"] > 1e-12)
+    assert "SHEARJAM_WARNING minimiser not converged" in (out / "log.txt").read_text()
+    net = import_lammps(out / "atoms.dump", out / "contacts.dump", out / "steps.txt", 3)
+    assert [f.attrs["min_retry"] for f in net.frames] == [2, 2, 2]
+    # the converged run of the same start: nothing flagged
+    assert np.all(read_steps(start / "steps.txt")["fire_retry"] < 2)

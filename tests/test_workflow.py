@@ -123,6 +123,29 @@ def test_report_collects_the_figures(workdir, test_scene_run):
     assert len(html) > 100_000 and "marginal_stability_3d.png" in html
 
 
+def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):
+    r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_accuracy.yaml")
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = workdir / "results/test_accuracy/figures"
+    assert (out / "accuracy.png").stat().st_size > 50_000
+    with open(out / "accuracy.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    def value(stage, setting, quantity):
+        return [row["value"] for row in rows
+                if row["stage"] == stage and row["setting"].startswith(setting) and row["quantity"] == quantity]
+    # maxiter = 2 cannot converge a sheared step: all 12 are kept and counted as
+    # unconverged (step 0 is the scene's minimised initial configuration: converged)
+    assert value("aqs", "maxiter=2", "n_unconverged") == ["12"]
+    assert value("aqs", "dgamma=0.1", "n_unconverged") == ["0"]
+    assert value("aqs", "scene", "n_unconverged") == ["0"]
+    # every force-balance setting has a time per solution and a residual
+    for setting in ("scene mu=inf", "scene mu=1", "method=cone,tol=1e-06 mu=inf"):
+        assert float(value("forces", setting, "seconds_per_solution")[0]) > 0
+    assert [row["setting"] for row in rows if row["stage"] == "sizes" and row["quantity"] == "job_seconds"] == ["32", "64"]
+    table = (out / "accuracy.md").read_text()
+    assert "maxiter=2" in table and "S = 4" in table
+
+
 def test_editing_a_template_reruns_exactly_its_jobs(workdir, test_scene_run):
     template = workdir / "lammps_inputs/aqs.lmp"
     template.write_text(template.read_text() + "\n# edited by a user\n")
@@ -138,6 +161,23 @@ def test_one_density_point_by_its_target(workdir, test_scene_run):
     assert job_counts(r.stdout) == {"lammps_init": 1, "lammps_aqs": 1, "import_network": 1}
 
 
+def test_run_variant_reuses_the_stages_it_does_not_change(workdir, test_scene_run):
+    target = "results/test@dgamma=0.1,overlap_min=1e-6,method=cone/3d/N64/phi0.620/seed1/forces_muinf.h5"
+    r = snakemake(workdir, target, "-n", "-p", "--configfile", "workflow/scenes/test.yaml")
+    assert r.returncode == 0, r.stderr[-2000:]
+    # the scene's initial configuration is shared; AQS runs once for the dgamma variant
+    assert job_counts(r.stdout) == {"lammps_aqs": 1, "import_network": 1, "forces": 1}
+    assert "results/test@dgamma=0.1/3d/N64/phi0.620/seed1/aqs/steps.txt" in r.stdout
+    assert "-var dgamma 0.1 " in r.stdout
+    assert "--overlap-min 1e-06" in r.stdout and "--method cone" in r.stdout
+    r = snakemake(workdir, "results/test@dgamma=0.1/3d/N64/phi0.620/seed1/forces_muinf.h5", "-n",
+                  "--configfile", "workflow/scenes/test.yaml")
+    assert job_counts(r.stdout) == {"lammps_aqs": 1, "import_network": 1, "forces": 1}
+    r = snakemake(workdir, "results/test@colour=red/3d/N64/phi0.620/seed1/series.csv", "-n",
+                  "--configfile", "workflow/scenes/test.yaml")
+    assert r.returncode != 0 and "colour=red" in r.stdout + r.stderr
+
+
 @pytest.mark.parametrize("scene", SCENES)
 def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     import yaml
@@ -147,6 +187,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
                   "--forceall")
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
+    if "accuracy" in cfg:
+        return _check_accuracy_counts(cfg, counts)
     n_runs = 0
     for dim, s in cfg["systems"].items():
         seeds = s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"])
@@ -178,6 +220,27 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         assert "rigidity" not in counts and "percolation" not in counts
     for dim in ("2d", "3d"):
         assert (f"/{dim}/" in r.stdout) == (dim in cfg["systems"])
+
+
+def _check_accuracy_counts(cfg, counts):
+    """The accuracy scene: each sweep entry is one variant of every 3D run, each size one
+    set of 2D runs; stages a variant does not change are not rerun."""
+    acc, three, two = cfg["accuracy"], cfg["systems"]["3d"], cfg["systems"]["2d"]
+    n3 = len(three["phi"]) * len(three["seeds"])
+    n2 = len(two["phi"]) * len(two["seeds"])
+    n_aqs, n_con, n_for = len(acc["aqs"]), len(acc["contacts"]), len(acc["forces"])
+    n_mu = len(cfg["forces"]["mu"])
+    assert counts["lammps_init"] == n3 + len(acc["sizes"]) * n2           # variants share them
+    assert counts["lammps_aqs"] == n3 * (1 + n_aqs) + len(acc["sizes"]) * n2
+    assert counts["import_network"] == n3 * (1 + n_aqs + n_con) + len(acc["sizes"]) * n2
+    # mu = inf on every 3D variant, every mu on the scene and the force variants, and in
+    # 2D every mu at the scene's own N and mu = inf at the other sizes
+    assert counts["forces"] == (n3 * (n_mu + n_aqs + n_con + n_for * n_mu)
+                                + n2 * n_mu + (len(acc["sizes"]) - 1) * n2)
+    assert counts["forces_ensemble"] == n3
+    assert counts["rigidity"] == len(acc["sizes"]) * n2
+    assert counts["percolation"] == len(acc["sizes"]) * len(two["phi"])
+    assert counts["figure_accuracy"] == 1 and "lammps_dem" not in counts
 
 
 def test_density_override_and_dims(workdir):

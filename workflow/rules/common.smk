@@ -79,6 +79,7 @@ FIGURES = {
     "overlay": (("2d",), ("rigidity", "forces")),
     "dem": (("3d", "2d"), ()),
     "dem_shear": (("3d", "2d"), ()),
+    "accuracy": (("3d",), ("accuracy", "forces", "rigidity")),
 }
 
 
@@ -90,8 +91,64 @@ def fmt_phi(phi):
     return text
 
 
+# A run can differ from its scene by a variant, written after the scene's name in the
+# path: results/<scene>@dgamma=0.001,ftol=1e-14/3d/N256/phi0.600/seed1/...  Each key
+# belongs to one stage; a stage reads its input from the run whose variant keeps only
+# the keys of the stages before it, so a contacts-only variant reuses the scene's AQS
+# run, and every variant shares the scene's initial configurations.
+STAGES = ("aqs", "contacts", "forces")
+VARIANT_KEYS = {"dgamma": "aqs", "gamma_max": "aqs", "ftol": "aqs", "epp_tol": "aqs",
+                "min_style": "aqs", "maxiter": "aqs",
+                "overlap_min": "contacts",
+                "method": "forces", "coulomb": "forces", "tol": "forces", "solutions": "forces",
+                "every": "forces"}
+
+
+def _value(text):
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return text
+
+
+def parse_variant(scene_text):
+    """(base scene, [(key, value text), ...]) of a results/ path segment."""
+    base, sep, rest = scene_text.partition("@")
+    items = []
+    for item in rest.split(",") if sep else []:
+        key, eq, value = item.partition("=")
+        if not eq or key not in VARIANT_KEYS:
+            raise ValueError(f"run variant {scene_text!r}: {item!r} is not KEY=VALUE with KEY in "
+                             f"{sorted(VARIANT_KEYS)}")
+        items.append((key, value))
+    return base, items
+
+
+def stage_settings(scene_text, stage):
+    """The scene's section for a stage (aqs, contacts, forces) with the variant's keys."""
+    section = {"aqs": AQS, "contacts": CONTACTS, "forces": FORCES or {}}[stage]
+    _, items = parse_variant(scene_text)
+    return {**section, **{k: _value(v) for k, v in items if VARIANT_KEYS[k] == stage}}
+
+
+def upstream(scene_text, stage):
+    """The path segment of the run that holds a stage's output for this variant."""
+    base, items = parse_variant(scene_text)
+    keep = STAGES[:STAGES.index(stage) + 1]
+    kept = [f"{k}={v}" for k, v in items if VARIANT_KEYS[k] in keep]
+    return base + ("@" + ",".join(kept) if kept else "")
+
+
+def variant_run(w, stage):
+    """RUN of wildcards ``w`` with the scene segment of ``stage``'s output ("init": the base)."""
+    scene = parse_variant(w.scene)[0] if stage == "init" else upstream(w.scene, stage)
+    return RUN.format(scene=scene, dim=w.dim, N=w.N, phi=w.phi, seed=w.seed)
+
+
 wildcard_constraints:
-    scene=r"[A-Za-z0-9_-]+",
+    scene=r"[A-Za-z0-9_-]+(@[a-z_]+=[^/@,]+(,[a-z_]+=[^/@,]+)*)?",
     dim=r"2d|3d",
     N=r"\d+",
     phi=r"0\.\d{3}",
@@ -170,6 +227,11 @@ def scene_targets():
             raise ValueError(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
         if fig == "overlay" and "inf" not in scene_mus():
             raise ValueError(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
+        if fig == "accuracy":        # one figure for the whole sweep (3D and 2D runs)
+            if not {"2d", "3d"} <= set(SYSTEMS):
+                raise ValueError(f"scene {SCENE}: the accuracy figure needs both a 3d and a 2d system")
+            targets.append(f"results/{SCENE}/figures/accuracy.png")
+            continue
         targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS if dim in dims]
         if fig == "force_distributions":
             targets += [f"results/{SCENE}/figures/table1_{dim}.md" for dim in SYSTEMS]

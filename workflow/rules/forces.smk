@@ -3,7 +3,7 @@
 
 rule forces:
     input:
-        RUN + "/network.h5",
+        lambda w: variant_run(w, "contacts") + "/network.h5",
     output:
         RUN + "/forces_mu{mu}.h5",
     log:
@@ -11,11 +11,13 @@ rule forces:
     benchmark:
         RUN + "/benchmarks/forces_mu{mu}.tsv"
     params:
-        method=lambda w: FORCES.get("method", "dual"),
-        coulomb=lambda w: FORCES.get("coulomb", "exact"),
-        solutions=lambda w: FORCES.get("solutions", 1),
-        every=lambda w: FORCES.get("every", 1),
+        method=lambda w: stage_settings(w.scene, "forces").get("method", "dual"),
+        coulomb=lambda w: stage_settings(w.scene, "forces").get("coulomb", "exact"),
+        tol=lambda w: stage_settings(w.scene, "forces").get("tol", 1e-10),
+        solutions=lambda w: stage_settings(w.scene, "forces").get("solutions", 1),
+        every=lambda w: stage_settings(w.scene, "forces").get("every", 1),
     shell:
         "python -m analysis forces {input} -o {output} --mu {wildcards.mu}"
-        " --method {params.method} --coulomb {params.coulomb} --solutions {params.solutions}"
-        " --seed {wildcards.seed} --frames every:{params.every} > {log} 2>&1"
+        " --method {params.method} --coulomb {params.coulomb} --tol {params.tol}"
+        " --solutions {params.solutions} --seed {wildcards.seed} --frames every:{params.every}"
+        " > {log} 2>&1"

@@ -3,11 +3,15 @@
 
 
 def _aqs_vars(wildcards):
-    return (f"-var dim {wildcards.dim[0]} -var min_style {AQS['min_style']} "
-            f"-var ftol {AQS['ftol']} -var epp_tol {AQS['epp_tol']} -var maxiter {AQS['maxiter']}")
+    a = stage_settings(wildcards.scene, "aqs")
+    return (f"-var dim {wildcards.dim[0]} -var min_style {a['min_style']} "
+            f"-var ftol {a['ftol']} -var epp_tol {a['epp_tol']} -var maxiter {a['maxiter']} "
+            f"-var allow_unconverged {int(bool(a.get('allow_unconverged', False)))}")
 
 
 rule lammps_init:
+    wildcard_constraints:
+        scene=r"[A-Za-z0-9_-]+",      # variants share their scene's initial configurations
     input:
         template="lammps_inputs/init.lmp",
         minimize="lammps_inputs/minimize.lmp",
@@ -34,7 +38,7 @@ rule lammps_aqs:
     input:
         template="lammps_inputs/aqs.lmp",
         minimize="lammps_inputs/minimize.lmp",
-        data=RUN + "/init.data",
+        data=lambda w: variant_run(w, "init") + "/init.data",
     output:
         atoms=RUN + "/aqs/atoms.dump",
         contacts=RUN + "/aqs/contacts.dump",
@@ -46,8 +50,8 @@ rule lammps_aqs:
     params:
         vars=_aqs_vars,
         launch=lammps_launch(LAMMPS["mpi_ranks"]),
-        dgamma=AQS["dgamma"],
-        gamma_max=AQS["gamma_max"],
+        dgamma=lambda w: stage_settings(w.scene, "aqs")["dgamma"],
+        gamma_max=lambda w: stage_settings(w.scene, "aqs")["gamma_max"],
     threads: LAMMPS["mpi_ranks"]
     resources:
         tasks=LAMMPS["mpi_ranks"],

@@ -3,9 +3,9 @@
 
 rule import_network:
     input:
-        atoms=RUN + "/aqs/atoms.dump",
-        contacts=RUN + "/aqs/contacts.dump",
-        steps=RUN + "/aqs/steps.txt",
+        atoms=lambda w: variant_run(w, "aqs") + "/aqs/atoms.dump",
+        contacts=lambda w: variant_run(w, "aqs") + "/aqs/contacts.dump",
+        steps=lambda w: variant_run(w, "aqs") + "/aqs/steps.txt",
     output:
         RUN + "/network.h5",
     log:
@@ -13,10 +13,11 @@ rule import_network:
     benchmark:
         RUN + "/benchmarks/import.tsv"
     params:
-        overlap_min=CONTACTS.get("overlap_min", 0.0),
-        meta=lambda w: (f"--meta phi={w.phi} --meta seed={w.seed} --meta protocol=aqs "
-                        f"--meta dgamma={AQS['dgamma']} --meta min_style={AQS['min_style']} "
-                        f"--meta ftol={AQS['ftol']} --meta epp_tol={AQS['epp_tol']}"),
+        overlap_min=lambda w: stage_settings(w.scene, "contacts").get("overlap_min", 0.0),
+        meta=lambda w: (lambda a: f"--meta phi={w.phi} --meta seed={w.seed} --meta protocol=aqs "
+                        f"--meta dgamma={a['dgamma']} --meta min_style={a['min_style']} "
+                        f"--meta ftol={a['ftol']} --meta epp_tol={a['epp_tol']}")(
+                            stage_settings(w.scene, "aqs")),
     shell:
         "python -m analysis import-lammps {input.atoms} {input.contacts} --steps {input.steps}"
         " --dim {wildcards.dim[0]} --overlap-min {params.overlap_min} {params.meta}"

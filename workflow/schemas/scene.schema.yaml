@@ -18,7 +18,7 @@ properties:
     items:
       enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
              ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
-             dem_shear]
+             dem_shear, accuracy]
     description: >
       Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
       numbers; the README's figure table says what each shows and which paper figure it
@@ -31,7 +31,8 @@ properties:
       (mu = inf) and fabric anisotropy vs strain; stress_correlation (3D): contact-stress
       correlation; methods (3D): the paper's null-space vs direct minimisation; percolation
       and overlay (2D, need rigidity; overlay also forces with mu = inf); dem, dem_shear:
-      the frictional DEM validation and shear protocol (the only figures that run DEM)
+      the frictional DEM validation and shear protocol (the only figures that run DEM);
+      accuracy: cost against accuracy of every knob (needs the accuracy section)
   systems:
     type: object
     additionalProperties: false
@@ -61,6 +62,12 @@ properties:
       ftol: {type: number, exclusiveMinimum: 0, description: "stop when |F| (global 2-norm) < ftol"}
       epp_tol: {type: number, minimum: 0, description: "stop when energy per particle < epp_tol (0: off)"}
       maxiter: {type: integer, minimum: 1}
+      allow_unconverged:
+        type: boolean
+        default: false
+        description: >
+          keep a strain step whose minimiser meets neither stopping rule (flagged
+          min_retry = 2 in series.csv) instead of stopping the run; for accuracy sweeps
   contacts:
     type: object
     additionalProperties: false
@@ -92,6 +99,7 @@ properties:
       coulomb: {enum: [exact, linear], default: exact}
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
+      tol: {type: number, exclusiveMinimum: 0, default: 1.0e-10, description: "Clarabel tolerance (method cone)"}
   rigidity:
     type: object
     additionalProperties: false
@@ -169,6 +177,53 @@ properties:
       phi: {$ref: "#/definitions/phi"}
       seed: {type: integer, minimum: 1}
       panels: {type: integer, minimum: 1, maximum: 8, default: 4}
+  accuracy:
+    type: object
+    additionalProperties: false
+    description: >
+      sweeps of the accuracy figure; each entry of aqs / contacts / forces is a run
+      variant (keys of that stage) applied to every 3D run of the scene
+    required: [aqs, contacts, forces, solutions, sizes]
+    properties:
+      strain_min: {type: number, minimum: 0, default: 0.25}
+      aqs:
+        type: array
+        items:
+          type: object
+          minProperties: 1
+          additionalProperties: false
+          properties:
+            dgamma: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+            gamma_max: {type: number, exclusiveMinimum: 0}
+            ftol: {type: number, exclusiveMinimum: 0}
+            epp_tol: {type: number, minimum: 0}
+            min_style: {enum: [cg, fire, sd, hftn, quickmin]}
+            maxiter: {type: integer, minimum: 1}
+      contacts:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [overlap_min]
+          properties:
+            overlap_min: {type: number, minimum: 0}
+      forces:
+        type: array
+        items:
+          type: object
+          minProperties: 1
+          additionalProperties: false
+          properties:
+            method: {enum: [dual, cone, nullspace, direct]}
+            coulomb: {enum: [exact, linear]}
+            tol: {type: number, exclusiveMinimum: 0}
+      solutions:
+        type: array
+        items: {type: integer, minimum: 2}
+      sizes:
+        type: array
+        items: {type: integer, minimum: 16}
+        description: 2D system sizes N (the scene's 2D phi and seeds)
   lammps:
     type: object
     additionalProperties: false
