@@ -119,6 +119,7 @@ def test_test_scene_builds_every_figure_and_table_1(test_scene_run):
 def test_report_collects_the_figures(workdir, test_scene_run):
     r = snakemake(workdir, "--configfile", "workflow/scenes/test.yaml", "--report", "report.html")
     assert r.returncode == 0, r.stderr[-2000:]
+    assert "ERROR/" not in r.stdout + r.stderr          # every caption is valid reStructuredText
     html = (workdir / "report.html").read_text(errors="replace")
     assert len(html) > 100_000 and "marginal_stability_3d.png" in html
 
