@@ -387,6 +387,9 @@ def test_bad_input_is_named_and_leaves_no_output(tmp_path):
     assert r.returncode == 2 and "radius" in r.stderr.lower() or "r_i + r_j" in r.stderr, r.stderr
     r = run_cli("forces", path, "-o", tmp_path / "f.h5", "--mu", "-1")
     assert r.returncode == 2 and "--mu" in r.stderr
+    # a steady-state selection that keeps no frame is named, and writes nothing
+    r = run_cli("forces", _write(tmp_path, pair(), 2), "-o", tmp_path / "ss.h5", "--strain-min", "0.5")
+    assert r.returncode == 2 and "--strain-min 0.5" in r.stderr and not (tmp_path / "ss.h5").exists()
 
 
 def test_friction_sets_and_projection():

@@ -5,6 +5,8 @@ from pathlib import Path
 import yaml
 from snakemake.utils import validate
 
+from analysis.cli import _parse_value as _value     # KEY=VALUE text -> int, float or str
+
 SCENE_DIR = Path("workflow/scenes")
 
 
@@ -102,15 +104,6 @@ VARIANT_KEYS = {"dgamma": "aqs", "gamma_max": "aqs", "ftol": "aqs", "epp_tol": "
                 "overlap_min": "contacts",
                 "method": "forces", "coulomb": "forces", "tol": "forces", "solutions": "forces",
                 "every": "forces"}
-
-
-def _value(text):
-    for cast in (int, float):
-        try:
-            return cast(text)
-        except ValueError:
-            pass
-    return text
 
 
 def parse_variant(scene_text):
