@@ -42,8 +42,12 @@ def cmd_import_lammps(args):
         first = read_dump(args.atoms)[0]
         z = first["data"][:, first["columns"].index("z")] if "z" in first["columns"] else None
         dim = 2 if z is not None and not np.any(z) else 3
+    if args.gap is not None and not (np.isfinite(args.gap) and args.gap >= 0):
+        raise NetworkFormatError(f"--gap {args.gap}: expected a number >= 0")
+    if args.gap is not None and args.overlap_min:
+        raise NetworkFormatError("--gap and --overlap-min are two contact rules: give one")
     net = import_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min,
-                        attrs=_meta(args.meta))
+                        gap=args.gap, attrs=_meta(args.meta))
     write_network(args.output, net)
     print(f"{args.output}: dim {dim}, N {net.frames[0].n_particles}, {len(net.frames)} frames")
 
@@ -242,7 +246,11 @@ def build_parser():
     s.add_argument("--steps", help="per-step table (default: steps.txt beside ATOMS)")
     s.add_argument("--dim", type=int, choices=(2, 3), help="default: 2 if every z is 0")
     s.add_argument("--overlap-min", type=float, default=0.0,
-                   help="contact when overlap > OVERLAP_MIN * (r_i + r_j) (default 0)")
+                   help="overlap rule: contact when overlap > OVERLAP_MIN * (r_i + r_j) "
+                        "(default 0)")
+    s.add_argument("--gap", type=float, metavar="H_C",
+                   help="gap rule instead: contact when |r_ij| < (r_i + r_j)(1 + H_C), "
+                        "found from the positions over Lees-Edwards images")
     s.add_argument("--meta", action="append", metavar="KEY=VALUE",
                    help="metadata stored as root attributes (repeatable)")
     s.set_defaults(func=cmd_import_lammps)

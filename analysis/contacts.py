@@ -1,19 +1,48 @@
-"""Contact numbers (rattler removal, the mean contact number Z) and the fabric anisotropy."""
+"""Which pairs are contacts (the gap rule), contact numbers (rattler conventions, the mean
+contact number Z) and the fabric anisotropy."""
 
 from dataclasses import dataclass
 
 import numpy as np
 
+from analysis.neighbours import pair_vectors
 
-def rattlers(n_particles, contacts, dim):
-    """Boolean mask of rattlers: particles left with fewer than dim + 1 contacts
-    after iteratively removing such particles and their contacts."""
+
+def gap_contacts(position, radius, box_lengths, box_tilt, gap):
+    """The gap contact rule: every pair with |r_ij| < (R_i + R_j)(1 + gap), found from
+    the positions over every periodic (Lees-Edwards) image.
+
+    Returns (contacts (C, 2) int64 with i < j, sorted; branch (C, dim): x_j - x_i at the
+    minimum image).  ``gap = 0`` keeps the overlapping pairs only.  Below jamming a
+    minimised packing has zero energy and its overlaps (~1e-14) are set by where the
+    minimiser stopped; the gap rule counts a pair 1e-9 apart like one 1e-9 inside.
+    """
+    gap = float(gap)
+    if not np.isfinite(gap) or gap < 0:
+        raise ValueError(f"contact gap must be a finite number >= 0, got {gap}")
+    radius = np.asarray(radius, float)
+    if radius.size == 0:
+        return np.zeros((0, 2), np.int64), np.zeros((0, np.shape(position)[1]))
+    cutoff = 2.0 * radius.max() * (1.0 + gap)
+    pairs, delta = pair_vectors(position, box_lengths, box_tilt, cutoff)
+    reach = (radius[pairs[:, 0]] + radius[pairs[:, 1]]) * (1.0 + gap)
+    keep = np.einsum("ij,ij->i", delta, delta) < reach * reach
+    pairs, delta = pairs[keep], delta[keep]
+    order = np.lexsort((pairs[:, 1], pairs[:, 0]))
+    return pairs[order], delta[order]
+
+
+def rattlers(n_particles, contacts, dim, min_contacts=None):
+    """Boolean mask of rattlers: particles left with fewer than ``min_contacts``
+    (default dim + 1) contacts after iteratively removing such particles and their
+    contacts (the ``min_contacts``-core of the contact graph is what remains)."""
+    min_contacts = dim + 1 if min_contacts is None else int(min_contacts)
     contacts = np.asarray(contacts, dtype=np.int64).reshape(-1, 2)
     alive_contact = np.ones(len(contacts), bool)
     rattler = np.zeros(n_particles, bool)
     while True:
         degree = np.bincount(contacts[alive_contact].ravel(), minlength=n_particles)
-        new = (degree < dim + 1) & ~rattler
+        new = (degree < min_contacts) & ~rattler
         if not new.any():
             return rattler
         rattler |= new
@@ -24,32 +53,42 @@ def rattlers(n_particles, contacts, dim):
 class ContactNumber:
     """Mean contact numbers of one configuration.
 
-    ``z``: over non-rattlers, rattlers removed iteratively (the project's Z);
-    ``z_single_pass``: particles with < dim + 1 contacts dropped once, without
-    iterating (a common looser convention, reported for comparison);
+    ``z``: over non-rattlers, particles with < dim + 1 contacts removed iteratively
+    (the frictionless rattler rule: the (D+1)-core);
+    ``z_single_pass``: the mean contact number of the particles with >= dim + 1
+    contacts, each counted with all its contacts (dropped once, without iterating);
+    ``z_core2``: the same as ``z`` with the frictional threshold, particles with < 2
+    contacts removed iteratively (with friction two opposed contacts can balance);
     ``z_all``: 2 C / N over every particle and contact.
     """
 
     z: float
     z_single_pass: float
+    z_core2: float
     z_all: float
     n_rattlers: int
-    n_contacts: int          # contacts between non-rattlers
+    n_contacts: int          # contacts between non-rattlers (of the (D+1)-core)
 
 
-def contact_number(n_particles, contacts, dim):
-    rattler = rattlers(n_particles, contacts, dim)
-    contacts = np.asarray(contacts, dtype=np.int64).reshape(-1, 2)
+def _core_z(n_particles, contacts, dim, min_contacts):
+    """(Z of the min_contacts-core, its contacts, its rattlers)."""
+    rattler = rattlers(n_particles, contacts, dim, min_contacts)
     kept = ~(rattler[contacts[:, 0]] | rattler[contacts[:, 1]])
     n_kept = int(kept.sum())
     n_live = n_particles - int(rattler.sum())
-    z = 2.0 * n_kept / n_live if n_live else 0.0
+    return (2.0 * n_kept / n_live if n_live else 0.0), n_kept, int(rattler.sum())
+
+
+def contact_number(n_particles, contacts, dim):
+    contacts = np.asarray(contacts, dtype=np.int64).reshape(-1, 2)
+    z, n_kept, n_rattlers = _core_z(n_particles, contacts, dim, dim + 1)
+    z_core2, _, _ = _core_z(n_particles, contacts, dim, 2)
     z_all = 2.0 * len(contacts) / n_particles if n_particles else 0.0
     degree = np.bincount(contacts.ravel(), minlength=n_particles)
     enough = degree >= dim + 1
     z_single = float(degree[enough].mean()) if enough.any() else 0.0
-    return ContactNumber(z=z, z_single_pass=z_single, z_all=z_all,
-                         n_rattlers=int(rattler.sum()), n_contacts=n_kept)
+    return ContactNumber(z=z, z_single_pass=z_single, z_core2=z_core2, z_all=z_all,
+                         n_rattlers=n_rattlers, n_contacts=n_kept)
 
 
 def fabric_anisotropy(branch):

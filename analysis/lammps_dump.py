@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.contacts import gap_contacts
 from analysis.network import Frame, Network, NetworkFormatError
 
 
@@ -121,14 +122,24 @@ STEP_COLUMNS = ("k", "timestep", "strain", "tilt", "energy", "pxx", "pyy", "pzz"
                 "pxy", "pxz", "pyz", "fnorm", "iterations")
 
 
-def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, attrs=None):
-    """Build a Network from the three AQS output files.
+def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, gap=None,
+                  attrs=None):
+    """Build a Network from the three AQS output files, with one of two contact rules.
 
-    A pair is a contact when its overlap (r_i + r_j) - |r_ij| exceeds
-    ``overlap_min * (r_i + r_j)`` (``overlap_min = 0``: every overlapping pair).
+    * overlap rule (``gap=None``): a pair of LAMMPS's pair list is a contact when its
+      overlap (r_i + r_j) - |r_ij| exceeds ``overlap_min * (r_i + r_j)``
+      (``overlap_min = 0``: every overlapping pair);
+    * gap rule (``gap = h_c >= 0``): every pair with |r_ij| < (r_i + r_j)(1 + h_c),
+      found from the dumped positions (``analysis.contacts.gap_contacts``); the pair
+      list is not used, and DEM dumps (which carry forces) keep their own contacts.
+
+    The rule and its parameter are recorded in the root attributes ``contact_rule``
+    ("overlap" | "gap"), ``contact_overlap_min`` and ``contact_gap``.
     """
     if dim not in (2, 3):
         raise ValueError(f"dim must be 2 or 3, got {dim}")
+    if gap is not None and (not np.isfinite(gap) or gap < 0):
+        raise ValueError(f"contact gap must be a finite number >= 0, got {gap}")
     steps = read_steps(steps_path)
     missing = [c for c in STEP_COLUMNS if c not in steps]
     if missing:
@@ -144,14 +155,18 @@ def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, a
         if ts not in pairs:
             _fail(contacts_path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
         frames.append(_frame(atoms[ts], pairs[ts], steps, row, dim, tilt_axis, overlap_min,
-                             atoms_path, contacts_path))
-    meta = {"source": "LAMMPS", "contact_overlap_min": float(overlap_min)}
+                             gap, atoms_path, contacts_path))
+    if gap is None:
+        meta = {"source": "LAMMPS", "contact_rule": "overlap",
+                "contact_overlap_min": float(overlap_min)}
+    else:
+        meta = {"source": "LAMMPS", "contact_rule": "gap", "contact_gap": float(gap)}
     meta.update(attrs or {})
     meta["N"] = frames[0].n_particles
     return Network(dim=dim, frames=frames, attrs=meta)
 
 
-def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atoms_path,
+def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap, atoms_path,
            contacts_path):
     ts = atom_frame["timestep"]
     ids = _column(atom_frame, "id", atoms_path).astype(np.int64)
@@ -173,7 +188,13 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atom
     if len(cols) not in (6, 10):
         _fail(contacts_path, f"timestep {ts}: expected 6 columns (patom1 patom2 dist dx dy dz) "
                              f"or 10 (... fn ftx fty ftz, from dem.lmp), found {len(cols)}")
+    forces = len(cols) == 10
+    if gap is not None and forces:
+        _fail(contacts_path, f"timestep {ts}: a DEM dump (with forces) keeps its own contacts; "
+                             f"the gap rule applies to AQS dumps")
     data = pair_frame["data"]
+    if gap is not None:     # contacts from the positions; the pair list is not used
+        data = data[:0]
     a = data[:, 0].astype(np.int64) - 1
     b = data[:, 1].astype(np.int64) - 1
     if data.shape[0] and (a.min() < 0 or b.min() < 0 or a.max() >= n or b.max() >= n):
@@ -183,7 +204,9 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, atom
     reach = radius[a] + radius[b]
     keep = reach - dist > overlap_min * reach
     a, b, branch = a[keep], b[keep], branch[keep]
-    forces = len(cols) == 10
+    if gap is not None:
+        pairs, branch = gap_contacts(position, radius, box_lengths, box_tilt, gap)
+        a, b = pairs[:, 0].copy(), pairs[:, 1].copy()
     if forces:
         # dem.lmp: fn (> 0 repulsive) and the tangential force on patom1, lab frame;
         # on the other particle of a swapped pair the tangential force is -ft

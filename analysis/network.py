@@ -98,11 +98,25 @@ def _check_array(where, name, value, dtype_kind, shape):
         _fail(where, f"'{name}' has shape {arr.shape}, expected {want}")
     if dtype_kind == "f" and arr.size and not np.all(np.isfinite(arr)):
         bad = np.argwhere(~np.isfinite(arr))[0]
-        _fail(where, f"'{name}' has a non-finite value (NaN or inf) at index {tuple(bad)}")
+        _fail(where, f"'{name}' has a non-finite value (NaN or inf) at index {tuple(int(x) for x in bad)}")
 
 
-def validate_frame(frame, dim, where="frame"):
-    """Check one frame for consistency; raise NetworkFormatError naming the field."""
+def contact_gap(attrs, where="network"):
+    """The gap h_c of a network's contact rule (root attribute ``contact_gap``; 0 when
+    absent): contacts may be apart by up to (R_i + R_j) h_c."""
+    value = attrs.get("contact_gap", 0.0)
+    try:
+        gap = float(value)
+    except (TypeError, ValueError):
+        gap = float("nan")
+    if not np.isfinite(gap) or gap < 0:
+        _fail(where, f"root attribute 'contact_gap' = {value!r}, expected a number >= 0")
+    return gap
+
+
+def validate_frame(frame, dim, where="frame", gap=0.0):
+    """Check one frame for consistency; raise NetworkFormatError naming the field.
+    ``gap``: the contact rule's h_c (a contact's |branch| may reach (R_i + R_j)(1 + h_c))."""
     if frame.position.ndim != 2 or frame.position.shape[1] != dim:
         _fail(where, f"'position' has shape {np.shape(frame.position)}, expected (N, {dim})")
     n = frame.position.shape[0]
@@ -129,37 +143,40 @@ def validate_frame(frame, dim, where="frame"):
     i, j = frame.contacts[:, 0], frame.contacts[:, 1]
     bad = np.flatnonzero((i < 0) | (j < 0) | (i >= n) | (j >= n))
     if bad.size:
-        k = bad[0]
-        _fail(where, f"contact {k} = ({i[k]}, {j[k]}): index out of range [0, {n})")
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): index out of range [0, {n})")
     bad = np.flatnonzero(i == j)
     if bad.size:
-        _fail(where, f"contact {bad[0]} joins particle {i[bad[0]]} to itself (i == j)")
+        _fail(where, f"contact {int(bad[0])} joins particle {int(i[bad[0]])} to itself (i == j)")
     bad = np.flatnonzero(i > j)
     if bad.size:
-        k = bad[0]
-        _fail(where, f"contact {k} = ({i[k]}, {j[k]}): expected i < j")
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): expected i < j")
     key = i.astype(np.int64) * n + j
     uniq, first, counts = np.unique(key, return_index=True, return_counts=True)
     if np.any(counts > 1):
         k = int(np.flatnonzero(key == uniq[np.argmax(counts > 1)])[1])
-        _fail(where, f"contact {k} = ({i[k]}, {j[k]}) is listed more than once")
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}) is listed more than once")
     # branch = x_j - x_i + H n for an integer image vector n
     sep = frame.position[j] - frame.position[i]
     shift = image_shift(frame.branch, sep, frame.box_lengths, frame.box_tilt)
     off = np.abs(shift - np.round(shift)).max(axis=1)
     bad = np.flatnonzero(off > LATTICE_TOLERANCE)
     if bad.size:
-        k = bad[0]
-        _fail(where, f"contact {k} = ({i[k]}, {j[k]}): 'branch' {frame.branch[k].tolist()} is not "
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): 'branch' {frame.branch[k].tolist()} is not "
                      f"x_j - x_i through any periodic (Lees-Edwards) image of the box "
                      f"(off by {off[k]:.3g} box lengths)")
     length = np.linalg.norm(frame.branch, axis=1)
-    reach = (frame.radius[i] + frame.radius[j]) * (1 + CONTACT_TOLERANCE)
+    reach = (frame.radius[i] + frame.radius[j]) * (1 + gap) * (1 + CONTACT_TOLERANCE)
     bad = np.flatnonzero(length > reach)
     if bad.size:
-        k = bad[0]
-        _fail(where, f"contact {k} = ({i[k]}, {j[k]}): |branch| = {length[k]:.9g} exceeds "
-                     f"r_i + r_j = {frame.radius[i[k]] + frame.radius[j[k]]:.9g}: not in contact")
+        k = int(bad[0])
+        rule = (f"(r_i + r_j)(1 + contact_gap {gap:g}) = "
+                f"{(frame.radius[i[k]] + frame.radius[j[k]]) * (1 + gap):.9g}" if gap
+                else f"r_i + r_j = {frame.radius[i[k]] + frame.radius[j[k]]:.9g}")
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): |branch| = {length[k]:.9g} "
+                     f"exceeds {rule}: not in contact")
 
 
 def _check_strain_order(strains, where):
@@ -176,8 +193,9 @@ def validate_network(net, where="network"):
         _fail(where, f"attribute 'dim' = {net.dim!r}, expected 2 or 3")
     if not net.frames:
         _fail(where, "no frames")
+    gap = contact_gap(net.attrs, where)
     for k, frame in enumerate(net.frames):
-        validate_frame(frame, net.dim, f"{where}: /frames/{k}")
+        validate_frame(frame, net.dim, f"{where}: /frames/{k}", gap)
     _check_strain_order([f.strain for f in net.frames], where)
 
 
@@ -219,6 +237,7 @@ def read_network(path, frames=None):
             _fail(where, "group '/frames' holds no frame")
         if not all(k.isdigit() for k in keys) or sorted(int(k) for k in keys) != list(range(len(keys))):
             _fail(where, f"'/frames' must hold groups named 0, 1, ..., {len(keys)-1}; found {sorted(keys)[:6]}")
+        gap = contact_gap(attrs, where)
         wanted = range(len(keys)) if frames is None else frames
         out = []
         for k in wanted:
@@ -226,7 +245,7 @@ def read_network(path, frames=None):
                 _fail(where, f"frame {k} requested; the file has frames 0..{len(keys)-1}")
             out.append(_read_frame(h5[f"frames/{k}"], f"{where}: /frames/{k}", dim))
     for k, frame in zip(wanted, out):
-        validate_frame(frame, dim, f"{where}: /frames/{k}")
+        validate_frame(frame, dim, f"{where}: /frames/{k}", gap)
     if frames is None:
         _check_strain_order([f.strain for f in out], where)
     return Network(dim=int(dim), frames=out, attrs=attrs)

@@ -1,9 +1,8 @@
 """Pair correlation g(r) and the near-contact gaps of a frame.
 
-MDAnalysis finds the candidate pairs (its grid search handles the tilted Lees-Edwards
-box as a triclinic cell); MDAnalysis works in float32, so the distances are then
-recomputed in float64 by our exact minimum image: a near-contact gap of 1e-6 d is
-below float32's resolution at box coordinates of order 10.
+Pairs come from the neighbour search of ``analysis.neighbours`` (MDAnalysis grid,
+distances in float64: a near-contact gap of 1e-6 d is below float32's resolution at
+box coordinates of order 10).
 
 Near contact, g(r) ~ h^(-gamma_g) with the gap h = r / (R_i + R_j) - 1.  For the 50:50
 disc mixture the gap in units of each pair's contact distance puts all three pair
@@ -13,53 +12,11 @@ types on one axis.  gamma_g is fitted by maximum likelihood to the gap samples.
 from dataclasses import dataclass
 
 import numpy as np
-from MDAnalysis.lib.distances import self_capped_distance
 
-from analysis.geometry import minimum_image
+from analysis.neighbours import pairs_within
 from analysis.power_law import PowerLawFit, fit_power_law
 
 GAP_RANGE = (1e-4, 5e-2)       # fit range of h for gamma_g
-PAD = 1e-4                     # relative margin on the float32 search radius
-
-
-def _mda_box(box_lengths, box_tilt, cutoff):
-    """[lx, ly, lz, alpha, beta, gamma] of our box; 2D gets a slab in z thick enough
-    that no z image comes within the cutoff."""
-    L = np.asarray(box_lengths, float)
-    if L.size == 2:
-        b = np.hypot(box_tilt, L[1])
-        gamma = np.degrees(np.arccos(box_tilt / b))
-        return np.array([L[0], b, 4.0 * cutoff, 90.0, 90.0, gamma])
-    c = np.hypot(box_tilt, L[2])
-    beta = np.degrees(np.arccos(box_tilt / c))
-    return np.array([L[0], L[1], c, 90.0, beta, 90.0])
-
-
-def pairs_within(position, box_lengths, box_tilt, cutoff):
-    """(pairs (P, 2) with i < j, exact float64 distances (P,)) of all pairs closer than cutoff."""
-    pos = np.asarray(position, float)
-    dim = pos.shape[1]
-    pos3 = pos if dim == 3 else np.column_stack([pos, np.zeros(len(pos))])
-    H_pos = _wrap(pos3, box_lengths, box_tilt, dim)
-    pairs = self_capped_distance(H_pos.astype(np.float32), cutoff * (1 + PAD),
-                                 box=_mda_box(box_lengths, box_tilt, cutoff), return_distances=False)
-    pairs = np.sort(np.asarray(pairs, np.int64).reshape(-1, 2), axis=1)
-    delta = minimum_image(pos[pairs[:, 1]] - pos[pairs[:, 0]], box_lengths, box_tilt)
-    r = np.linalg.norm(delta, axis=1)
-    keep = r <= cutoff
-    return pairs[keep], r[keep]
-
-
-def _wrap(pos3, box_lengths, box_tilt, dim):
-    """Positions folded into the primary cell (MDAnalysis's grid expects them there)."""
-    from analysis.geometry import box_matrix
-
-    H = box_matrix(box_lengths, box_tilt)
-    frac = np.linalg.solve(H, pos3[:, :dim].T).T
-    frac -= np.floor(frac)
-    out = pos3.copy()
-    out[:, :dim] = frac @ H.T
-    return out
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from analysis.pair_correlation import pairs_within
+from analysis.neighbours import pairs_within
 
 PLANES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 

@@ -14,7 +14,8 @@ from analysis.force_distribution import force_distribution
 from analysis.geometry import minimum_image
 from analysis.jamming import isostatic_transition, jamming_transition
 from analysis.lattices import frame_from_positions
-from analysis.pair_correlation import gap_statistics, gaps, pairs_within, radial_distribution
+from analysis.neighbours import pairs_within
+from analysis.pair_correlation import gap_statistics, gaps, radial_distribution
 from analysis.power_law import fit_power_law, sample_power_law
 from analysis.stability import StabilityRow, marginal_strain, strain_windows
 from analysis.stress_correlation import stress_correlation
