@@ -4,7 +4,8 @@
 <f_c> (the paper's jamming strain).  ``isostatic_transition``: the first strain where
 Z reaches D + 1.  Each returns a ``Transition`` that says whether the threshold was
 found, or the run was above it from the first frame, or never reached it: a phase
-diagram must show those cases, not drop them.
+diagram must show those cases, not drop them.  ``quasistatic_transition``: the DEM shear
+protocol's jamming strain, where the inertial number falls below the quasistatic limit.
 """
 
 from dataclasses import dataclass
@@ -13,6 +14,14 @@ import numpy as np
 
 JUMP_FRACTION = 0.1
 JUMP_FACTOR = 1e3
+
+# A sheared frictional packing is jammed when its stress is elastic, not made by the
+# shear rate.  The inertial number I = gamma_dot d / sqrt(P / rho) (GDR MiDi 2004; da Cruz
+# et al. 2005) says which: a flowing, unjammed packing sheared at fixed volume has
+# Bagnold stresses P ~ rho (gamma_dot d)^2, so I is rate-independent and of order
+# 1e-2 .. 1; a jammed one keeps a rate-independent elastic P, so I ~ gamma_dot -> 0.
+# I < 1e-3 is the quasistatic regime of dense granular flow.
+QUASISTATIC_I = 1e-3
 
 
 @dataclass(frozen=True)
@@ -38,11 +47,6 @@ def jamming_transition(strain, mean_force, fraction=JUMP_FRACTION):
     return Transition(float(strain[above[0]]), "found")
 
 
-def jamming_strain(strain, mean_force, fraction=JUMP_FRACTION):
-    """The jump's strain, NaN when there is none to locate (see jamming_transition)."""
-    return jamming_transition(strain, mean_force, fraction).strain
-
-
 def isostatic_transition(strain, z, dim):
     """First strain where Z >= D + 1 (kind "from-start" if at the first frame)."""
     strain = np.asarray(strain, float)
@@ -52,6 +56,38 @@ def isostatic_transition(strain, z, dim):
     if above[0] == 0:
         return Transition(float("nan"), "from-start")
     return Transition(float(strain[above[0]]), "found")
+
+
+def inertial_number(shear_rate, pressure, diameter, density):
+    """I = shear_rate * diameter / sqrt(P / density) per frame (inf where P <= 0).
+    ``density``: mass per volume (3D) or per area (2D) of the particles; ``pressure`` in
+    force per area (3D) or per length (2D), so that P / density is a velocity squared."""
+    rate, P = np.broadcast_arrays(np.asarray(shear_rate, float), np.asarray(pressure, float))
+    out = np.full(P.shape, np.inf)
+    positive = P > 0
+    out[positive] = rate[positive] * diameter / np.sqrt(P[positive] / density)
+    return out
+
+
+def quasistatic_transition(strain, inertial, threshold=QUASISTATIC_I):
+    """First strain where the inertial number is below ``threshold`` (the DEM shear
+    protocol's jamming strain; kind "from-start" if at the first frame)."""
+    strain = np.asarray(strain, float)
+    below = np.flatnonzero(np.asarray(inertial, float) < threshold)
+    if below.size == 0:
+        return Transition(float("nan"), "never")
+    if below[0] == 0:
+        return Transition(float("nan"), "from-start")
+    return Transition(float(strain[below[0]]), "found")
+
+
+def dem_inertial_number(series, dim, shear_rate, diam_ratio=1.4):
+    """Inertial number of each frame of a DEM shear series (dem_contacts.lmp: particle
+    mass density 6/pi in 3D, 4/pi per area in 2D; mean diameter 1 in 3D, (1 + ratio)/2
+    for the 50:50 discs)."""
+    density = 6.0 / np.pi if dim == 3 else 4.0 / np.pi
+    diameter = 1.0 if dim == 3 else 0.5 * (1.0 + diam_ratio)
+    return inertial_number(shear_rate, series["pressure"], diameter, density)
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ import numpy as np
 from analysis.atomic import atomic_path
 from analysis.contacts import contact_number, fabric_anisotropy
 
-COLUMNS = ("strain", "z", "z_single_pass", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
+COLUMNS = ("strain", "z", "z_single_pass", "z_core2", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
            "energy", "mean_force", "mean_normal", "fabric_anisotropy", "fnorm", "min_retry")
 # mean_force = <|F_c|> and mean_normal = <f_n> over all contacts, from the network's own
 # forces (DEM); NaN for networks without forces (AQS: use the force files);
@@ -48,6 +48,7 @@ def strain_series(net):
         rows["strain"].append(f.strain)
         rows["z"].append(zc.z)
         rows["z_single_pass"].append(zc.z_single_pass)
+        rows["z_core2"].append(zc.z_core2)
         rows["z_all"].append(zc.z_all)
         rows["n_rattlers"].append(zc.n_rattlers)
         rows["n_contacts"].append(zc.n_contacts)

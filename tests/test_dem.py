@@ -99,3 +99,22 @@ def test_dem_shear_protocol_frames_are_consistent(lammps_runs, tmp_path):
         assert np.all(ft <= f.force_normal * (1 + 1e-9) + 1e-15)
     s = strain_series(net)
     assert np.all(np.isfinite(s["mean_force"])) and s["mean_force"][-1] > 0
+
+
+def test_inertial_number_tells_rate_made_stress_from_a_jammed_one():
+    """Bagnold stress P = rho (rate d)^2 / I0^2 gives the same I0 at every rate (flowing:
+    never quasistatic); an elastic, rate-independent P gives I proportional to the rate."""
+    from analysis.jamming import QUASISTATIC_I, inertial_number, quasistatic_transition
+
+    rho, d, I0 = 6 / np.pi, 1.0, 0.05
+    for rate in (1e-2, 1e-3, 1e-4):
+        P = np.full(5, rho * (rate * d) ** 2 / I0 ** 2)
+        np.testing.assert_allclose(inertial_number(rate, P, d, rho), I0, rtol=1e-12)
+    elastic = inertial_number(np.array([1e-2, 1e-3]), 0.5, d, rho)
+    assert elastic[0] / elastic[1] == pytest.approx(10.0)
+    assert np.isinf(inertial_number(1e-3, np.array([0.0, -1.0]), d, rho)).all()
+    strain = np.linspace(0, 0.3, 7)
+    assert quasistatic_transition(strain, np.full(7, 10 * QUASISTATIC_I)).kind == "never"
+    t = quasistatic_transition(strain, [np.inf, 0.1, 0.02, 5e-4, 2e-4, 2e-4, 3e-4])
+    assert t.kind == "found" and t.strain == pytest.approx(0.15)
+    assert quasistatic_transition(strain, np.full(7, 1e-5)).kind == "from-start"

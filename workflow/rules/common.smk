@@ -53,8 +53,12 @@ def _apply_overrides(cfg):
 
 SCENE = config["scene"]
 SYSTEMS = _apply_overrides(config)
+INIT = {"protocol": "quench", "temperature": 1.0e-5, "damping": 1.0, "timestep": 0.05,
+        "compress_steps": 400000, "hold_steps": 50000, **config.get("init", {})}
+INIT["phi_start"] = {"3d": 0.25, "2d": 0.40, **INIT.get("phi_start", {})}
 AQS = config["aqs"]
 CONTACTS = config.get("contacts", {"overlap_min": 0.0})
+Z_HEADLINE = config.get("z_headline", "z")   # the Z convention of Fig. 1(a) and the Z = D + 1 strain
 LAMMPS = config["lammps"]
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
@@ -82,6 +86,7 @@ FIGURES = {
     "dem": (("3d", "2d"), ()),
     "dem_shear": (("3d", "2d"), ()),
     "accuracy": (("3d",), ("accuracy", "forces", "rigidity")),
+    "protocol": (("3d", "2d"), ("protocol", "forces")),
 }
 
 
@@ -97,11 +102,13 @@ def fmt_phi(phi):
 # path: results/<scene>@dgamma=0.001,ftol=1e-14/3d/N256/phi0.600/seed1/...  Each key
 # belongs to one stage; a stage reads its input from the run whose variant keeps only
 # the keys of the stages before it, so a contacts-only variant reuses the scene's AQS
-# run, and every variant shares the scene's initial configurations.
-STAGES = ("aqs", "contacts", "forces")
-VARIANT_KEYS = {"dgamma": "aqs", "gamma_max": "aqs", "ftol": "aqs", "epp_tol": "aqs",
+# run, and a variant without init keys shares the scene's initial configurations.
+STAGES = ("init", "aqs", "contacts", "forces")
+VARIANT_KEYS = {"init": "init", "temperature": "init", "compress_steps": "init",
+                "hold_steps": "init", "phi_start": "init",
+                "dgamma": "aqs", "gamma_max": "aqs", "ftol": "aqs", "epp_tol": "aqs",
                 "min_style": "aqs", "maxiter": "aqs",
-                "overlap_min": "contacts",
+                "overlap_min": "contacts", "gap": "contacts",
                 "method": "forces", "coulomb": "forces", "tol": "forces", "solutions": "forces",
                 "every": "forces"}
 
@@ -120,10 +127,19 @@ def parse_variant(scene_text):
 
 
 def stage_settings(scene_text, stage):
-    """The scene's section for a stage (aqs, contacts, forces) with the variant's keys."""
-    section = {"aqs": AQS, "contacts": CONTACTS, "forces": FORCES or {}}[stage]
+    """The scene's section for a stage (init, aqs, contacts, forces) with the variant's
+    keys (the init variant key ``init`` names the protocol)."""
+    section = {"init": INIT, "aqs": AQS, "contacts": CONTACTS, "forces": FORCES or {}}[stage]
     _, items = parse_variant(scene_text)
-    return {**section, **{k: _value(v) for k, v in items if VARIANT_KEYS[k] == stage}}
+    extra = {("protocol" if k == "init" else k): _value(v) for k, v in items
+             if VARIANT_KEYS[k] == stage}
+    if stage == "init" and "phi_start" in extra:       # one value for the run's system
+        extra["phi_start"] = {"2d": extra["phi_start"], "3d": extra["phi_start"]}
+    out = {**section, **extra}
+    if stage == "init" and out["protocol"] not in ("quench", "fluid"):
+        raise ValueError(f"run variant {scene_text!r}: init={out['protocol']!r}, expected "
+                         f"quench or fluid")
+    return out
 
 
 def upstream(scene_text, stage):
@@ -135,8 +151,8 @@ def upstream(scene_text, stage):
 
 
 def variant_run(w, stage):
-    """RUN of wildcards ``w`` with the scene segment of ``stage``'s output ("init": the base)."""
-    scene = parse_variant(w.scene)[0] if stage == "init" else upstream(w.scene, stage)
+    """RUN of wildcards ``w`` with the scene segment of ``stage``'s output."""
+    scene = upstream(w.scene, stage)
     return RUN.format(scene=scene, dim=w.dim, N=w.N, phi=w.phi, seed=w.seed)
 
 
@@ -224,6 +240,11 @@ def scene_targets():
             if not {"2d", "3d"} <= set(SYSTEMS):
                 raise ValueError(f"scene {SCENE}: the accuracy figure needs both a 3d and a 2d system")
             targets.append(f"results/{SCENE}/figures/accuracy.png")
+            continue
+        if fig == "protocol":        # one figure for the whole study (3D and 2D runs)
+            if "inf" not in scene_mus() or "1" not in scene_mus():
+                raise ValueError(f"scene {SCENE}: the protocol figure needs mu = inf and 1 in forces.mu")
+            targets.append(f"results/{SCENE}/figures/protocol.png")
             continue
         targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS if dim in dims]
         if fig == "force_distributions":

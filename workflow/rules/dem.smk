@@ -134,5 +134,6 @@ rule figure_dem_shear:
         "results/{scene}/logs/figure_dem_shear_{dim}.log",
     params:
         phis=lambda w: [p for _, p, _ in runs(w.dim)],
+        erate=DEM_SHEAR.get("erate", 1e-3),        # dem_shear.lmp's default rate
     script:
         "../scripts/figure_dem_shear.py"

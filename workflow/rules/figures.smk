@@ -12,6 +12,7 @@ rule figure_z_stress:
     benchmark:
         FIG_BENCH + "z_stress_{dim}.tsv"
     params:
+        z_column=Z_HEADLINE,
         phis=phis_of,
     script:
         "../scripts/figure_z_stress.py"
@@ -27,6 +28,7 @@ rule figure_force_strain:
     log:
         FIG_LOG + "force_strain_{dim}.log",
     params:
+        z_column=Z_HEADLINE,
         phis=phis_of,
         mus=lambda w: scene_mus(),
     script:
@@ -51,9 +53,11 @@ rule figure_phase_diagram:
     log:
         FIG_LOG + "phase_diagram_{dim}.log",
     params:
+        z_column=Z_HEADLINE,
         phis=phis_of,
         mus=lambda w: scene_mus(),
         threshold_phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]] if w.dim == "2d" and RIGIDITY else [],
+        erate=DEM_SHEAR.get("erate", 1e-3),
         gamma_max=AQS["gamma_max"],
     script:
         "../scripts/figure_phase_diagram.py"

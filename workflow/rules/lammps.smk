@@ -9,11 +9,25 @@ def _aqs_vars(wildcards):
             f"-var allow_unconverged {int(bool(a.get('allow_unconverged', False)))}")
 
 
+INIT_TEMPLATES = {"quench": "lammps_inputs/init.lmp", "fluid": "lammps_inputs/init_fluid.lmp"}
+_INIT_KEYS = "|".join(k for k, stage in VARIANT_KEYS.items() if stage == "init")
+
+
+def _init_vars(wildcards):
+    s = stage_settings(wildcards.scene, "init")
+    if s["protocol"] == "quench":
+        return ""
+    return (f"-var phi_start {s['phi_start'][wildcards.dim]} -var temperature {s['temperature']} "
+            f"-var damping {s['damping']} -var timestep {s['timestep']} "
+            f"-var compress_steps {s['compress_steps']} -var hold_steps {s['hold_steps']}")
+
+
 rule lammps_init:
     wildcard_constraints:
-        scene=r"[A-Za-z0-9_-]+",      # variants share their scene's initial configurations
+        # only init keys: other variants share the initial configurations of their scene
+        scene=rf"[A-Za-z0-9_-]+(@({_INIT_KEYS})=[^/@,]+(,({_INIT_KEYS})=[^/@,]+)*)?",
     input:
-        template="lammps_inputs/init.lmp",
+        template=lambda w: INIT_TEMPLATES[stage_settings(w.scene, "init")["protocol"]],
         minimize="lammps_inputs/minimize.lmp",
     output:
         data=RUN + "/init.data",
@@ -23,6 +37,7 @@ rule lammps_init:
         RUN + "/benchmarks/init.tsv"
     params:
         vars=_aqs_vars,
+        init_vars=_init_vars,
         launch=lammps_launch(LAMMPS["mpi_ranks"]),
     threads: LAMMPS["mpi_ranks"]
     resources:
@@ -30,7 +45,7 @@ rule lammps_init:
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.data})"
         " --outputs init.data --launch '{params.launch}' --"
-        " -in {input.template} -var minimize {input.minimize} {params.vars}"
+        " -in {input.template} -var minimize {input.minimize} {params.vars} {params.init_vars}"
         " -var N {wildcards.N} -var phi {wildcards.phi} -var seed {wildcards.seed}"
 
 

@@ -1,6 +1,13 @@
 # LAMMPS dumps -> contact-network file -> per-frame observables.
 
 
+def _contact_rule(c):
+    """import-lammps flags of a scene's contacts section: the gap rule when it has a gap."""
+    if c.get("gap") is not None:
+        return f"--gap {c['gap']}"
+    return f"--overlap-min {c.get('overlap_min', 0.0)}"
+
+
 rule import_network:
     input:
         atoms=lambda w: variant_run(w, "aqs") + "/aqs/atoms.dump",
@@ -13,14 +20,15 @@ rule import_network:
     benchmark:
         RUN + "/benchmarks/import.tsv"
     params:
-        overlap_min=lambda w: stage_settings(w.scene, "contacts").get("overlap_min", 0.0),
-        meta=lambda w: (lambda a: f"--meta phi={w.phi} --meta seed={w.seed} --meta protocol=aqs "
+        rule=lambda w: _contact_rule(stage_settings(w.scene, "contacts")),
+        meta=lambda w: (lambda a, i: f"--meta phi={w.phi} --meta seed={w.seed} --meta protocol=aqs "
+                        f"--meta init_protocol={i['protocol']} "
                         f"--meta dgamma={a['dgamma']} --meta min_style={a['min_style']} "
                         f"--meta ftol={a['ftol']} --meta epp_tol={a['epp_tol']}")(
-                            stage_settings(w.scene, "aqs")),
+                            stage_settings(w.scene, "aqs"), stage_settings(w.scene, "init")),
     shell:
         "python -m analysis import-lammps {input.atoms} {input.contacts} --steps {input.steps}"
-        " --dim {wildcards.dim[0]} --overlap-min {params.overlap_min} {params.meta}"
+        " --dim {wildcards.dim[0]} {params.rule} {params.meta}"
         " -o {output} > {log} 2>&1"
 
 

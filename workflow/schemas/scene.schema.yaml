@@ -18,7 +18,7 @@ properties:
     items:
       enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
              ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
-             dem_shear, accuracy]
+             dem_shear, accuracy, protocol]
     description: >
       Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
       numbers; the README's figure table says what each shows and which paper figure it
@@ -32,7 +32,9 @@ properties:
       correlation; methods (3D): the paper's null-space vs direct minimisation; percolation
       and overlay (2D, need rigidity; overlay also forces with mu = inf); dem, dem_shear:
       the frictional DEM validation and shear protocol (the only figures that run DEM);
-      accuracy: cost against accuracy of every knob (needs the accuracy section)
+      accuracy: cost against accuracy of every knob (needs the accuracy section);
+      protocol: where shear jamming is found for each contact rule, initial state, strain
+      step and stopping rule (needs the protocol and forces sections)
   systems:
     type: object
     additionalProperties: false
@@ -51,6 +53,36 @@ properties:
     uniqueItems: true
     items: {enum: ["2d", "3d"]}
     description: override (e.g. --config dims=[3d]) - keep only these systems
+  z_headline:
+    enum: [z, z_single_pass, z_core2, z_all]
+    default: z
+    description: >
+      the Z convention of the Z curves and of the "Z = D + 1" strain of the phase diagram
+      (README "Z conventions"): z = (D+1)-core (particles with < D + 1 contacts removed
+      iteratively), z_single_pass = those dropped once, z_core2 = 2-core, z_all = 2C/N
+  init:
+    type: object
+    additionalProperties: false
+    description: >
+      the initial configuration of every run (results/.../init.data): quench = random
+      points energy-minimised (lammps_inputs/init.lmp: an infinitely fast quench, contact
+      rich near phi_J); fluid = random sequential addition at phi_start, Langevin
+      compression to phi at a low temperature, energy minimisation
+      (lammps_inputs/init_fluid.lmp: unjammed below the protocol's jamming density)
+    properties:
+      protocol: {enum: [quench, fluid], default: quench}
+      phi_start:
+        description: fluid - packing fraction of the random sequential addition, one per system
+        type: object
+        additionalProperties: false
+        properties:
+          "3d": {type: number, exclusiveMinimum: 0, maximum: 0.35}
+          "2d": {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      temperature: {type: number, exclusiveMinimum: 0, default: 1.0e-5, description: "fluid - Langevin temperature (eps / k_B)"}
+      damping: {type: number, exclusiveMinimum: 0, default: 1.0, description: "fluid - Langevin damping time"}
+      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.2, default: 0.05, description: "fluid - MD timestep"}
+      compress_steps: {type: integer, minimum: 1, default: 400000, description: "fluid - MD steps of the compression"}
+      hold_steps: {type: integer, minimum: 0, default: 50000, description: "fluid - MD steps at the target phi"}
   aqs:
     type: object
     additionalProperties: false
@@ -76,7 +108,13 @@ properties:
         type: number
         minimum: 0
         default: 0.0
-        description: a pair is a contact when overlap > overlap_min * (r_i + r_j)
+        description: overlap rule - a pair is a contact when overlap > overlap_min * (r_i + r_j)
+      gap:
+        type: number
+        minimum: 0
+        description: >
+          gap rule instead of the overlap rule - a pair is a contact when
+          |r_ij| < (r_i + r_j)(1 + gap), from the stored positions (README "The contact definition")
   forces:
     type: object
     additionalProperties: false
@@ -177,6 +215,50 @@ properties:
       phi: {$ref: "#/definitions/phi"}
       seed: {type: integer, minimum: 1}
       panels: {type: integer, minimum: 1, maximum: 8, default: 4}
+  protocol:
+    type: object
+    additionalProperties: false
+    description: >
+      the protocol study (figure protocol): the scene's own settings and each entry of
+      settings, a run variant of them (results/<scene>@KEY=VALUE,.../...), solved at mu = inf
+    properties:
+      steady_min: {type: number, minimum: 0, default: 0.3, description: "steady state: strain >= steady_min"}
+      curve_phi:
+        type: array
+        items: {type: number}
+        description: 3D densities whose Z and <f_c> curves are drawn
+      settings:
+        type: array
+        items:
+          type: object
+          minProperties: 1
+          properties:
+            dims:
+              type: array
+              items: {enum: ["2d", "3d"]}
+              description: the systems this setting is run for (default all)
+            init: {enum: [quench, fluid]}
+            temperature: {type: number, exclusiveMinimum: 0}
+            compress_steps: {type: integer, minimum: 1}
+            hold_steps: {type: integer, minimum: 0}
+            phi_start: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+            dgamma: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+            ftol: {type: number, exclusiveMinimum: 0}
+            epp_tol: {type: number, minimum: 0}
+            min_style: {enum: [cg, fire, sd, hftn, quickmin]}
+            gap: {type: number, minimum: 0}
+            overlap_min: {type: number, minimum: 0}
+            every: {type: integer, minimum: 1}
+          additionalProperties: false
+      large:
+        type: object
+        additionalProperties: false
+        required: [N, phi, seeds]
+        description: a larger 3D system at the scene's own settings
+        properties:
+          N: {type: integer, minimum: 16}
+          phi: {type: array, items: {type: number}}
+          seeds: {type: array, items: {type: integer}}
   accuracy:
     type: object
     additionalProperties: false

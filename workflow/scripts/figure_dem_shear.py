@@ -9,4 +9,5 @@ from analysis.strain_series import read_series_csv
 series = [read_series_csv(p) for p in snakemake.input.series]
 dem_shear_figure(series, [float(p) for p in snakemake.params.phis],
                  dim=int(snakemake.wildcards.dim[0]),
-                 png=snakemake.output.png, table=snakemake.output.csv)
+                 png=snakemake.output.png, table=snakemake.output.csv,
+                 shear_rate=snakemake.params.erate)

@@ -14,4 +14,5 @@ forces = {mu: [force_series(p) for p in paths[k * n:(k + 1) * n]]
           for k, mu in enumerate(snakemake.params.mus)}
 force_strain_figure(series, forces, [float(p) for p in snakemake.params.phis],
                     dim=int(snakemake.wildcards.dim[0]),
-                    png=snakemake.output.png, table=snakemake.output.csv)
+                    png=snakemake.output.png, table=snakemake.output.csv,
+                    z_column=snakemake.params.z_column)

@@ -4,10 +4,11 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import group_by_density
+from analysis.figures import Z_LABELS, group_by_density
 from analysis.figures_thresholds import phase_diagram_figure
 from analysis.force_series import force_series
-from analysis.jamming import Transition, isostatic_transition, jamming_transition, summarize_transitions
+from analysis.jamming import (Transition, dem_inertial_number, isostatic_transition, jamming_transition,
+                              quasistatic_transition, summarize_transitions)
 from analysis.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
@@ -19,7 +20,9 @@ def summary(transitions):
 
 
 series = [read_series_csv(p) for p in snakemake.input.series]
-summaries = {f"Z = D + 1 = {dim + 1}": summary([isostatic_transition(s["strain"], s["z"], dim) for s in series])}
+z_column = snakemake.params.z_column            # the scene's headline Z convention
+summaries = {f"{Z_LABELS[z_column].split(':')[0]} = D + 1 = {dim + 1}":
+             summary([isostatic_transition(s["strain"], s[z_column], dim) for s in series])}
 n = len(series)
 paths = list(snakemake.input.forces)
 for k, mu in enumerate(snakemake.params.mus):
@@ -27,7 +30,10 @@ for k, mu in enumerate(snakemake.params.mus):
     summaries[f"BCM jamming, mu = {mu}"] = summary([jamming_transition(f["strain"], f["mean_force"]) for f in fs])
 if snakemake.input.dem:
     dem = [read_series_csv(p) for p in snakemake.input.dem]
-    summaries["DEM jamming, mu = 1"] = summary([jamming_transition(s["strain"], s["mean_force"]) for s in dem])
+    # quasistatic (inertial number < 1e-3): rate-made collisional forces are not jamming
+    summaries["DEM jamming, mu = 1"] = summary([
+        quasistatic_transition(s["strain"], dem_inertial_number(s, dim, snakemake.params.erate))
+        for s in dem])
 # 2D: rigid and rigid+stress percolation ("all" = x and y) at P = 1/2, over the seeds
 for label, key in (("rigid percolation", "percolates_rigid_all"),
                    ("rigid + stress percolation", "percolates_stressed_all")):
