@@ -19,6 +19,7 @@ include: "workflow/rules/dem.smk"
 include: "workflow/rules/observables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/accuracy.smk"
+include: "workflow/rules/protocol.smk"
 
 
 rule all:

@@ -190,6 +190,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     counts = job_counts(r.stdout)
     if "accuracy" in cfg:
         return _check_accuracy_counts(cfg, counts)
+    if "protocol" in cfg:
+        return _check_protocol_counts(cfg, counts)
     n_runs = 0
     for dim, s in cfg["systems"].items():
         seeds = s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"])
@@ -242,6 +244,68 @@ def _check_accuracy_counts(cfg, counts):
     assert counts["rigidity"] == len(acc["sizes"]) * n2
     assert counts["percolation"] == len(acc["sizes"]) * len(two["phi"])
     assert counts["figure_accuracy"] == 1 and "lammps_dem" not in counts
+
+
+STAGE_OF = {"init": "init", "temperature": "init", "compress_steps": "init", "hold_steps": "init",
+            "phi_start": "init", "dgamma": "aqs", "ftol": "aqs", "epp_tol": "aqs",
+            "min_style": "aqs", "gap": "contacts", "overlap_min": "contacts", "every": "forces"}
+
+
+def _check_protocol_counts(cfg, counts):
+    """The protocol scene: each setting is a variant of every run of its systems; a stage
+    runs once per distinct set of the keys of it and the stages before it."""
+    order = ("init", "aqs", "contacts", "forces")
+    systems = cfg["systems"]
+    n_runs = {d: len(s["phi"]) * (s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"]))
+              for d, s in systems.items()}
+    distinct = {stage: set() for stage in order}
+    for entry in [{}] + cfg["protocol"]["settings"]:
+        entry = dict(entry)
+        dims = entry.pop("dims", list(systems))
+        for dim in dims:
+            for k, stage in enumerate(order):
+                kept = tuple(sorted((key, v) for key, v in entry.items() if STAGE_OF[key] in order[:k + 1]))
+                distinct[stage].add((dim, kept))
+    def jobs(stage):
+        return sum(n_runs[dim] for dim, _ in distinct[stage])
+    large = cfg["protocol"].get("large")
+    n_large = len(large["phi"]) * len(large["seeds"]) if large else 0
+    assert counts["lammps_init"] == jobs("init") + n_large
+    assert counts["lammps_aqs"] == jobs("aqs") + n_large
+    assert counts["import_network"] == counts["strain_series"] == jobs("contacts") + n_large
+    # mu = inf on every setting, the other mu on the scene's own runs
+    n_scene = sum(n_runs.values())
+    assert counts["forces"] == jobs("forces") + n_scene * (len(cfg["forces"]["mu"]) - 1) + n_large
+    assert counts["figure_protocol"] == 1 and "lammps_dem" not in counts and "rigidity" not in counts
+
+
+def test_protocol_study_end_to_end(workdir):
+    """The tiny protocol study: figure and tables; a gap variant re-imports the same AQS
+    dumps (its contacts contain the h_c = 0 ones), the quench variant has its own
+    initial state; the table has a row per setting, system and density."""
+    r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_protocol.yaml")
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = workdir / "results/test_protocol"
+    assert (out / "figures/protocol.png").stat().st_size > 50_000
+    with open(out / "figures/protocol.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert sorted((row["setting"], row["dim"]) for row in rows) == sorted(
+        [("scene", "3"), ("scene", "2"), ("gap=0", "3"), ("gap=0", "2"), ("init=quench", "3")])
+    for row in rows:
+        assert int(row["n_found"]) + int(row["n_from_start"]) + int(row["n_never"]) == int(row["n_seeds"])
+        assert float(row["seconds_per_run"]) > 0
+        assert 0 <= float(row["solved_steady"]) <= 1
+    run = "3d/N64/phi0.600/seed1/network.h5"
+    wide, narrow = read_network(out.parent / f"test_protocol/{run}"), read_network(out.parent / f"test_protocol@gap=0/{run}")
+    assert wide.attrs["contact_rule"] == "gap" and wide.attrs["contact_gap"] == 1e-4
+    assert narrow.attrs["contact_gap"] == 0.0 and wide.attrs["init_protocol"] == "fluid"
+    assert not (out.parent / "test_protocol@gap=0/3d/N64/phi0.600/seed1/init.data").exists()
+    for fw, fn in zip(wide.frames, narrow.frames):
+        np.testing.assert_array_equal(fw.position, fn.position)        # the same AQS run
+        assert {tuple(c) for c in fn.contacts} <= {tuple(c) for c in fw.contacts}
+    quench = (out.parent / "test_protocol@init=quench/3d/N64/phi0.600/seed1/init.data").read_text()
+    assert quench != (out / "3d/N64/phi0.600/seed1/init.data").read_text()
+    assert "| init=quench | 3D | 0.600 |" in (out / "figures/protocol.md").read_text()
 
 
 def test_density_override_and_dims(workdir):
