@@ -7,12 +7,18 @@ figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_s
 systems:
   3d:
     N: 256
-    phi: [0.56, 0.58, 0.60, 0.62, 0.63]
+    phi: [0.56, 0.58, 0.60, 0.61, 0.62, 0.63]
     seeds: [1, 2]
   2d:
     N: 1000
     phi: [0.79, 0.80, 0.82, 0.835]
     seeds: [1, 2]
+init:              # a slowly compressed fluid, unjammed below the protocol's jamming
+  protocol: fluid  # density (the protocol study: README "Shear jamming: the protocol study")
+  phi_start: {3d: 0.25, 2d: 0.40}
+  temperature: 1.0e-5
+  compress_steps: 400000
+  hold_steps: 50000
 aqs:
   dgamma: 0.002
   gamma_max: 1.0
@@ -20,13 +26,14 @@ aqs:
   ftol: 1.0e-12
   epp_tol: 1.0e-16
   maxiter: 1000000
-contacts:
-  overlap_min: 0.0
-forces:            # force balance (BCM) on every 25th strain step, mu = inf and 1
+contacts:          # the gap rule: pairs within (R_i + R_j)(1 + 1e-5) (README "The contact definition")
+  gap: 1.0e-5
+z_headline: z_all  # the Z that crosses D + 1 at the jamming strain (the protocol study)
+forces:            # force balance (BCM) on every 10th strain step (0.02 of strain), mu = inf and 1
   mu: [.inf, 1.0]
   method: dual
   solutions: 1
-  every: 25
+  every: 10
 rigidity:          # 2D: pebble game on every 5th strain step, percolation over seeds
   every: 5
 ensemble:          # steady state (strain >= 0.5): 8 solutions on every 100th step, D_ns in 3D
@@ -41,8 +48,8 @@ distributions:     # fit ranges of theta, theta_b (f / <f_c>) and gamma_g (gap h
   theta_b_range: [1.0e-4, 0.02]
   gap_range: [1.0e-4, 0.05]
   windows: 4
-overlay:           # the 2D run drawn with its rigid clusters and strong forces (the paper:
-  phi: 0.835       # phi 0.82, which carries no force solution with our networks)
+overlay:           # the 2D run drawn with its rigid clusters and strong forces (as the paper)
+  phi: 0.82
   seed: 1
 dem:               # frictional DEM validation on the last AQS frame (mu = 1)
   mu: 1.0

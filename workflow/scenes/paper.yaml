@@ -16,6 +16,12 @@ systems:
     N: 2000
     phi: [0.79, 0.80, 0.81, 0.82, 0.83, 0.835]
     seeds: 300
+init:              # as the default scene: a slowly compressed fluid
+  protocol: fluid
+  phi_start: {3d: 0.25, 2d: 0.40}
+  temperature: 1.0e-5
+  compress_steps: 400000
+  hold_steps: 50000
 aqs:
   dgamma: 0.0005
   gamma_max: 1.0
@@ -23,8 +29,9 @@ aqs:
   ftol: 1.0e-12
   epp_tol: 1.0e-16
   maxiter: 1000000
-contacts:
-  overlap_min: 0.0
+contacts:          # as the default scene: the gap rule, h_c = 1e-5
+  gap: 1.0e-5
+z_headline: z_all
 forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   mu: [.inf, 1.0]
   method: dual
