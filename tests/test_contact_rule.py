@@ -201,3 +201,35 @@ def test_fluid_initial_state_is_unjammed_and_deterministic(tmp_path, dim, N, phi
     assert again.read_text() == data.read_text()                # same seed, same state
     other, _ = _fluid_init(tmp_path / "c", dim, N, phi, 4)
     assert not np.allclose(_data_positions(other, dim)[0], pos)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("dim", [2, 3])
+def test_gap_rule_on_lammps_dumps_agrees_with_the_pair_list(tmp_path, lammps_runs, dim):
+    """Two independent contact finders on real AQS dumps past a tilt flip: h_c = 0 from
+    the positions gives exactly LAMMPS's overlapping pairs; h_c = 1e-5 contains them; a
+    negative gap or two rules at once are refused with no file left."""
+    from tests.conftest import run_cli
+
+    folder = lammps_runs[(dim, 1)]
+    args = [folder / "atoms.dump", folder / "contacts.dump", "--dim", dim]
+    paths = {}
+    for name, rule in (("overlap", []), ("gap0", ["--gap", 0]), ("gap", ["--gap", 1e-5])):
+        paths[name] = tmp_path / f"{name}.h5"
+        r = run_cli("import-lammps", *args, *rule, "-o", paths[name])
+        assert r.returncode == 0, r.stderr
+    overlap, gap0, gap = (read_network(paths[k]) for k in ("overlap", "gap0", "gap"))
+    assert overlap.attrs["contact_rule"] == "overlap" and gap.attrs["contact_rule"] == "gap"
+    assert max(abs(f.box_tilt) / f.box_lengths[0] for f in gap.frames) > 0.3
+    grew = 0
+    for fo, f0, fg in zip(overlap.frames, gap0.frames, gap.frames):
+        np.testing.assert_array_equal(f0.contacts, fo.contacts)
+        np.testing.assert_allclose(f0.branch, fo.branch, atol=1e-9)
+        assert {tuple(c) for c in fo.contacts} <= {tuple(c) for c in fg.contacts}
+        grew += fg.n_contacts - fo.n_contacts
+    assert grew >= 0
+    for bad in (["--gap", -1], ["--gap", 1e-5, "--overlap-min", 1e-9]):
+        out = tmp_path / "bad.h5"
+        r = run_cli("import-lammps", *args, *bad, "-o", out)
+        assert r.returncode == 2 and r.stderr.count("\n") == 1 and "gap" in r.stderr
+        assert not out.exists()
