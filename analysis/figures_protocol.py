@@ -3,13 +3,11 @@
 import numpy as np
 
 from analysis.atomic import atomic_path
-from analysis.figures import _pyplot, _save
+from analysis.figures import Z_LABELS, _pyplot, _save
 from analysis.figures_thresholds import MARKERS, _threshold_points
 from analysis.jamming import summarize_transitions
 from analysis.protocol_study import PAPER_S5_STEADY_Z, PAPER_S5_WINDOWS, Z_CONVENTIONS
 
-Z_LABELS = {"z": "Z, (D+1)-core (iterative)", "z_single_pass": "Z, < D+1 dropped once",
-            "z_core2": "Z, 2-core (iterative)", "z_all": "Z_all = 2C/N"}
 
 
 def _by_phi(records, setting, dim, transition):

@@ -221,13 +221,10 @@ def test_gap_rule_on_lammps_dumps_agrees_with_the_pair_list(tmp_path, lammps_run
     overlap, gap0, gap = (read_network(paths[k]) for k in ("overlap", "gap0", "gap"))
     assert overlap.attrs["contact_rule"] == "overlap" and gap.attrs["contact_rule"] == "gap"
     assert max(abs(f.box_tilt) / f.box_lengths[0] for f in gap.frames) > 0.3
-    grew = 0
     for fo, f0, fg in zip(overlap.frames, gap0.frames, gap.frames):
         np.testing.assert_array_equal(f0.contacts, fo.contacts)
         np.testing.assert_allclose(f0.branch, fo.branch, atol=1e-9)
         assert {tuple(c) for c in fo.contacts} <= {tuple(c) for c in fg.contacts}
-        grew += fg.n_contacts - fo.n_contacts
-    assert grew >= 0
     for bad in (["--gap", -1], ["--gap", 1e-5, "--overlap-min", 1e-9]):
         out = tmp_path / "bad.h5"
         r = run_cli("import-lammps", *args, *bad, "-o", out)
