@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.network import NetworkFormatError
+from analysis.io.network import NetworkFormatError
 
 
 def _parse_value(text):
@@ -33,8 +33,8 @@ def _meta(items):
 
 
 def cmd_import_lammps(args):
-    from analysis.lammps_dump import import_lammps, read_dump
-    from analysis.network import write_network
+    from analysis.io.lammps_dump import import_lammps, read_dump
+    from analysis.io.network import write_network
 
     steps = Path(args.steps) if args.steps else Path(args.atoms).with_name("steps.txt")
     dim = args.dim
@@ -53,8 +53,8 @@ def cmd_import_lammps(args):
 
 
 def cmd_info(args):
-    from analysis.contacts import contact_number
-    from analysis.network import read_network
+    from analysis.io.network import read_network
+    from analysis.observables.contacts import contact_number
 
     net = read_network(args.file)
     print(f"{args.file}: shearjam-network v{net.attrs.get('version')}, dim {net.dim}, "
@@ -69,8 +69,8 @@ def cmd_info(args):
 
 
 def cmd_series(args):
-    from analysis.network import read_network
-    from analysis.strain_series import strain_series
+    from analysis.io.network import read_network
+    from analysis.observables.strain_series import strain_series
 
     series = strain_series(read_network(args.network))
     series.write_csv(args.output)
@@ -107,10 +107,10 @@ def _parse_frames(text, n_frames, where):
 
 
 def cmd_forces(args):
-    from analysis.equilibrium import ForceInputError
-    from analysis.force_ensemble import frame_forces
-    from analysis.forces_io import write_forces
-    from analysis.network import read_network
+    from analysis.forces.ensemble import frame_forces
+    from analysis.forces.equilibrium import ForceInputError
+    from analysis.io.force_file import write_forces
+    from analysis.io.network import read_network
 
     if args.solutions < 1:
         raise NetworkFormatError(f"--solutions {args.solutions}: expected >= 1")
@@ -151,10 +151,10 @@ def cmd_forces(args):
 
 
 def cmd_rigidity(args):
-    from analysis.forces_io import read_forces
-    from analysis.network import read_network
-    from analysis.rigidity import rigidity, sliding_contacts
-    from analysis.rigidity_io import write_rigidity
+    from analysis.io.force_file import read_forces
+    from analysis.io.network import read_network
+    from analysis.io.rigidity_file import write_rigidity
+    from analysis.rigidity.clusters import rigidity, sliding_contacts
 
     full = read_network(args.network)
     if full.dim != 2:
@@ -193,9 +193,9 @@ def cmd_rigidity(args):
 def cmd_percolation(args):
     import json
 
-    from analysis.percolation_stats import percolation_statistics
-    from analysis.rigidity_io import read_rigidity
-    from analysis.strain_series import read_series_csv
+    from analysis.io.rigidity_file import read_rigidity
+    from analysis.observables.strain_series import read_series_csv
+    from analysis.rigidity.percolation_stats import percolation_statistics
 
     if len(args.rigidity) != len(args.series):
         raise NetworkFormatError(f"{len(args.rigidity)} rigidity files but {len(args.series)} --series files")
@@ -212,7 +212,7 @@ def cmd_percolation(args):
     st = percolation_statistics(runs)
     out = Path(args.output_dir)
     out.mkdir(parents=True, exist_ok=True)
-    from analysis.atomic import atomic_path
+    from analysis.io.atomic import atomic_path
 
     def table(path, header, rows):
         with atomic_path(path) as tmp:

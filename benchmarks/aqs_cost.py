@@ -23,8 +23,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from analysis.contacts import contact_number  # noqa: E402
-from analysis.lammps_dump import import_lammps  # noqa: E402
+from analysis.io.lammps_dump import import_lammps  # noqa: E402
+from analysis.observables.contacts import contact_number  # noqa: E402
 
 T = ROOT / "lammps_inputs"
 WRAP = ROOT / "workflow/scripts/run_lammps.py"

@@ -15,9 +15,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from analysis.equilibrium import contact_basis, split  # noqa: E402
-from analysis.force_balance import ForceBalance, random_guess  # noqa: E402
-from analysis.network import read_network  # noqa: E402
+from analysis.forces.balance import ForceBalance, random_guess  # noqa: E402
+from analysis.forces.equilibrium import contact_basis, split  # noqa: E402
+from analysis.io.network import read_network  # noqa: E402
 
 
 def main():

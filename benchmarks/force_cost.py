@@ -28,9 +28,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from analysis.equilibrium import contact_basis, contact_force_magnitude, max_residual  # noqa: E402
-from analysis.force_balance import ForceBalance, random_guess  # noqa: E402
-from analysis.network import read_network  # noqa: E402
+from analysis.forces.balance import ForceBalance, random_guess  # noqa: E402
+from analysis.forces.equilibrium import (  # noqa: E402
+    contact_basis,
+    contact_force_magnitude,
+    max_residual,
+)
+from analysis.io.network import read_network  # noqa: E402
 
 
 def cvxpy_model(basis, M, mu, guess):

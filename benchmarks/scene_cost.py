@@ -7,7 +7,7 @@ Every per-run rule writes a Snakemake benchmark file (results/<scene>/<dim>/N*/p
 benchmarks/<rule>.tsv, column s = wall seconds of a one-core job).  For each rule and
 system the measured seconds are divided by the job's work units in the measured scene
 (frames solved x solutions, strain steps, MD steps ...) and by N^a, then multiplied by the
-target scene's units and N^a.  The exponents a are measured elsewhere (README,
+target scene's units and N^a.  The exponents a are measured elsewhere (docs/performance.md,
 "Performance"): AQS s/step N = 256 -> 2000: x 8.5 (a = 1.04); dual force balance 0.08 s ->
 0.96 s (a = 1.2); the dense SVD of M for D_ns (3D ensembles) and the null-space method:
 a = 3 (LAPACK, one per frame); the direct method a = 1.5 (L-BFGS-B iterations grow with N);

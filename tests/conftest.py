@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis.network import Frame, Network
+from analysis.io.network import Frame, Network
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATES = ROOT / "lammps_inputs"

@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from analysis.lattices import diluted_triangular, frame_from_positions  # noqa: F401
+from analysis.io.arrays import network_frame  # noqa: F401
+from analysis.rigidity.lattices import diluted_triangular  # noqa: F401
 
 
 def triangular_lattice(nx=6, ny=6, radius=0.51):
@@ -16,7 +17,7 @@ def fcc_lattice(n=3, a=1.0, radius=None):
     cell = np.array([[0, 0, 0], [0.5, 0.5, 0], [0.5, 0, 0.5], [0, 0.5, 0.5]])
     grid = np.array([[i, j, k] for i in range(n) for j in range(n) for k in range(n)])
     pos = (grid[:, None, :] + cell[None]).reshape(-1, 3) * a
-    return frame_from_positions(pos, radius, [n * a] * 3)
+    return network_frame(pos, radius, [n * a] * 3)
 
 
 def ring(n, radius=0.5, overlap=1e-3, box=50.0):
@@ -25,7 +26,7 @@ def ring(n, radius=0.5, overlap=1e-3, box=50.0):
     R = side / (2 * np.sin(np.pi / n))
     ang = 2 * np.pi * np.arange(n) / n
     pos = box / 2 + R * np.column_stack([np.cos(ang), np.sin(ang)])
-    return frame_from_positions(pos, radius, [box, box])
+    return network_frame(pos, radius, [box, box])
 
 
 def zigzag_chain(n=8, theta=np.radians(20), radius=0.5, overlap=1e-3, ly=20.0):
@@ -38,10 +39,10 @@ def zigzag_chain(n=8, theta=np.radians(20), radius=0.5, overlap=1e-3, ly=20.0):
     d = 2 * radius - overlap
     c, h = d * np.cos(theta), d * np.sin(theta)
     pos = np.column_stack([np.arange(n) * c + 0.1, ly / 2 + (np.arange(n) % 2) * h])
-    return frame_from_positions(pos, radius, [n * c, ly])
+    return network_frame(pos, radius, [n * c, ly])
 
 
 def pair(dim=2, overlap=0.01, box=10.0):
     x = np.full((2, dim), box / 2)
     x[1, 0] += 1.0 - overlap
-    return frame_from_positions(x, 0.5, [box] * dim)
+    return network_frame(x, 0.5, [box] * dim)

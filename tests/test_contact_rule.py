@@ -5,12 +5,19 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.contacts import contact_number, gap_contacts, rattlers
-from analysis.equilibrium import contact_basis, equilibrium_matrix
-from analysis.force_balance import ForceBalance, random_guess
-from analysis.geometry import box_matrix, minimum_image
-from analysis.lattices import diluted_triangular
-from analysis.network import Frame, Network, NetworkFormatError, read_network, write_network
+from analysis.forces.balance import ForceBalance, random_guess
+from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
+from analysis.io.geometry import box_matrix, minimum_image
+from analysis.io.neighbours import gap_contacts
+from analysis.io.network import (
+    Frame,
+    Network,
+    NetworkFormatError,
+    read_network,
+    write_network,
+)
+from analysis.observables.contacts import contact_number, rattlers
+from analysis.rigidity.lattices import diluted_triangular
 from tests.conftest import TEMPLATES, run_lammps
 
 H_C = 1e-4

@@ -1,6 +1,6 @@
 import numpy as np
 
-from analysis.contacts import contact_number, rattlers
+from analysis.observables.contacts import contact_number, rattlers
 
 
 def test_iterative_rattler_removal_2d():

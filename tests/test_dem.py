@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from analysis.equilibrium import contact_basis, from_lab, particle_residuals
-from analysis.force_ensemble import frame_forces
-from analysis.lammps_dump import import_lammps
-from analysis.dem_compare import compare_dem, lost_contacts
+from analysis.forces.ensemble import frame_forces
+from analysis.forces.equilibrium import contact_basis, from_lab, particle_residuals
+from analysis.io.lammps_dump import import_lammps
+from analysis.observables.dem_compare import compare_dem, lost_contacts
 from tests.conftest import TEMPLATES, run_lammps
 
 pytestmark = pytest.mark.slow
@@ -83,7 +83,7 @@ def test_dem_forces_balance_obey_coulomb_and_match_bcm(lammps_runs, tmp_path, di
 def test_dem_shear_protocol_frames_are_consistent(lammps_runs, tmp_path):
     """The shear protocol's frames import as valid networks (positions, Lees-Edwards box
     and branch vectors of one state), strain grows by dgamma_out, Coulomb holds."""
-    from analysis.strain_series import strain_series
+    from analysis.observables.strain_series import strain_series
     src = lammps_runs[(3, 1)]
     args = ["-in", TEMPLATES / "dem_shear.lmp", "-var", "dim", 3, "-var", "data", src / "init.data",
             "-var", "contacts_model", TEMPLATES / "dem_contacts.lmp", "-var", "row", TEMPLATES / "dem_row.lmp",
@@ -91,7 +91,7 @@ def test_dem_shear_protocol_frames_are_consistent(lammps_runs, tmp_path):
     r = run_lammps(tmp_path, ["atoms.dump", "contacts.dump", "steps.txt"], *args)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     net = import_lammps(tmp_path / "atoms.dump", tmp_path / "contacts.dump", tmp_path / "steps.txt", 3)
-    from analysis.network import validate_network
+    from analysis.io.network import validate_network
     validate_network(net)
     np.testing.assert_allclose([f.strain for f in net.frames], [0, 0.01, 0.02, 0.03, 0.04])
     for f in net.frames:
@@ -104,7 +104,11 @@ def test_dem_shear_protocol_frames_are_consistent(lammps_runs, tmp_path):
 def test_inertial_number_tells_rate_made_stress_from_a_jammed_one():
     """Bagnold stress P = rho (rate d)^2 / I0^2 gives the same I0 at every rate (flowing:
     never quasistatic); an elastic, rate-independent P gives I proportional to the rate."""
-    from analysis.jamming import QUASISTATIC_I, inertial_number, quasistatic_transition
+    from analysis.observables.jamming import (
+        QUASISTATIC_I,
+        inertial_number,
+        quasistatic_transition,
+    )
 
     rho, d, I0 = 6 / np.pi, 1.0, 0.05
     for rate in (1e-2, 1e-3, 1e-4):

@@ -6,15 +6,23 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.equilibrium import (ForceInputError, contact_basis, contact_force_magnitude,
-                                  equilibrium_matrix, force_on_i, from_lab, particle_residuals,
-                                  pressure_tensor, split)
-from analysis.force_balance import ForceBalance, null_space_dimension, random_guess
-from analysis.force_ensemble import frame_forces, mean_pairwise_angle
-from analysis.forces_io import read_forces
-from analysis.friction import Friction
-from analysis.lammps_dump import import_lammps
-from analysis.network import Network, read_network, write_network
+from analysis.forces.balance import ForceBalance, null_space_dimension, random_guess
+from analysis.forces.ensemble import frame_forces, mean_pairwise_angle
+from analysis.forces.equilibrium import (
+    ForceInputError,
+    contact_basis,
+    contact_force_magnitude,
+    equilibrium_matrix,
+    force_on_i,
+    from_lab,
+    particle_residuals,
+    pressure_tensor,
+    split,
+)
+from analysis.forces.friction import Friction
+from analysis.io.force_file import read_forces
+from analysis.io.lammps_dump import import_lammps
+from analysis.io.network import Network, read_network, write_network
 from tests.conftest import ROOT, run_cli
 from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
 
@@ -285,11 +293,11 @@ def test_extreme_friction_coefficients(lammps_runs, dim, mu):
 
 def test_rattlers_dangling_contacts_and_disconnected_clusters():
     """A self-stressed wrapping chain, a separate pair and a disc dangling on the chain."""
-    from tests.networks import frame_from_positions
+    from tests.networks import network_frame
     chain = zigzag_chain(8, np.radians(20))
     extra = np.array([[2.0, 2.0], [2.99, 2.0]])                 # a pair far away
     top = chain.position[1] + [0.0, 0.99]                       # dangling on one chain disc
-    frame = frame_from_positions(np.vstack([chain.position, extra, top]), 0.5, chain.box_lengths)
+    frame = network_frame(np.vstack([chain.position, extra, top]), 0.5, chain.box_lengths)
     basis = contact_basis(frame)
     for method in ("dual", "cone", "nullspace"):
         sol = ForceBalance(basis, mu=1.0, method=method).solve(random_guess(basis, 1.0, np.random.default_rng(0)))
@@ -300,9 +308,9 @@ def test_rattlers_dangling_contacts_and_disconnected_clusters():
 
 
 def test_nearly_collinear_chain_is_unjammed_without_nan():
-    from tests.networks import frame_from_positions
+    from tests.networks import network_frame
     x = np.array([[10.0, 10.0], [10.99, 10.0 + 1e-7], [11.98, 10.0]])
-    basis = contact_basis(frame_from_positions(x, 0.5, [30.0, 30.0]))
+    basis = contact_basis(network_frame(x, 0.5, [30.0, 30.0]))
     for method in ("dual", "cone", "nullspace", "direct"):
         sol = ForceBalance(basis, mu=INF, method=method).solve(random_guess(basis, INF, np.random.default_rng(1)))
         assert sol.status in ("unjammed", "numerical-failure"), (method, sol.status)
@@ -346,7 +354,7 @@ def test_cli_writes_solutions_and_statuses(lammps_runs, tmp_path):
             assert f["normal"].shape[0] == 3 and f["attrs"]["rel_residual"] <= 1e-12
     with h5py.File(out) as h5:
         assert h5["frames/1/forces/tangential"].shape[2] == 2
-    from analysis.force_series import force_series
+    from analysis.observables.force_series import force_series
     fs = force_series(out)
     for k, f in enumerate(frames):
         if f["attrs"]["status"] == "solved":
@@ -396,7 +404,7 @@ def test_friction_sets_and_projection():
     rng = np.random.default_rng(0)
     f = rng.normal(size=(1000, 3))
     fr = Friction(3, 0.7)
-    from analysis.friction import project_cone
+    from analysis.forces.friction import project_cone
     p = project_cone(f, 0.7)
     assert np.all(fr.distance(p) < 1e-12)
     np.testing.assert_allclose(np.linalg.norm(f - p, axis=1), fr.distance(f), atol=1e-12)

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from analysis.geometry import box_matrix, image_shift, minimum_image
+from analysis.io.geometry import box_matrix, image_shift, minimum_image
 from tests.conftest import two_disc_frame
 
 

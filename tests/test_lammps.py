@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from analysis.geometry import image_shift, minimum_image
-from analysis.lammps_dump import import_lammps, read_steps
+from analysis.io.geometry import image_shift, minimum_image
+from analysis.io.lammps_dump import import_lammps, read_steps
 from tests.conftest import TEMPLATES, aqs_run, run_lammps
 
 pytestmark = pytest.mark.slow

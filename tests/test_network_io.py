@@ -2,7 +2,7 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.network import Network, NetworkFormatError, read_network, write_network
+from analysis.io.network import Network, NetworkFormatError, read_network, write_network
 from tests.conftest import run_cli, two_disc_frame
 
 

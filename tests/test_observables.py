@@ -6,21 +6,24 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-
-from analysis.contacts import fabric_anisotropy
-from analysis.ensemble_stats import null_space_zero, random_angle_baseline
-from analysis.equilibrium import stress_anisotropy
-from analysis.force_distribution import force_distribution
-from analysis.geometry import minimum_image
-from analysis.jamming import isostatic_transition, jamming_transition
-from analysis.lattices import frame_from_positions
-from analysis.neighbours import pairs_within
-from analysis.pair_correlation import gap_statistics, gaps, radial_distribution
-from analysis.power_law import fit_power_law, sample_power_law
-from analysis.stability import StabilityRow, marginal_strain, strain_windows
-from analysis.stress_correlation import stress_correlation
 from networks import fcc_lattice, triangular_lattice
 
+from analysis.forces.equilibrium import stress_anisotropy
+from analysis.io.geometry import minimum_image
+from analysis.io.neighbours import pairs_within
+from analysis.observables.contacts import fabric_anisotropy
+from analysis.observables.ensemble_stats import null_space_zero, random_angle_baseline
+from analysis.observables.force_distribution import force_distribution
+from analysis.observables.jamming import isostatic_transition, jamming_transition
+from analysis.observables.pair_correlation import (
+    gap_statistics,
+    gaps,
+    radial_distribution,
+)
+from analysis.observables.power_law import fit_power_law, sample_power_law
+from analysis.observables.stability import StabilityRow, marginal_strain, strain_windows
+from analysis.observables.stress_correlation import stress_correlation
+from analysis.io.arrays import network_frame
 
 # --- power laws -----------------------------------------------------------------------
 
@@ -114,7 +117,7 @@ def test_lattice_g_first_shell_integrates_to_coordination(frame, z):
 def test_gaps_are_exact_in_float64_far_from_the_origin():
     h_true = 3e-8                   # below float32's resolution at coordinates ~ 40
     x = np.array([[40.0, 40.0], [40.0 + 1.0 * (1 + h_true), 40.0], [43.0, 41.5]])
-    frame = frame_from_positions(x, [0.5, 0.5, 0.5], [50.0, 50.0])
+    frame = network_frame(x, [0.5, 0.5, 0.5], [50.0, 50.0])
     h = gaps(frame, 1e-3)
     assert h.size == 1 and h[0] == pytest.approx(h_true, rel=1e-6)
 
@@ -127,7 +130,7 @@ def test_gap_exponent_of_a_lattice_with_power_law_gaps():
     x[0::2, 0] = 3.0 * np.arange(h.size) % 300 + 1
     x[0::2, 1] = 3.0 * (np.arange(h.size) // 100) + 1
     x[1::2] = x[0::2] + np.column_stack([1.0 + h, np.zeros(h.size)])
-    # only positions, radii and the box matter (frame_from_positions' contact search is O(N^2))
+    # only positions, radii and the box matter: a Frame is not needed
     frame = SimpleNamespace(position=x, radius=np.full(len(x), 0.5), box_lengths=np.array([300.0, 123.0]),
                             box_tilt=0.0, n_particles=len(x))
     stats = gap_statistics([frame], gap_range=(1e-5, 0.05))

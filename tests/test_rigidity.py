@@ -5,12 +5,12 @@ import itertools
 import numpy as np
 import pytest
 
-from analysis.network import Network, write_network
-from analysis.pebble_game import pebble_game
-from analysis.rigidity import rigidity
-from analysis.rigidity_io import read_rigidity
+from analysis.io.network import Network, write_network
+from analysis.io.rigidity_file import read_rigidity
+from analysis.rigidity.clusters import rigidity
+from analysis.rigidity.pebble_game import pebble_game
 from tests.conftest import run_cli
-from tests.networks import diluted_triangular, frame_from_positions
+from tests.networks import diluted_triangular, network_frame
 
 
 def bonds_of(contacts):
@@ -123,7 +123,7 @@ def _strip(tilt):
     xs = np.arange(10.0)
     pos = np.vstack([np.column_stack([xs, np.full(10, 5.0)]),
                      np.column_stack([xs + 0.5, np.full(10, 5.0 + np.sqrt(3) / 2)])])
-    return frame_from_positions(pos, 0.505, [10.0, 20.0], box_tilt=tilt)
+    return network_frame(pos, 0.505, [10.0, 20.0], box_tilt=tilt)
 
 
 @pytest.mark.parametrize("tilt", [0.0, 3.0])
@@ -139,7 +139,7 @@ def test_strip_wraps_x_not_y_by_every_definition(tilt):
 def test_ring_wrapping_x_is_floppy_once_corrected():
     """Three discs in a ring through the x boundary: 6 bonds = 3n - 3, so the count calls
     them rigid; a cluster that wraps cannot rotate and needs 3n - 2: floppy."""
-    frame = frame_from_positions([[0.5, 5.0], [1.49, 5.0], [2.48, 5.0]], 0.5, [2.97, 10.0])
+    frame = network_frame([[0.5, 5.0], [1.49, 5.0], [2.48, 5.0]], 0.5, [2.97, 10.0])
     assert frame.n_contacts == 3
     r = rigidity(frame)
     assert r.n_clusters == 1 and r.cluster_wraps[0] and r.n_redundant == 0
@@ -180,8 +180,8 @@ def test_percolation_probability_across_configurations(tmp_path):
     """Frames of growing Z (dilution 0.40 -> 0.70) for 3 'seeds': P(rigid, all) rises
     from 0 to 1 and crosses 1/2 between the Z of the frames that bracket it."""
     import csv
-    import json
     import dataclasses
+    import json
     keeps = np.linspace(0.40, 0.70, 7)
     rig, ser = [], []
     for seed in range(3):

@@ -3,15 +3,19 @@
 import csv
 import re
 import shutil
+import os
+import signal
 import subprocess
+import time
 
 import numpy as np
 import pytest
 
-from analysis.contacts import contact_number
-from analysis.forces_io import read_forces
-from analysis.network import read_network
-from analysis.rigidity_io import read_rigidity
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.io.rigidity_file import read_rigidity
+from analysis.observables.contacts import contact_number
+from analysis.observables.strain_series import read_series_csv
 from tests.conftest import ROOT
 
 pytestmark = pytest.mark.slow
@@ -36,7 +40,7 @@ def job_counts(dry_run_output):
 def workdir(tmp_path_factory):
     """A copy of the workflow (no results) to run in."""
     d = tmp_path_factory.mktemp("wf")
-    for name in ("Snakefile", "workflow", "lammps_inputs"):
+    for name in ("Snakefile", "workflow", "lammps_inputs", "profiles"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, d / name)
     return d
@@ -122,6 +126,55 @@ def test_report_collects_the_figures(workdir, test_scene_run):
     assert "ERROR/" not in r.stdout + r.stderr          # every caption is valid reStructuredText
     html = (workdir / "report.html").read_text(errors="replace")
     assert len(html) > 100_000 and "marginal_stability_3d.png" in html
+
+
+def _tables_without_timings(folder):
+    """{figure table: its rows without wall-time columns} (timings differ run to run)."""
+    out = {}
+    for path in sorted(folder.glob("*.csv")):
+        with open(path) as fh:
+            rows = list(csv.reader(fh))
+        keep = [k for k, name in enumerate(rows[0]) if "time" not in name and "seconds" not in name]
+        out[path.name] = [[row[k] for k in keep] for row in rows]
+    return out
+
+
+def test_a_scene_killed_mid_run_recovers_after_unlock_with_the_same_command(workdir, test_scene_run):
+    """SIGKILL to Snakemake and its jobs (a lost node) while one run is being remade;
+    `snakemake --unlock`, then the README's command: every file validates, nothing a
+    killed job was writing is left behind, and the figures' tables equal the
+    uninterrupted run's."""
+    command = ["snakemake", "--cores", "2", "--configfile", "workflow/scenes/test.yaml"]
+    uninterrupted = _tables_without_timings(test_scene_run / "figures")
+    run = test_scene_run / "3d/N64/phi0.620/seed2"
+    shutil.rmtree(run)
+    shutil.rmtree(test_scene_run / "figures")
+    proc = subprocess.Popen(command, cwd=workdir, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 300
+    # kill while a job of the remade run is writing (LAMMPS's folder or a .part file)
+    while not any(p.name.startswith(".") for p in run.glob("*")) if run.exists() else True:
+        assert proc.poll() is None and time.monotonic() < deadline, "the run ended before the kill"
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    locked = subprocess.run(command, cwd=workdir, capture_output=True, text=True)
+    assert locked.returncode != 0 and "--unlock" in locked.stderr + locked.stdout
+    assert snakemake(workdir, "--unlock").returncode == 0
+    r = subprocess.run(command, cwd=workdir, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "workflow specific profile profiles/default" in r.stderr
+    assert not [p for p in test_scene_run.rglob(".*") if p.name.startswith((".lammps-",)) or p.suffix == ".part"]
+    for path in test_scene_run.rglob("*.h5"):
+        if path.name == "network.h5":
+            read_network(path)
+        elif path.name.startswith(("forces", "ensemble", "methods")):
+            read_forces(path)
+        elif path.name.startswith("rigidity"):
+            read_rigidity(path)
+    for path in test_scene_run.rglob("series.csv"):
+        read_series_csv(path)
+    assert _tables_without_timings(test_scene_run / "figures") == uninterrupted
 
 
 def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):

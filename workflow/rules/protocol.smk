@@ -1,4 +1,4 @@
-# The protocol study (README "Shear jamming: the protocol study"): each setting is a run
+# The protocol study (docs/shear_jamming.md): each setting is a run
 # variant of the scene (common.smk) built by the ordinary rules; this rule collects the
 # strain series, the mu = inf force files and the benchmark files into one figure and
 # two tables.

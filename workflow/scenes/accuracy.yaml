@@ -1,4 +1,4 @@
-# What accuracy costs in time (README "What accuracy costs"): every knob of the pipeline
+# What accuracy costs in time (docs/performance.md, "What accuracy costs"): every knob of the pipeline
 # swept around the scene's own settings, each point measured by the workflow.
 #   snakemake --cores 2 --configfile workflow/scenes/accuracy.yaml
 # Each sweep entry is a run variant: results/accuracy@KEY=VALUE,.../<dim>/N/phi/seed/...

@@ -14,7 +14,7 @@ systems:
     phi: [0.79, 0.80, 0.82, 0.835]
     seeds: [1, 2]
 init:              # a slowly compressed fluid, unjammed below the protocol's jamming
-  protocol: fluid  # density (the protocol study: README "Shear jamming: the protocol study")
+  protocol: fluid  # density (the protocol study: docs/shear_jamming.md)
   phi_start: {3d: 0.25, 2d: 0.40}
   temperature: 1.0e-5
   compress_steps: 400000
@@ -26,7 +26,7 @@ aqs:
   ftol: 1.0e-12
   epp_tol: 1.0e-16
   maxiter: 1000000
-contacts:          # the gap rule: pairs within (R_i + R_j)(1 + 1e-5) (README "The contact definition")
+contacts:          # the gap rule: pairs within (R_i + R_j)(1 + 1e-5) (docs/lammps.md, "The contact definition")
   gap: 1.0e-5
 z_headline: z_all  # the Z that crosses D + 1 at the jamming strain (the protocol study)
 forces:            # force balance (BCM) on every 10th strain step (0.02 of strain), mu = inf and 1

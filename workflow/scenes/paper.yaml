@@ -1,5 +1,5 @@
 # The paper's sizes and sample counts (Methods): for a cluster, not for CI.
-#   snakemake --configfile workflow/scenes/paper.yaml --workflow-profile workflow/profiles/slurm
+#   snakemake --configfile workflow/scenes/paper.yaml --workflow-profile slurm
 # 3D: N = 256 and 2000 (this scene: 2000), 5-10 samples, phi 0.55-0.63.
 # 2D: N = 2000 ... 10^6; 300 configurations at N = 2000 (scale seeds/N by hand for
 # the larger sizes: one N per scene file).

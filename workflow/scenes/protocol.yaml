@@ -1,4 +1,4 @@
-# The protocol study (README "Shear jamming: the protocol study"): which contact rule,
+# The protocol study (docs/shear_jamming.md): which contact rule,
 # initial state, strain step and stopping rule give a shear-jamming strain, and how the
 # answer depends on each choice.
 #   snakemake --cores 2 --configfile workflow/scenes/protocol.yaml

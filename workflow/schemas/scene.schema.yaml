@@ -21,7 +21,7 @@ properties:
              dem_shear, accuracy, protocol]
     description: >
       Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
-      numbers; the README's figure table says what each shows and which paper figure it
+      numbers; docs/results.md's figure table says what each shows and which paper figure it
       reproduces.  z_stress: Z and LAMMPS shear stress vs strain; force_strain: Z, BCM
       shear stress and <f_c> vs strain per mu (needs forces); phase_diagram: jamming,
       Z = D + 1, DEM and (2D) rigidity-percolation strains vs phi (needs forces);
@@ -58,7 +58,7 @@ properties:
     default: z
     description: >
       the Z convention of the Z curves and of the "Z = D + 1" strain of the phase diagram
-      (README "Z conventions"): z = (D+1)-core (particles with < D + 1 contacts removed
+      (docs/lammps.md, "Z conventions"): z = (D+1)-core (particles with < D + 1 contacts removed
       iteratively), z_single_pass = those dropped once, z_core2 = 2-core, z_all = 2C/N
   init:
     type: object
@@ -114,7 +114,7 @@ properties:
         minimum: 0
         description: >
           gap rule instead of the overlap rule - a pair is a contact when
-          |r_ij| < (r_i + r_j)(1 + gap), from the stored positions (README "The contact definition")
+          |r_ij| < (r_i + r_j)(1 + gap), from the stored positions (docs/lammps.md, "The contact definition")
   forces:
     type: object
     additionalProperties: false

@@ -6,9 +6,15 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.accuracy import (aqs_record, benchmark_seconds, contacts_record, forces_record,
-                               rigidity_record, solutions_records)
-from analysis.figures_accuracy import accuracy_figure
+from analysis.figures.accuracy import accuracy_figure
+from analysis.observables.accuracy import (
+    aqs_record,
+    benchmark_seconds,
+    contacts_record,
+    forces_record,
+    rigidity_record,
+    solutions_records,
+)
 
 inp, par = snakemake.input, snakemake.params
 runs = par.runs

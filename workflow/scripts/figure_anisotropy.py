@@ -3,11 +3,11 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import group_by_density, mean_by_density
-from analysis.figures_forces import anisotropy_figure
-from analysis.force_series import force_series
-from analysis.jamming import isostatic_transition, summarize_transitions
-from analysis.strain_series import read_series_csv
+from analysis.figures.common import group_by_density, mean_by_density
+from analysis.figures.forces import anisotropy_figure
+from analysis.observables.force_series import force_series
+from analysis.observables.jamming import isostatic_transition, summarize_transitions
+from analysis.observables.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]

@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.dem_compare import compare_dem
-from analysis.figures import dem_figure
-from analysis.forces_io import read_forces
-from analysis.network import read_network
+from analysis.figures.strain import dem_figure
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.observables.dem_compare import compare_dem
 
 comparisons = []
 for net_path, forces_path in zip(snakemake.input.networks, snakemake.input.forces):

@@ -5,11 +5,11 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.ensemble_stats import null_space_zero, random_angle_baseline
-from analysis.figures import group_by_density
-from analysis.figures_forces import ensemble_figure
-from analysis.force_ensemble import mean_pairwise_angle
-from analysis.forces_io import read_forces
+from analysis.figures.common import group_by_density
+from analysis.figures.forces import ensemble_figure
+from analysis.forces.ensemble import mean_pairwise_angle
+from analysis.io.force_file import read_forces
+from analysis.observables.ensemble_stats import null_space_zero, random_angle_baseline
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]

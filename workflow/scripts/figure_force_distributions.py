@@ -3,13 +3,16 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import group_by_density
-from analysis.figures_forces import force_distributions_figure
-from analysis.force_distribution import force_distribution, solved_magnitudes
-from analysis.forces_io import read_forces
-from analysis.network import read_network
-from analysis.pair_correlation import gap_statistics
-from analysis.stability import StabilityRow
+from analysis.figures.common import group_by_density
+from analysis.figures.forces import force_distributions_figure
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.observables.force_distribution import (
+    force_distribution,
+    solved_magnitudes,
+)
+from analysis.observables.pair_correlation import gap_statistics
+from analysis.observables.stability import StabilityRow
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]

@@ -3,9 +3,9 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import force_strain_figure
-from analysis.force_series import force_series
-from analysis.strain_series import read_series_csv
+from analysis.figures.strain import force_strain_figure
+from analysis.observables.force_series import force_series
+from analysis.observables.strain_series import read_series_csv
 
 series = [read_series_csv(p) for p in snakemake.input.series]
 n = len(series)

@@ -5,16 +5,24 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import group_by_density
-from analysis.figures_thresholds import marginal_stability_figure
-from analysis.force_distribution import force_distribution, solved_magnitudes
-from analysis.forces_io import read_forces
-from analysis.jamming import Transition, isostatic_transition, jamming_transition, summarize_transitions
-from analysis.network import read_network
-from analysis.pair_correlation import gap_statistics
-from analysis.stability import StabilityRow, marginal_strain, strain_windows
-from analysis.force_series import force_series
-from analysis.strain_series import read_series_csv
+from analysis.figures.common import group_by_density
+from analysis.figures.thresholds import marginal_stability_figure
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.observables.force_distribution import (
+    force_distribution,
+    solved_magnitudes,
+)
+from analysis.observables.force_series import force_series
+from analysis.observables.jamming import (
+    Transition,
+    isostatic_transition,
+    jamming_transition,
+    summarize_transitions,
+)
+from analysis.observables.pair_correlation import gap_statistics
+from analysis.observables.stability import StabilityRow, marginal_strain, strain_windows
+from analysis.observables.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]

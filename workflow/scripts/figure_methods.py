@@ -3,9 +3,9 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import group_by_density
-from analysis.figures_forces import methods_figure
-from analysis.forces_io import read_forces
+from analysis.figures.common import group_by_density
+from analysis.figures.forces import methods_figure
+from analysis.io.force_file import read_forces
 
 phis = [float(p) for p in snakemake.params.phis]
 by_method = {}

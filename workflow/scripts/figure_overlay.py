@@ -5,12 +5,12 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures_rigidity import overlay_figure
-from analysis.force_distribution import force_magnitudes
-from analysis.forces_io import read_forces
-from analysis.network import read_network
-from analysis.rigidity_io import read_rigidity
-from analysis.strain_series import read_series_csv
+from analysis.figures.rigidity import overlay_figure
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.io.rigidity_file import read_rigidity
+from analysis.observables.force_distribution import force_magnitudes
+from analysis.observables.strain_series import read_series_csv
 
 _, rig_frames = read_rigidity(snakemake.input.rigidity)
 _, force_frames = read_forces(snakemake.input.forces)

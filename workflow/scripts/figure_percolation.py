@@ -3,8 +3,8 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures_rigidity import percolation_figure
-from analysis.strain_series import read_series_csv
+from analysis.figures.rigidity import percolation_figure
+from analysis.observables.strain_series import read_series_csv
 
 phis = [float(p) for p in snakemake.params.phis]
 by_phi = {phi: dict(strain=read_series_csv(s), z=read_series_csv(z), sizes=read_series_csv(n))

@@ -4,12 +4,18 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import Z_LABELS, group_by_density
-from analysis.figures_thresholds import phase_diagram_figure
-from analysis.force_series import force_series
-from analysis.jamming import (Transition, dem_inertial_number, isostatic_transition, jamming_transition,
-                              quasistatic_transition, summarize_transitions)
-from analysis.strain_series import read_series_csv
+from analysis.figures.common import Z_LABELS, group_by_density
+from analysis.figures.thresholds import phase_diagram_figure
+from analysis.observables.force_series import force_series
+from analysis.observables.jamming import (
+    Transition,
+    dem_inertial_number,
+    isostatic_transition,
+    jamming_transition,
+    quasistatic_transition,
+    summarize_transitions,
+)
+from analysis.observables.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]

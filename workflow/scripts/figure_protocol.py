@@ -1,12 +1,12 @@
-# Snakemake script: the protocol study's figure and tables (analysis.protocol_study).
+# Snakemake script: the protocol study's figure and tables (analysis.observables.protocol_study).
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures_protocol import protocol_figure
-from analysis.force_series import force_series
-from analysis.jamming import jamming_transition, summarize_transitions
-from analysis.protocol_study import run_record, summarize
+from analysis.figures.protocol import protocol_figure
+from analysis.observables.force_series import force_series
+from analysis.observables.jamming import jamming_transition, summarize_transitions
+from analysis.observables.protocol_study import run_record, summarize
 
 runs = snakemake.params.runs
 bench = list(snakemake.input.bench)

@@ -5,13 +5,18 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.equilibrium import contact_basis, force_on_i, from_lab
-from analysis.figures import group_by_density
-from analysis.figures_forces import stress_correlation_figure
-from analysis.forces_io import read_forces
-from analysis.network import read_network
-from analysis.stress_correlation import (PLANES, StressCorrelation, bond_stress, contact_points,
-                                         stress_correlation)
+from analysis.figures.common import group_by_density
+from analysis.figures.forces import stress_correlation_figure
+from analysis.forces.equilibrium import contact_basis, force_on_i, from_lab
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.observables.stress_correlation import (
+    PLANES,
+    StressCorrelation,
+    bond_stress,
+    contact_points,
+    stress_correlation,
+)
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]

@@ -3,8 +3,8 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures import z_stress_figure
-from analysis.strain_series import read_series_csv
+from analysis.figures.strain import z_stress_figure
+from analysis.observables.strain_series import read_series_csv
 
 series = [read_series_csv(p) for p in snakemake.input.series]
 z_stress_figure(series, [float(p) for p in snakemake.params.phis],

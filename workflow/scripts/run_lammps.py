@@ -43,7 +43,12 @@ def main():
     outdir.mkdir(parents=True, exist_ok=True)
     log = Path(args.log)
     log.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=".lammps-", dir=outdir))
+    # the folder is named after the outputs: a killed earlier attempt at the same outputs
+    # (only one job writes them at a time) left its folder behind, removed here
+    prefix = ".lammps-" + "+".join(sorted(Path(name).name for name in args.outputs)) + "-"
+    for stale in outdir.glob(prefix + "*"):
+        shutil.rmtree(stale, ignore_errors=True)
+    tmp = Path(tempfile.mkdtemp(prefix=prefix, dir=outdir))
     tmp_log = tmp / "log.lammps"
     cmd = shlex.split(args.launch) + lammps_args + [
         "-var", "outdir", str(tmp), "-log", str(tmp_log), "-screen", "none"]

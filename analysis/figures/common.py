@@ -1,0 +1,66 @@
+"""What every figure module shares: pyplot without a display, atomic saving of a figure
+and its table, grouping runs by density, the labels of the Z conventions."""
+
+import csv
+
+import numpy as np
+
+from analysis.io.atomic import atomic_path
+
+
+def pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save_figure(plt, fig, png, table, header, rows):
+    """Write the figure and the table of its numbers, each under a temporary name."""
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, dpi=120, format="png")
+    plt.close(fig)
+    with atomic_path(table) as tmp:
+        with open(tmp, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(header)
+            w.writerows(rows)
+
+
+def group_by_density(phis, items):
+    """{phi: [items of the runs at that density]} (runs listed in the scene's order)."""
+    out = {}
+    for phi, item in zip(phis, items):
+        out.setdefault(float(phi), []).append(item)
+    return dict(sorted(out.items()))
+
+
+def mean_by_density(series, phis, column):
+    """Average one column over the seeds of each density, on the common strain grid."""
+    out = {}
+    for phi in sorted(set(phis)):
+        rows = [s for s, p in zip(series, phis) if p == phi]
+        n = min(len(s["strain"]) for s in rows)
+        strain = rows[0]["strain"][:n]
+        values = np.array([s[column][:n] for s in rows])
+        out[phi] = (strain, values.mean(axis=0), values.std(axis=0), len(rows))
+    return out
+
+
+# the Z conventions of the strain series (analysis.observables.contacts.ContactNumber), as labelled
+Z_LABELS = {"z": "Z, (D+1)-core: < D + 1 contacts removed iteratively",
+            "z_single_pass": "Z, particles with < D + 1 contacts dropped once",
+            "z_core2": "Z, 2-core: < 2 contacts removed iteratively",
+            "z_all": "Z_all = 2C/N, every particle"}
+
+
+def write_table_markdown(path, header, rows, caption):
+    with atomic_path(path) as tmp:
+        with open(tmp, "w") as fh:
+            fh.write(caption + "\n\n| " + " | ".join(header) + " |\n")
+            fh.write("|" + "---|" * len(header) + "\n")
+            for r in rows:
+                fh.write("| " + " | ".join(f"{v:.4g}" if isinstance(v, float) else str(v)
+                                           for v in r) + " |\n")

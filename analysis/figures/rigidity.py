@@ -1,0 +1,117 @@
+"""Figures of the 2D rigidity analysis: percolation probabilities against strain and Z
+with the floppy / intermediate / stressed phases and cluster sizes (Fig. 5(b), 5(d),
+S11-S13), and pictures of the force network on the rigid clusters (Fig. 5(c), S15)."""
+
+import numpy as np
+
+from analysis.figures.common import pyplot, save_figure
+
+FLAGS = (("rigid", "all", "-"), ("rigid", "one", ":"), ("stressed", "all", "--"), ("stressed", "one", "-."))
+
+
+def percolation_figure(by_phi, showcase, png, table):
+    """``by_phi``: {phi: dict(strain=StrainSeries-like columns of percolation_strain.csv,
+    z=..., sizes=...)}; ``showcase``: the density whose P(Z) gets the phase shading."""
+    plt = pyplot()
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
+    (ax_r, ax_s), (ax_z, ax_n) = axes
+    phis = sorted(by_phi)
+    colors = dict(zip(phis, plt.cm.viridis(np.linspace(0, 0.9, len(phis)))))
+    rows = []
+    for phi in phis:
+        st, zt, sizes = by_phi[phi]["strain"], by_phi[phi]["z"], by_phi[phi]["sizes"]
+        for what, direction, ls in FLAGS:
+            col = f"percolates_{what}_{direction}"
+            ax = ax_r if what == "rigid" else ax_s
+            ax.plot(st["strain"], st[col], ls, color=colors[phi],
+                    label=f"$\\phi$ = {phi:.3f}, {direction}" if ls in ("-", "--") or phi == phis[0] else None)
+            if direction == "all":
+                ax_z.plot(zt["z"], zt[col], ls, color=colors[phi],
+                          label=f"$\\phi$ = {phi:.3f} {what}" if phi in (phis[0], phis[-1]) or phi == showcase else None)
+            rows += [[phi, "strain", col, x, p] for x, p in zip(st["strain"], st[col])]
+            rows += [[phi, "z", col, x, p] for x, p in zip(zt["z"], zt[col])]
+        s = np.sqrt(sizes["s_low"] * sizes["s_high"])
+        for col, ls in (("n_s_rigid", "-"), ("n_s_stressed", "--")):
+            keep = sizes[col] > 0
+            ax_n.loglog(s[keep], sizes[col][keep], "o" + ls, ms=3, color=colors[phi],
+                        label=f"$\\phi$ = {phi:.3f} {col[4:]}")
+    # phases of the showcase density: floppy below rigid percolation (P_rigid,all < 1/2),
+    # intermediate between the two, stressed above rigid+stress percolation
+    z = by_phi[showcase]["z"]
+    zr = _crossing(z["z"], z["percolates_rigid_all"])
+    zs = _crossing(z["z"], z["percolates_stressed_all"])
+    zmin, zmax = np.nanmin(z["z"]), np.nanmax(z["z"])
+    for lo, hi, color, name in ((zmin, zr, "tab:blue", "F"), (zr, zs, "tab:green", "R"),
+                                (zs, zmax, "tab:red", "R+S")):
+        if np.isfinite(lo) and np.isfinite(hi) and hi > lo:
+            ax_z.axvspan(lo, hi, color=color, alpha=0.12)
+            ax_z.text(0.5 * (lo + hi), 0.5, name, ha="center", fontsize=10)
+    ax_z.set_title(f"P against Z (= 2C/N), 'all'; phases shaded for $\\phi$ = {showcase:.3f}: "
+                   f"Z_rigid = {zr:.3f}, Z_rigid+stress = {zs:.3f}", fontsize=8)
+    for ax, what in ((ax_r, "rigid"), (ax_s, "rigid + stress (over-constrained)")):
+        ax.set_xlabel(r"strain $\gamma$")
+        ax.set_ylabel(f"P(percolating {what} cluster)")
+        ax.axhline(0.5, color="maroon", lw=0.8)
+        ax.legend(fontsize=6)
+    ax_z.set_xlabel("Z = 2C/N")
+    ax_z.set_ylabel("percolation probability (solid rigid, dashed rigid+stress)")
+    ax_z.legend(fontsize=6)
+    ax_n.set_xlabel("cluster size s (discs)")
+    ax_n.set_ylabel("n(s) per disc (frames near the threshold)")
+    ax_n.legend(fontsize=6)
+    fig.suptitle("2D rigidity percolation over seeds, extended (3 x 3 Lees-Edwards copies) definition;"
+                 " 'all' = x and y, 'one' = x or y")
+    save_figure(plt, fig, png, table, ["phi", "axis", "flag", "x", "probability"], rows)
+
+
+def _crossing(x, p):
+    from analysis.rigidity.percolation_stats import first_crossing
+
+    return first_crossing(x, p)
+
+
+def overlay_figure(panels, png, table):
+    """``panels``: list of dict(frame (network Frame), rigidity (per-frame rigidity data),
+    force (|F_c| per contact, mu = inf), strain, z): discs coloured floppy / rigid /
+    over-constrained, strong contacts (f_c > <f_c>) white."""
+    from matplotlib.collections import LineCollection, PatchCollection
+    from matplotlib.patches import Circle
+
+    plt = pyplot()
+    n = len(panels)
+    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 4.6), constrained_layout=True, squeeze=False)
+    rows = []
+    for ax, p in zip(axes[0], panels):
+        f, rig, force = p["frame"], p["rigidity"], p["force"]
+        cluster = rig["site_cluster"]
+        sizes = np.bincount(cluster[cluster >= 0]) if (cluster >= 0).any() else np.zeros(1, int)
+        big = cluster >= 0
+        big[big] = sizes[cluster[big]] >= 5
+        color = np.where(rig["overconstrained"], "tab:blue", np.where(big, "tab:green", "orange"))
+        ax.add_collection(PatchCollection([Circle(x, r) for x, r in zip(f.position, f.radius)],
+                                          facecolor=color, edgecolor="none", alpha=0.9))
+        strong = np.zeros(f.n_contacts, bool)
+        if force is not None and force.size and force.mean() > 0:
+            strong = force > force.mean()
+        i = f.contacts[strong, 0]
+        seg = np.stack([f.position[i], f.position[i] + f.branch[strong]], axis=1)
+        ax.add_collection(LineCollection(seg, colors="white", linewidths=1.0))
+        L = f.box_lengths
+        ax.plot([0, L[0], L[0] + f.box_tilt, f.box_tilt, 0], [0, 0, L[1], L[1], 0], "k-", lw=0.8)
+        ax.set_xlim(min(0, f.box_tilt) - 1, max(L[0], L[0] + f.box_tilt) + 1)
+        ax.set_ylim(-1, L[1] + 1)
+        ax.set_aspect("equal")
+        ax.set_facecolor("0.25")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        n_oc = int(np.sum(rig["overconstrained"]))
+        frac = float(np.mean(rig["overconstrained"][f.contacts[strong]].any(axis=1))) if strong.any() else np.nan
+        ax.set_title(f"$\\gamma$ = {p['strain']:.3f}, Z = {p['z']:.3f}\n{n_oc} over-constrained discs; "
+                     f"{100 * frac:.0f}% of strong contacts touch one" if np.isfinite(frac)
+                     else f"$\\gamma$ = {p['strain']:.3f}, Z = {p['z']:.3f}\n{n_oc} over-constrained; no forces",
+                     fontsize=8)
+        rows.append([p["strain"], p["z"], n_oc, int(big.sum()), int(strong.sum()), frac])
+    fig.suptitle("orange: floppy or rigid clusters < 5 discs; green: rigid clusters; blue: over-constrained; "
+                 "white: f_c > <f_c> (BCM mu = inf)", fontsize=9)
+    save_figure(plt, fig, png, table, ["strain", "z", "n_overconstrained", "n_rigid_5plus", "n_strong",
+                                 "strong_touching_overconstrained"], rows)

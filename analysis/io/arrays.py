@@ -1,0 +1,96 @@
+"""Networks from arrays: the Python entry point for contact networks made elsewhere
+(another simulation code, an experiment's tracked discs).
+
+    frame = network_frame(position, radius, box_lengths, box_tilt, contacts=pairs)
+    write_network("mine.h5", make_network([frame], source="my code"))
+
+``contacts`` may list a pair in either order; the format's i < j is made here (a
+swapped pair's branch and tangential force change sign: n -> -n, and the force on
+j from i is -F_ij).  Branches not given are the minimum image of x_j - x_i, which is
+the contact's image whenever particles are smaller than half the box.  Contacts not
+given are found by the gap rule (:func:`analysis.io.neighbours.gap_contacts`).
+Every frame is validated as a file's would be, so a bad array raises
+:class:`~analysis.io.network.NetworkFormatError` naming the field.
+"""
+
+import numpy as np
+
+from analysis.io.geometry import minimum_image
+from analysis.io.neighbours import gap_contacts
+from analysis.io.network import Frame, Network, NetworkFormatError, validate_frame, validate_network
+
+
+def _pairs(contacts, n, where):
+    pairs = np.asarray(contacts)
+    if pairs.size == 0:
+        return np.zeros((0, 2), np.int64)
+    if pairs.ndim != 2 or pairs.shape[1] != 2 or pairs.dtype.kind not in "iu":
+        raise NetworkFormatError(f"{where}: 'contacts' has shape {pairs.shape} and dtype {pairs.dtype}, "
+                                 f"expected (C, 2) integer particle indices in [0, {n})")
+    return pairs.astype(np.int64)
+
+
+def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, branch=None, *,
+                  gap=0.0, strain=0.0, energy=float("nan"), force_normal=None, force_tangential=None,
+                  attrs=None, where="network_frame"):
+    """One validated :class:`~analysis.io.network.Frame` from arrays.
+
+    position (N, D), radius (N,) or one number, box_lengths (D,), box_tilt (xy in 2D,
+    xz in 3D; 0 for an unsheared box); contacts (C, 2) indices or None (gap rule with
+    ``gap``: every pair with |r_ij| < (R_i + R_j)(1 + gap)); branch (C, D) or None;
+    optional contact forces (force on i from j is -f_n n + f_t, f_t in the lab frame).
+    """
+    position = np.asarray(position, float)
+    if position.ndim != 2 or position.shape[1] not in (2, 3):
+        raise NetworkFormatError(f"{where}: 'position' has shape {position.shape}, expected (N, 2) or (N, 3)")
+    n, dim = position.shape
+    radius = np.broadcast_to(np.asarray(radius, float), (n,)).copy()
+    box_lengths = np.asarray(box_lengths, float).reshape(-1)
+    if box_lengths.shape != (dim,):
+        raise NetworkFormatError(f"{where}: 'box_lengths' has {box_lengths.size} entries, expected {dim}")
+    normal = None if force_normal is None else np.asarray(force_normal, float)
+    tangential = None if force_tangential is None else np.asarray(force_tangential, float)
+    if contacts is None:
+        if branch is not None or normal is not None or tangential is not None:
+            raise NetworkFormatError(f"{where}: 'branch' or forces given without 'contacts'")
+        pairs, branch = gap_contacts(position, radius, box_lengths, box_tilt, gap)
+    else:
+        pairs = _pairs(contacts, n, where)
+        if branch is None:
+            inside = (pairs >= 0) & (pairs < n)
+            if not inside.all():
+                k = int(np.flatnonzero(~inside.all(axis=1))[0])
+                raise NetworkFormatError(f"{where}: contact {k} = ({int(pairs[k, 0])}, {int(pairs[k, 1])}): "
+                                         f"index out of range [0, {n})")
+            branch = minimum_image(position[pairs[:, 1]] - position[pairs[:, 0]], box_lengths, box_tilt)
+        branch = np.array(branch, float).reshape(len(pairs), dim)
+        swap = pairs[:, 0] > pairs[:, 1]
+        pairs[swap] = pairs[swap][:, ::-1]
+        branch[swap] *= -1
+        if tangential is not None and tangential.shape == branch.shape:
+            tangential = tangential.copy()
+            tangential[swap] *= -1
+    frame = Frame(strain=float(strain), box_lengths=box_lengths, box_tilt=float(box_tilt),
+                  position=position, radius=radius, contacts=pairs, branch=branch, energy=float(energy),
+                  force_normal=normal, force_tangential=tangential, attrs=dict(attrs or {}))
+    validate_frame(frame, dim, where, gap)
+    return frame
+
+
+def make_network(frames, gap=0.0, **attrs):
+    """A validated :class:`~analysis.io.network.Network` of ``frames`` (in strain order).
+
+    ``gap``: the h_c the frames' contacts were found with (recorded as the root
+    attributes ``contact_rule = "gap"``, ``contact_gap``); further keyword arguments
+    become root attributes (``source=...``, ``seed=...``).
+    """
+    frames = list(frames)
+    if not frames:
+        raise NetworkFormatError("make_network: no frames")
+    meta = {"source": "python"}
+    if gap:
+        meta.update(contact_rule="gap", contact_gap=float(gap))
+    meta.update(attrs)
+    net = Network(dim=frames[0].dim, frames=frames, attrs=meta)
+    validate_network(net, "make_network")
+    return net

@@ -1,0 +1,70 @@
+"""The force-solution file (HDF5): the network's frame layout with a ``forces`` group.
+
+```
+/                      attrs: format="shearjam-forces", version=1, dim, network (source
+                              path), mu (inf allowed), method, coulomb, solutions, seed
+/frames/<k>/           attrs: strain, network_frame (index in the network file)
+/frames/<k>/forces/    attrs: mu, method, coulomb, status, message, max_residual,
+                              rel_residual, wall_time_s, alpha_mean, null_space_dim
+                              (-1: not computed), setup_time_s
+    contacts           int64   (C, 2)       the network frame's contacts
+    normal             float64 (S, C)       f_n of each stored solution
+    tangential         float64 (S, C, dim)  f_t, lab frame, perpendicular to n
+    status             str     (S_tried,)   every attempted solution's status
+    <per solution>     float64 (S,)         residual, rel_residual, violation,
+                                            residual_unpolished, wall_time_s, scale,
+                                            mean_force, mean_normal, mean_tangential,
+                                            n_load_bearing, z_load_bearing, pressure,
+                                            shear_stress, stress_anisotropy
+    pressure_tensor    float64 (S, dim, dim) contact pressure tensor (compression > 0)
+```
+"""
+
+import h5py
+import numpy as np
+
+from analysis.io.atomic import atomic_path
+from analysis.io.result_files import read_frames_file
+
+FORMAT = "shearjam-forces"
+VERSION = 1
+
+
+def write_forces(path, dim, frames, attrs):
+    """``frames``: list of (network_frame_index, strain, contacts, FrameForces)."""
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as h5:
+            h5.attrs["format"] = FORMAT
+            h5.attrs["version"] = VERSION
+            h5.attrs["dim"] = dim
+            for k, v in attrs.items():
+                h5.attrs[k] = v
+            group = h5.create_group("frames")
+            for k, (index, strain, contacts, ff) in enumerate(frames):
+                g = group.create_group(str(k))
+                g.attrs["strain"] = float(strain)
+                g.attrs["network_frame"] = int(index)
+                f = g.create_group("forces")
+                per = ff.per_solution
+                f.attrs.update({
+                    "mu": ff.mu, "method": ff.method, "coulomb": ff.coulomb,
+                    "status": ff.status, "message": ff.message,
+                    "max_residual": float(np.max(per["residual"])) if per["residual"].size else float("nan"),
+                    "rel_residual": float(np.max(per["rel_residual"])) if per["rel_residual"].size else float("nan"),
+                    "wall_time_s": float(np.sum(per["wall_time_s"])),
+                    "alpha_mean": ff.alpha_mean, "null_space_dim": ff.null_space_dim,
+                    **ff.attrs})
+                f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
+                f.create_dataset("normal", data=ff.normal)
+                f.create_dataset("tangential", data=ff.tangential)
+                f.create_dataset("status", data=np.array(ff.statuses, dtype=h5py.string_dtype()))
+                for name, value in per.items():
+                    f.create_dataset(name, data=value)
+
+
+def read_forces(path):
+    """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
+    attrs, frames = read_frames_file(path, FORMAT, VERSION, "forces")
+    for f in frames:
+        f["status"] = [s.decode() if isinstance(s, bytes) else s for s in f["status"]]
+    return attrs, frames

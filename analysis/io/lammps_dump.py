@@ -1,0 +1,244 @@
+"""LAMMPS output of the AQS and DEM templates -> contact-network frames.
+
+Three files per run (see ``lammps_inputs/aqs.lmp``):
+
+* ``atoms.dump``    ``dump custom``: id type radius x y z, one frame per strain step
+* ``contacts.dump`` ``dump local``: patom1 patom2 dist dx dy dz of every pair closer
+                    than its interaction range; dx = x_i - x_j at the minimum image
+* ``steps.txt``     one row per strain step: k timestep strain tilt energy pxx pyy pzz
+                    pxy pxz pyz fnorm iterations
+
+Our own readers, in float64: MDAnalysis's LAMMPS dump reader stores positions as
+float32, which would destroy the ~1e-14 overlaps that define contacts below jamming
+(the test suite uses it as an independent check of the box and positions).
+"""
+
+from pathlib import Path
+
+import numpy as np
+
+from analysis.io.neighbours import gap_contacts
+from analysis.io.network import Frame, Network, NetworkFormatError
+
+
+class DumpFormatError(NetworkFormatError):
+    """A LAMMPS dump or steps file is not what the templates write."""
+
+
+def _fail(path, message):
+    raise DumpFormatError(f"{path}: {message}")
+
+
+def read_dump(path):
+    """Read a multi-frame LAMMPS ``dump custom`` or ``dump local`` text file.
+
+    Returns a list of dicts with keys ``timestep``, ``columns`` (names), ``data``
+    (float64 array, one row per atom/entry), and for atom dumps ``box_lo``,
+    ``box_lengths`` (3,), ``tilt`` (xy, xz, yz).
+    """
+    path = Path(path)
+    try:
+        lines = path.read_text().splitlines()
+    except OSError as err:
+        _fail(path, f"cannot read ({err.strerror})")
+    frames, pos = [], 0
+    while pos < len(lines):
+        if not lines[pos].strip():
+            pos += 1
+            continue
+        if lines[pos].strip() != "ITEM: TIMESTEP":
+            _fail(path, f"line {pos + 1}: expected 'ITEM: TIMESTEP', found {lines[pos][:40]!r}")
+        try:
+            frame = {"timestep": int(lines[pos + 1])}
+            if not lines[pos + 2].startswith(("ITEM: NUMBER OF ATOMS", "ITEM: NUMBER OF ENTRIES")):
+                _fail(path, f"line {pos + 3}: expected 'ITEM: NUMBER OF ATOMS/ENTRIES'")
+            n = int(lines[pos + 3])
+            pos += 4
+            header = lines[pos]
+            if not header.startswith("ITEM: BOX BOUNDS"):
+                _fail(path, f"line {pos + 1}: expected 'ITEM: BOX BOUNDS'")
+            triclinic = "xy" in header.split()
+            bounds = np.array([lines[pos + 1 + a].split() for a in range(3)], dtype=float)
+            pos += 4
+            header = lines[pos].split()
+            if header[:2] not in (["ITEM:", "ATOMS"], ["ITEM:", "ENTRIES"]):
+                _fail(path, f"line {pos + 1}: expected 'ITEM: ATOMS' or 'ITEM: ENTRIES'")
+            frame["columns"] = header[2:]
+            block = lines[pos + 1: pos + 1 + n]
+            if len(block) < n:
+                _fail(path, f"frame at timestep {frame['timestep']} is truncated "
+                            f"({len(block)} of {n} rows)")
+            data = np.array(" ".join(block).split(), dtype=float) if n else np.zeros(0)
+            if data.size != n * len(frame["columns"]):
+                _fail(path, f"frame at timestep {frame['timestep']}: rows do not have "
+                            f"{len(frame['columns'])} columns")
+            frame["data"] = data.reshape(n, len(frame["columns"]))
+            pos += 1 + n
+        except (IndexError, ValueError) as err:
+            _fail(path, f"near line {pos + 1}: malformed dump ({err})")
+        tilt = bounds[:, 2] if triclinic else np.zeros(3)
+        xy, xz, yz = tilt
+        lo = bounds[:, 0] - [min(0, xy, xz, xy + xz), min(0, yz), 0]
+        hi = bounds[:, 1] - [max(0, xy, xz, xy + xz), max(0, yz), 0]
+        frame.update(box_lo=lo, box_lengths=hi - lo, tilt=tilt)
+        frames.append(frame)
+    if not frames:
+        _fail(path, "holds no frame")
+    return frames
+
+
+def read_steps(path):
+    """Read the per-step table written by the templates; returns {column: array}."""
+    path = Path(path)
+    try:
+        with open(path) as fh:
+            header = fh.readline()
+            table = np.loadtxt(fh, ndmin=2)
+    except (OSError, ValueError) as err:
+        _fail(path, f"cannot read the steps table ({err})")
+    names = header.lstrip("#").split()
+    if not names or table.shape[1] != len(names):
+        _fail(path, f"header names {len(names)} columns, rows have {table.shape[1]}")
+    if table.shape[0] == 0:
+        _fail(path, "holds no step")
+    return {name: table[:, c] for c, name in enumerate(names)}
+
+
+def _column(frame, name, path):
+    try:
+        return frame["data"][:, frame["columns"].index(name)]
+    except ValueError:
+        _fail(path, f"timestep {frame['timestep']}: missing column '{name}' "
+                    f"(have {frame['columns']})")
+
+
+def _by_timestep(frames):
+    # The first minimisation also dumps its starting state at timestep 0; a later
+    # frame with the same timestep is the converged one.
+    return {f["timestep"]: f for f in frames}
+
+
+STEP_COLUMNS = ("k", "timestep", "strain", "tilt", "energy", "pxx", "pyy", "pzz",
+                "pxy", "pxz", "pyz", "fnorm", "iterations")
+
+
+def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, gap=None,
+                  attrs=None):
+    """Build a Network from the three AQS output files, with one of two contact rules.
+
+    * overlap rule (``gap=None``): a pair of LAMMPS's pair list is a contact when its
+      overlap (r_i + r_j) - |r_ij| exceeds ``overlap_min * (r_i + r_j)``
+      (``overlap_min = 0``: every overlapping pair);
+    * gap rule (``gap = h_c >= 0``): every pair with |r_ij| < (r_i + r_j)(1 + h_c),
+      found from the dumped positions (``analysis.io.neighbours.gap_contacts``); the pair
+      list is not used, and DEM dumps (which carry forces) keep their own contacts.
+
+    The rule and its parameter are recorded in the root attributes ``contact_rule``
+    ("overlap" | "gap"), ``contact_overlap_min`` and ``contact_gap``.
+    """
+    if dim not in (2, 3):
+        raise ValueError(f"dim must be 2 or 3, got {dim}")
+    if gap is not None and (not np.isfinite(gap) or gap < 0):
+        raise ValueError(f"contact gap must be a finite number >= 0, got {gap}")
+    steps = read_steps(steps_path)
+    missing = [c for c in STEP_COLUMNS if c not in steps]
+    if missing:
+        _fail(steps_path, f"missing columns {missing}")
+    atoms = _by_timestep(read_dump(atoms_path))
+    pairs = _by_timestep(read_dump(contacts_path))
+    tilt_axis = {2: 0, 3: 1}[dim]  # dump tilt order (xy, xz, yz): 2D xy, 3D xz
+    frames = []
+    for row in range(len(steps["k"])):
+        ts = int(steps["timestep"][row])
+        if ts not in atoms:
+            _fail(atoms_path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
+        if ts not in pairs:
+            _fail(contacts_path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
+        frames.append(_frame(atoms[ts], pairs[ts], steps, row, dim, tilt_axis, overlap_min,
+                             gap, atoms_path, contacts_path))
+    if gap is None:
+        meta = {"source": "LAMMPS", "contact_rule": "overlap",
+                "contact_overlap_min": float(overlap_min)}
+    else:
+        meta = {"source": "LAMMPS", "contact_rule": "gap", "contact_gap": float(gap)}
+    meta.update(attrs or {})
+    meta["N"] = frames[0].n_particles
+    return Network(dim=dim, frames=frames, attrs=meta)
+
+
+def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap, atoms_path,
+           contacts_path):
+    ts = atom_frame["timestep"]
+    ids = _column(atom_frame, "id", atoms_path).astype(np.int64)
+    n = ids.size
+    if not np.array_equal(ids, np.arange(1, n + 1)):
+        _fail(atoms_path, f"timestep {ts}: atom ids must be 1..{n} in order (dump_modify sort id)")
+    xyz = np.column_stack([_column(atom_frame, c, atoms_path) for c in "xyz"])
+    if dim == 2 and np.any(xyz[:, 2] != 0):
+        _fail(atoms_path, f"timestep {ts}: a 2D run must have z = 0 for every atom")
+    position = (xyz - atom_frame["box_lo"])[:, :dim]
+    radius = _column(atom_frame, "radius", atoms_path)
+    box_lengths = np.asarray(atom_frame["box_lengths"][:dim], float)
+    box_tilt = float(atom_frame["tilt"][tilt_axis])
+    if not np.isclose(box_tilt, steps["tilt"][row], rtol=1e-12, atol=1e-12 * box_lengths[0]):
+        _fail(atoms_path, f"timestep {ts}: box tilt {box_tilt} differs from steps table "
+                          f"{steps['tilt'][row]}")
+
+    cols = pair_frame["columns"]
+    if len(cols) not in (6, 10):
+        _fail(contacts_path, f"timestep {ts}: expected 6 columns (patom1 patom2 dist dx dy dz) "
+                             f"or 10 (... fn ftx fty ftz, from dem.lmp), found {len(cols)}")
+    forces = len(cols) == 10
+    if gap is not None and forces:
+        _fail(contacts_path, f"timestep {ts}: a DEM dump (with forces) keeps its own contacts; "
+                             f"the gap rule applies to AQS dumps")
+    data = pair_frame["data"]
+    if gap is not None:     # contacts from the positions; the pair list is not used
+        data = data[:0]
+    a = data[:, 0].astype(np.int64) - 1
+    b = data[:, 1].astype(np.int64) - 1
+    if data.shape[0] and (a.min() < 0 or b.min() < 0 or a.max() >= n or b.max() >= n):
+        _fail(contacts_path, f"timestep {ts}: atom id out of range 1..{n}")
+    dist = data[:, 2]
+    branch = -data[:, 3:3 + dim]  # LAMMPS gives x_i - x_j; branch is i -> j
+    reach = radius[a] + radius[b]
+    keep = reach - dist > overlap_min * reach
+    a, b, branch = a[keep], b[keep], branch[keep]
+    if gap is not None:
+        pairs, branch = gap_contacts(position, radius, box_lengths, box_tilt, gap)
+        a, b = pairs[:, 0].copy(), pairs[:, 1].copy()
+    if forces:
+        # dem.lmp: fn (> 0 repulsive) and the tangential force on patom1, lab frame;
+        # on the other particle of a swapped pair the tangential force is -ft
+        fn = data[keep, 6]
+        ft = data[keep, 7:7 + dim].copy()
+    swap = a > b
+    a[swap], b[swap] = b[swap].copy(), a[swap].copy()
+    branch[swap] *= -1
+    order = np.lexsort((b, a))
+    contacts = np.column_stack([a, b])[order]
+    branch = branch[order]
+    extra = {}
+    if forces:
+        ft[swap] *= -1
+        extra = {"force_normal": fn[order], "force_tangential": ft[order]}
+
+    p = {c: float(steps[c][row]) for c in ("pxx", "pyy", "pzz", "pxy", "pxz", "pyz")}
+    if dim == 3:
+        ptensor = np.array([[p["pxx"], p["pxy"], p["pxz"]],
+                            [p["pxy"], p["pyy"], p["pyz"]],
+                            [p["pxz"], p["pyz"], p["pzz"]]])
+    else:
+        ptensor = np.array([[p["pxx"], p["pxy"]], [p["pxy"], p["pyy"]]])
+    attrs = {
+        "pressure": float(np.trace(ptensor) / dim),
+        "pressure_tensor": ptensor,
+        "fnorm": float(steps["fnorm"][row]),
+        "min_iterations": int(steps["iterations"][row]),
+        "timestep": int(ts),
+    }
+    if "fire_retry" in steps:    # 0 converged, 1 after a FIRE retry, 2 not converged (kept)
+        attrs["min_retry"] = int(steps["fire_retry"][row])
+    return Frame(strain=float(steps["strain"][row]), box_lengths=box_lengths, box_tilt=box_tilt,
+                 position=position, radius=radius, contacts=contacts, branch=branch,
+                 energy=float(steps["energy"][row]), attrs=attrs, **extra)

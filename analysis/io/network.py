@@ -1,0 +1,319 @@
+"""The contact-network file: data model, validation, reading and writing.
+
+HDF5 layout (version 1; docs/file_format.md):
+
+    /                 attrs: format="shearjam-network", version=1, dim, + metadata
+    /frames/<k>/      attrs: strain, box_lengths (dim,), box_tilt, energy, [pressure, ...]
+        position  float64 (N, dim)     radius float64 (N,)
+        contacts  int64 (C, 2), i < j  branch float64 (C, dim): centre i -> centre j
+        [force_normal float64 (C,)]    [force_tangential float64 (C, dim)]
+
+Sign convention: n = branch/|branch| points from i to j; the force on i from j is
+F_ij = -f_n n + f_t, with f_n >= 0 (repulsive) and f_t perpendicular to n.
+
+Every file is validated on read; a bad file raises :class:`NetworkFormatError`
+whose message names the file, the field and what was expected.
+"""
+
+from dataclasses import dataclass, field
+
+import h5py
+import numpy as np
+
+from analysis.io.atomic import atomic_path
+from analysis.io.geometry import box_matrix, image_shift
+
+FORMAT = "shearjam-network"
+VERSION = 1
+
+# Branch vectors must equal x_j - x_i plus a lattice vector to this accuracy
+# (in units of the box edge), and be no longer than r_i + r_j by more than this
+# relative amount: both far above float64 round-off of dumped coordinates.
+LATTICE_TOLERANCE = 1e-8
+CONTACT_TOLERANCE = 1e-6
+
+
+class NetworkFormatError(ValueError):
+    """A network file (or an in-memory frame) does not follow the format."""
+
+
+@dataclass
+class Frame:
+    """One strain step of a contact network."""
+
+    strain: float
+    box_lengths: np.ndarray
+    box_tilt: float
+    position: np.ndarray
+    radius: np.ndarray
+    contacts: np.ndarray
+    branch: np.ndarray
+    energy: float = float("nan")
+    force_normal: np.ndarray | None = None
+    force_tangential: np.ndarray | None = None
+    attrs: dict = field(default_factory=dict)  # further per-frame metadata
+
+    @property
+    def dim(self):
+        return self.position.shape[1]
+
+    @property
+    def n_particles(self):
+        return self.position.shape[0]
+
+    @property
+    def n_contacts(self):
+        return self.contacts.shape[0]
+
+    @property
+    def volume(self):
+        return float(np.prod(self.box_lengths))
+
+    @property
+    def box(self):
+        return box_matrix(self.box_lengths, self.box_tilt)
+
+
+@dataclass
+class Network:
+    """A contact network: global metadata and frames in strain order."""
+
+    dim: int
+    frames: list
+    attrs: dict = field(default_factory=dict)
+
+
+def _fail(where, message):
+    raise NetworkFormatError(f"{where}: {message}")
+
+
+def _check_array(where, name, value, dtype_kind, shape):
+    """Shape, dtype and finiteness of one dataset; ``shape`` entries None = any."""
+    arr = np.asarray(value)
+    kinds = {"f": "float64", "i": "int64"}
+    if arr.dtype.kind != dtype_kind and not (dtype_kind == "f" and arr.dtype.kind == "i"):
+        _fail(where, f"'{name}' has dtype {arr.dtype}, expected {kinds[dtype_kind]}")
+    if arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape)):
+        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
+        _fail(where, f"'{name}' has shape {arr.shape}, expected {want}")
+    if dtype_kind == "f" and arr.size and not np.all(np.isfinite(arr)):
+        bad = np.argwhere(~np.isfinite(arr))[0]
+        _fail(where, f"'{name}' has a non-finite value (NaN or inf) at index {tuple(int(x) for x in bad)}")
+
+
+def contact_gap(attrs, where="network"):
+    """The gap h_c of a network's contact rule (root attribute ``contact_gap``; 0 when
+    absent): contacts may be apart by up to (R_i + R_j) h_c."""
+    value = attrs.get("contact_gap", 0.0)
+    try:
+        gap = float(value)
+    except (TypeError, ValueError):
+        gap = float("nan")
+    if not np.isfinite(gap) or gap < 0:
+        _fail(where, f"root attribute 'contact_gap' = {value!r}, expected a number >= 0")
+    return gap
+
+
+def validate_frame(frame, dim, where="frame", gap=0.0):
+    """Check one frame for consistency; raise NetworkFormatError naming the field.
+    ``gap``: the contact rule's h_c (a contact's |branch| may reach (R_i + R_j)(1 + h_c))."""
+    if frame.position.ndim != 2 or frame.position.shape[1] != dim:
+        _fail(where, f"'position' has shape {np.shape(frame.position)}, expected (N, {dim})")
+    n = frame.position.shape[0]
+    _check_array(where, "position", frame.position, "f", (n, dim))
+    _check_array(where, "radius", frame.radius, "f", (n,))
+    if n and np.any(frame.radius <= 0):
+        _fail(where, f"'radius' must be > 0 (particle {int(np.argmin(frame.radius))})")
+    lengths = np.asarray(frame.box_lengths, float)
+    if lengths.shape != (dim,) or not np.all(np.isfinite(lengths)) or np.any(lengths <= 0):
+        _fail(where, f"attribute 'box_lengths' = {frame.box_lengths!r}, expected {dim} positive floats")
+    if not np.isfinite(frame.box_tilt):
+        _fail(where, f"attribute 'box_tilt' = {frame.box_tilt!r}, expected a finite float")
+    if not np.isfinite(frame.strain):
+        _fail(where, f"attribute 'strain' = {frame.strain!r}, expected a finite float")
+    _check_array(where, "contacts", frame.contacts, "i", (None, 2))
+    c = frame.contacts.shape[0]
+    _check_array(where, "branch", frame.branch, "f", (c, dim))
+    if frame.force_normal is not None:
+        _check_array(where, "force_normal", frame.force_normal, "f", (c,))
+    if frame.force_tangential is not None:
+        _check_array(where, "force_tangential", frame.force_tangential, "f", (c, dim))
+    if c == 0:
+        return
+    i, j = frame.contacts[:, 0], frame.contacts[:, 1]
+    bad = np.flatnonzero((i < 0) | (j < 0) | (i >= n) | (j >= n))
+    if bad.size:
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): index out of range [0, {n})")
+    bad = np.flatnonzero(i == j)
+    if bad.size:
+        _fail(where, f"contact {int(bad[0])} joins particle {int(i[bad[0]])} to itself (i == j)")
+    bad = np.flatnonzero(i > j)
+    if bad.size:
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): expected i < j")
+    key = i.astype(np.int64) * n + j
+    uniq, first, counts = np.unique(key, return_index=True, return_counts=True)
+    if np.any(counts > 1):
+        k = int(np.flatnonzero(key == uniq[np.argmax(counts > 1)])[1])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}) is listed more than once")
+    # branch = x_j - x_i + H n for an integer image vector n
+    sep = frame.position[j] - frame.position[i]
+    shift = image_shift(frame.branch, sep, frame.box_lengths, frame.box_tilt)
+    off = np.abs(shift - np.round(shift)).max(axis=1)
+    bad = np.flatnonzero(off > LATTICE_TOLERANCE)
+    if bad.size:
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): 'branch' {frame.branch[k].tolist()} is not "
+                     f"x_j - x_i through any periodic (Lees-Edwards) image of the box "
+                     f"(off by {off[k]:.3g} box lengths)")
+    length = np.linalg.norm(frame.branch, axis=1)
+    reach = (frame.radius[i] + frame.radius[j]) * (1 + gap) * (1 + CONTACT_TOLERANCE)
+    bad = np.flatnonzero(length > reach)
+    if bad.size:
+        k = int(bad[0])
+        rule = (f"(r_i + r_j)(1 + contact_gap {gap:g}) = "
+                f"{(frame.radius[i[k]] + frame.radius[j[k]]) * (1 + gap):.9g}" if gap
+                else f"r_i + r_j = {frame.radius[i[k]] + frame.radius[j[k]]:.9g}")
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): |branch| = {length[k]:.9g} "
+                     f"exceeds {rule}: not in contact")
+
+
+def _check_strain_order(strains, where):
+    strains = np.asarray(strains, float)
+    back = np.flatnonzero(np.diff(strains) < 0)
+    if back.size:
+        k = int(back[0]) + 1
+        _fail(where, f"/frames/{k}: strain {strains[k]} is smaller than the previous frame's "
+                     f"({strains[k-1]}): frames must be in strain order")
+
+
+def validate_network(net, where="network"):
+    if net.dim not in (2, 3):
+        _fail(where, f"attribute 'dim' = {net.dim!r}, expected 2 or 3")
+    if not net.frames:
+        _fail(where, "no frames")
+    gap = contact_gap(net.attrs, where)
+    for k, frame in enumerate(net.frames):
+        validate_frame(frame, net.dim, f"{where}: /frames/{k}", gap)
+    _check_strain_order([f.strain for f in net.frames], where)
+
+
+_FRAME_DATASETS = ("position", "radius", "contacts", "branch")
+_FRAME_OPTIONAL = ("force_normal", "force_tangential")
+_FRAME_ATTRS = ("strain", "box_lengths", "box_tilt")
+
+
+def _attr_value(v):
+    if isinstance(v, bytes):
+        return v.decode()
+    if isinstance(v, np.ndarray) and v.dtype.kind in "SO":
+        return [x.decode() if isinstance(x, bytes) else x for x in v.tolist()]
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+def read_network(path, frames=None):
+    """Read and validate a network file; ``frames`` selects frame indices (default all)."""
+    where = str(path)
+    try:
+        h5 = h5py.File(path, "r")
+    except (OSError, ValueError) as err:
+        _fail(where, f"cannot open as HDF5 ({err})")
+    with h5:
+        attrs = {k: _attr_value(v) for k, v in h5.attrs.items()}
+        if attrs.get("format") != FORMAT:
+            _fail(where, f"root attribute 'format' = {attrs.get('format')!r}, expected {FORMAT!r}")
+        if attrs.get("version") != VERSION:
+            _fail(where, f"root attribute 'version' = {attrs.get('version')!r}, expected {VERSION}")
+        dim = attrs.get("dim")
+        if dim not in (2, 3):
+            _fail(where, f"root attribute 'dim' = {dim!r}, expected 2 or 3")
+        if "frames" not in h5 or not isinstance(h5["frames"], h5py.Group):
+            _fail(where, "missing group '/frames'")
+        keys = list(h5["frames"].keys())
+        if not keys:
+            _fail(where, "group '/frames' holds no frame")
+        if not all(k.isdigit() for k in keys) or sorted(int(k) for k in keys) != list(range(len(keys))):
+            _fail(where, f"'/frames' must hold groups named 0, 1, ..., {len(keys)-1}; found {sorted(keys)[:6]}")
+        gap = contact_gap(attrs, where)
+        wanted = range(len(keys)) if frames is None else frames
+        out = []
+        for k in wanted:
+            if not 0 <= k < len(keys):
+                _fail(where, f"frame {k} requested; the file has frames 0..{len(keys)-1}")
+            out.append(_read_frame(h5[f"frames/{k}"], f"{where}: /frames/{k}", dim))
+    for k, frame in zip(wanted, out):
+        validate_frame(frame, dim, f"{where}: /frames/{k}", gap)
+    if frames is None:
+        _check_strain_order([f.strain for f in out], where)
+    return Network(dim=int(dim), frames=out, attrs=attrs)
+
+
+def _read_frame(g, where, dim):
+    for name in _FRAME_DATASETS:
+        if name not in g:
+            _fail(where, f"missing dataset '{name}'")
+        if not isinstance(g[name], h5py.Dataset):
+            _fail(where, f"'{name}' is a group, expected a dataset")
+    for name in _FRAME_ATTRS:
+        if name not in g.attrs:
+            _fail(where, f"missing attribute '{name}'")
+    data = {}
+    for name in _FRAME_DATASETS + _FRAME_OPTIONAL:
+        if name in g:
+            arr = g[name][()]
+            if name == "contacts":
+                if arr.dtype.kind not in "iu":
+                    _fail(where, f"'contacts' has dtype {arr.dtype}, expected int64")
+                arr = arr.astype(np.int64)
+            elif arr.dtype.kind not in "fi":
+                _fail(where, f"'{name}' has dtype {arr.dtype}, expected float64")
+            else:
+                arr = arr.astype(np.float64)
+            data[name] = arr
+    attrs = {k: _attr_value(v) for k, v in g.attrs.items()}
+    try:
+        strain = float(attrs.pop("strain"))
+        box_tilt = float(attrs.pop("box_tilt"))
+        box_lengths = np.asarray(attrs.pop("box_lengths"), dtype=float).reshape(-1)
+        energy = float(attrs.pop("energy", float("nan")))
+    except (TypeError, ValueError) as err:
+        _fail(where, f"frame attribute is not a number ({err})")
+    if data["contacts"].ndim == 1 and data["contacts"].size == 0:
+        data["contacts"] = data["contacts"].reshape(0, 2)
+    if data["branch"].ndim == 1 and data["branch"].size == 0:
+        data["branch"] = data["branch"].reshape(0, dim)
+    return Frame(strain=strain, box_lengths=box_lengths, box_tilt=box_tilt, energy=energy,
+                 attrs=attrs, **data)
+
+
+def write_network(path, net):
+    """Validate and write ``net``; the file appears only when complete."""
+    validate_network(net, str(path))
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as h5:
+            h5.attrs["format"] = FORMAT
+            h5.attrs["version"] = VERSION
+            h5.attrs["dim"] = net.dim
+            for k, v in net.attrs.items():
+                if k not in ("format", "version", "dim"):
+                    h5.attrs[k] = v
+            frames = h5.create_group("frames")
+            for k, f in enumerate(net.frames):
+                g = frames.create_group(str(k))
+                g.attrs["strain"] = float(f.strain)
+                g.attrs["box_lengths"] = np.asarray(f.box_lengths, float)
+                g.attrs["box_tilt"] = float(f.box_tilt)
+                g.attrs["energy"] = float(f.energy)
+                for a, v in f.attrs.items():
+                    g.attrs[a] = v
+                g.create_dataset("position", data=np.asarray(f.position, np.float64))
+                g.create_dataset("radius", data=np.asarray(f.radius, np.float64))
+                g.create_dataset("contacts", data=np.asarray(f.contacts, np.int64).reshape(-1, 2))
+                g.create_dataset("branch", data=np.asarray(f.branch, np.float64).reshape(-1, net.dim))
+                for name in _FRAME_OPTIONAL:
+                    value = getattr(f, name)
+                    if value is not None:
+                        g.create_dataset(name, data=np.asarray(value, np.float64))

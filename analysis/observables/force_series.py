@@ -1,0 +1,34 @@
+"""Per-frame force-balance observables of one force file, along the strain.
+
+``force_series(path)`` reads a file of ``python -m analysis forces`` and returns, per
+solved frame, the means over its solutions of <f_c>, the shear stress and the stress
+anisotropy, alpha_mean, and the Z of load-bearing contacts; an ``unjammed`` frame has
+<f_c> = 0 and stress 0 (only F = 0 balances); frames that failed are NaN.
+"""
+
+import numpy as np
+
+from analysis.io.force_file import read_forces
+from analysis.observables.strain_series import StrainSeries
+
+FORCE_COLUMNS = ("strain", "network_frame", "solved", "mean_force", "shear_stress",
+                 "stress_anisotropy", "alpha_mean", "z_load_bearing")
+
+
+def force_series(path):
+    _, frames = read_forces(path)
+    rows = {c: [] for c in FORCE_COLUMNS}
+    for f in frames:
+        status = f["attrs"]["status"]
+        rows["strain"].append(f["strain"])
+        rows["network_frame"].append(f["network_frame"])
+        rows["solved"].append(1.0 if status == "solved" else 0.0)
+        for name in ("mean_force", "shear_stress", "stress_anisotropy", "z_load_bearing"):
+            if status == "unjammed":
+                rows[name].append(0.0 if name != "stress_anisotropy" else np.nan)
+            elif status == "solved" and len(f[name]):
+                rows[name].append(float(np.nanmean(f[name])))
+            else:
+                rows[name].append(np.nan)
+        rows["alpha_mean"].append(float(f["attrs"]["alpha_mean"]))
+    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})

@@ -1,0 +1,73 @@
+"""The import rules of docs/architecture.md, read from every module's source (module
+level and inside functions): a subpackage imports only the stages it may, and nothing
+in analysis/ knows Snakemake."""
+
+import ast
+import importlib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1] / "analysis"
+
+# subpackage (or top-level module) -> the parts of analysis it may import besides itself
+ALLOWED = {
+    "io": set(),
+    "forces": {"io"},
+    "rigidity": {"io"},
+    "observables": {"io", "forces", "rigidity"},
+    "figures": {"io", "forces", "rigidity", "observables"},
+    "cli": {"io", "forces", "rigidity", "observables"},
+    "__main__": {"cli"},
+    "__init__": set(),
+}
+SHARED = {"_api"}      # the lazy-API helper every subpackage's __init__ uses
+
+
+def _part(path):
+    rel = path.relative_to(ROOT)
+    return rel.parts[0] if len(rel.parts) > 1 else rel.stem
+
+
+def _imports(path):
+    """(line, top-level module, analysis part or None) of every import in the file."""
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            assert node.level == 0, f"{path}:{node.lineno}: use absolute imports"
+            names = [node.module]
+        else:
+            continue
+        for name in names:
+            parts = name.split(".")
+            yield node.lineno, parts[0], parts[1] if parts[0] == "analysis" and len(parts) > 1 else None
+
+
+MODULES = sorted(p for p in ROOT.rglob("*.py") if "__pycache__" not in p.parts)
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_module_imports_only_what_its_stage_may(path):
+    part = _part(path)
+    assert part in ALLOWED or part in SHARED, f"{path}: not in a stage of docs/architecture.md"
+    allowed = ALLOWED.get(part, set()) | {part} | SHARED
+    for line, top, inner in _imports(path):
+        assert top != "snakemake", f"{path}:{line}: analysis/ must not know Snakemake"
+        if top == "analysis":
+            assert inner in allowed, f"{path}:{line}: {part} may not import analysis.{inner}"
+
+
+def test_every_name_of_each_public_api_resolves():
+    for part in ("io", "forces", "rigidity", "observables", "figures"):
+        package = importlib.import_module(f"analysis.{part}")
+        for name in package.__all__:
+            assert getattr(package, name) is not None, f"analysis.{part}.{name}"
+        with pytest.raises(AttributeError):
+            getattr(package, "no_such_name")
+
+
+def test_the_stages_are_folders():
+    folders = {p.name for p in ROOT.iterdir() if p.is_dir() and p.name != "__pycache__"}
+    assert folders == {"io", "forces", "rigidity", "observables", "figures"}
+    assert not [p.name for p in ROOT.glob("*.py") if _part(p) not in ALLOWED and _part(p) not in SHARED]
