@@ -110,20 +110,20 @@ def cmd_forces(args):
     from analysis.forces.ensemble import frame_forces
     from analysis.forces.equilibrium import ForceInputError
     from analysis.io.force_file import write_forces
-    from analysis.io.network import read_network
+    from analysis.io.network import read_network, read_strains
 
     if args.solutions < 1:
         raise NetworkFormatError(f"--solutions {args.solutions}: expected >= 1")
     if not args.mu > 0:
         raise NetworkFormatError(f"--mu {args.mu}: expected a positive number or inf")
-    full = read_network(args.network)
-    indices = _parse_frames(args.frames, len(full.frames), args.network)
+    _, _, strains = read_strains(args.network)
+    indices = _parse_frames(args.frames, len(strains), args.network)
     if args.strain_min is not None:
-        indices = [k for k in indices if full.frames[k].strain >= args.strain_min]
+        indices = [k for k in indices if strains[k] >= args.strain_min]
         if not indices:
             raise NetworkFormatError(f"{args.network}: no frame of --frames {args.frames} has "
                                      f"strain >= --strain-min {args.strain_min}")
-    net = type(full)(dim=full.dim, frames=[full.frames[k] for k in indices], attrs=full.attrs)
+    net = read_network(args.network, frames=indices)     # only the frames asked for
     results, failed = [], 0
     for index, frame in zip(indices, net.frames):
         where = f"{args.network}: /frames/{index}"
@@ -152,23 +152,24 @@ def cmd_forces(args):
 
 def cmd_rigidity(args):
     from analysis.io.force_file import read_forces
-    from analysis.io.network import read_network
+    from analysis.io.network import read_network, read_strains
     from analysis.io.rigidity_file import write_rigidity
-    from analysis.rigidity.clusters import rigidity, sliding_contacts
+    from analysis.rigidity.clusters import load_compiled, rigidity, sliding_contacts
 
-    full = read_network(args.network)
-    if full.dim != 2:
-        raise NetworkFormatError(f"{args.network}: dim = {full.dim}; the (3,3) pebble game is for 2D networks")
-    indices = _parse_frames(args.frames, len(full.frames), args.network)
+    dim, _, strains = read_strains(args.network)
+    if dim != 2:
+        raise NetworkFormatError(f"{args.network}: dim = {dim}; the (3,3) pebble game is for 2D networks")
+    if args.forces and args.mu is None:
+        raise NetworkFormatError("--forces needs --mu (contacts with |f_t| >= mu f_n count as one bond)")
+    indices = _parse_frames(args.frames, len(strains), args.network)
+    net = read_network(args.network, frames=indices)     # only the frames asked for
     forces = {}
     if args.forces:
-        if args.mu is None:
-            raise NetworkFormatError("--forces needs --mu (contacts with |f_t| >= mu f_n count as one bond)")
         _, fframes = read_forces(args.forces)
         forces = {f["network_frame"]: f for f in fframes}
+    load_s = load_compiled()          # apart from the per-frame timers
     results = []
-    for index in indices:
-        frame = full.frames[index]
+    for index, frame in zip(indices, net.frames):
         sliding = np.zeros(frame.n_contacts, bool)
         if args.forces:
             f = forces.get(index)
@@ -186,8 +187,9 @@ def cmd_rigidity(args):
               f"{flags['percolates_rigid_all']}/{flags['percolates_stressed_all']}")
         results.append((index, frame.strain, frame.contacts, r, sliding))
     write_rigidity(args.output, results, {"network": str(args.network), "forces": str(args.forces or ""),
-                                          "mu": float(args.mu) if args.mu is not None else float("nan")})
-    print(f"{args.output}: {len(results)} frames")
+                                          "mu": float(args.mu) if args.mu is not None else float("nan"),
+                                          "load_compiled_s": load_s})
+    print(f"{args.output}: {len(results)} frames (compiled code loaded in {load_s:.2f} s)")
 
 
 def cmd_percolation(args):
@@ -268,9 +270,10 @@ def build_parser():
     s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")
     s.add_argument("--mu", type=float, default=float("inf"),
                    help="friction coefficient; inf (default) imposes f_n >= 0 only")
-    s.add_argument("--method", choices=("dual", "cone", "nullspace", "direct"), default="dual",
+    s.add_argument("--method", choices=("dual", "cone", "cvxpy", "nullspace", "direct"), default="dual",
                    help="dual (default) and cone: the projection of the guess, by L-BFGS on its "
-                        "dual / by Clarabel; nullspace, direct: the paper's methods")
+                        "dual / by Clarabel; cvxpy: the same projection as a readable cvxpy model; "
+                        "nullspace, direct: the paper's methods")
     s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
     s.add_argument("--solutions", type=int, default=1, help="independent solutions per frame")

@@ -7,8 +7,8 @@ For each network (its frame ``--frame``) and mu in (inf, 1), side by side in one
 * ``cone`` (the same projection by Clarabel's own API + polish) at Clarabel tolerances
   1e-6, 1e-8, 1e-10: residual before and after the polish, seconds in set-up, the
   interior-point solve and the polish;
-* the straightforward cvxpy + Clarabel model of the same projection (canonicalisation
-  and solve timed separately);
+* ``cvxpy`` (the same projection as a readable cvxpy model, solved by Clarabel + polish;
+  its set-up is the model's construction, its first solve includes canonicalisation);
 * ``nullspace`` (dense SVD of M, then L-BFGS-B) and ``direct`` (L-BFGS-B on |MF|^2);
 * with ``--dense``: the paper's baseline, the dense eigen-decomposition of H = M^T M.
 Then the cost per solution of an ensemble of 5 (set-up reused).  Results go to
@@ -31,32 +31,8 @@ sys.path.insert(0, str(ROOT))
 from analysis.forces.balance import ForceBalance, random_guess  # noqa: E402
 from analysis.forces.equilibrium import (  # noqa: E402
     contact_basis,
-    contact_force_magnitude,
-    max_residual,
 )
 from analysis.io.network import read_network  # noqa: E402
-
-
-def cvxpy_model(basis, M, mu, guess):
-    import cvxpy as cp
-    C, D = basis.n_contacts, basis.dim
-    f = cp.Variable(D * C)
-    cons = [M @ f == 0]
-    if np.isfinite(mu):
-        cons.append(cp.SOC(mu * f[:C], cp.vstack([f[(k + 1) * C:(k + 2) * C] for k in range(D - 1)]), axis=0))
-    else:
-        cons.append(f[:C] >= 0)
-    prob = cp.Problem(cp.Minimize(cp.sum_squares(f - guess)), cons)
-    t0 = time.perf_counter()
-    prob.get_problem_data(cp.CLARABEL)
-    canon = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    prob.solve(solver=cp.CLARABEL)
-    total = time.perf_counter() - t0
-    F = f.value
-    mean = contact_force_magnitude(F, basis).mean()
-    return {"method": "cvxpy+clarabel", "status": prob.status, "seconds": total,
-            "canonicalisation_s": canon, "rel_residual": max_residual(F, basis) / mean}
 
 
 def one(fb, guess, label):
@@ -87,8 +63,8 @@ def main():
             rows.append(one(ForceBalance(basis, mu=mu, method="dual"), guess, "dual (default)"))
             for tol in (1e-6, 1e-8, 1e-10):
                 rows.append(one(ForceBalance(basis, mu=mu, method="cone", tol=tol), guess, f"cone tol={tol:g}"))
+            rows.append(one(ForceBalance(basis, mu=mu, method="cvxpy"), guess, "cvxpy"))
             fb = ForceBalance(basis, mu=mu, method="dual")
-            rows.append(cvxpy_model(basis, fb.M, mu, guess))
             if not args.skip_nullspace:
                 rows.append(one(ForceBalance(basis, mu=mu, method="nullspace"), guess, "nullspace"))
             rows.append(one(ForceBalance(basis, mu=mu, method="direct"), guess, "direct"))

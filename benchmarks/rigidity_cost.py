@@ -22,9 +22,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def one(n_side, keep, seed):
     sys.path.insert(0, str(ROOT))
-    from analysis.rigidity.clusters import rigidity
+    from analysis.rigidity.clusters import load_compiled, rigidity
     from analysis.rigidity.lattices import diluted_triangular
-    rigidity(diluted_triangular(10, 10, keep, seed=0))            # compile / load the cache
+    load_compiled()                                               # compile / load the cache
     frame = diluted_triangular(n_side, n_side, keep, seed=seed)
     t0 = time.perf_counter()
     r = rigidity(frame)

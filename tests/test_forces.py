@@ -140,7 +140,7 @@ def test_lammps_forces_are_a_solution_and_give_lammps_pressure(lammps_runs, dim)
 # ------------------------------------------------------------------ networks with known answers
 
 def test_two_particles_only_zero_force_is_balanced():
-    for method in ("dual", "cone", "nullspace", "direct"):
+    for method in ("dual", "cone", "cvxpy", "nullspace", "direct"):
         basis = contact_basis(pair())
         sol = ForceBalance(basis, mu=1.0, method=method).solve(random_guess(basis, 1.0, np.random.default_rng(0)))
         assert sol.status == "unjammed", (method, sol.message)
@@ -157,7 +157,7 @@ def test_wrapping_zigzag_chain_has_its_known_self_stress(theta_deg):
     assert basis.n_contacts == 8
     assert null_space_dimension(equilibrium_matrix(basis)) == 1
     need = np.tan(theta)
-    for method in ("dual", "cone", "nullspace"):
+    for method in ("dual", "cone", "cvxpy", "nullspace"):
         rng = np.random.default_rng(int(theta_deg))
         for mu in ([0.9 * need] if need > 0 else []) + [1.1 * need + 1e-3, INF]:
             sol = ForceBalance(basis, mu=mu, method=method).solve(random_guess(basis, mu, rng))
@@ -191,7 +191,7 @@ def test_clusters_that_do_not_wrap_the_box_carry_no_force(frame):
 
 
 @pytest.mark.parametrize("frame", [triangular_lattice(), fcc_lattice()], ids=["triangular", "fcc"])
-@pytest.mark.parametrize("method", ["dual", "cone", "nullspace", "direct"])
+@pytest.mark.parametrize("method", ["dual", "cone", "cvxpy", "nullspace", "direct"])
 def test_crystals_under_isotropic_compression(frame, method):
     basis = contact_basis(frame)
     uniform = np.concatenate([np.ones(basis.n_contacts), np.zeros((basis.dim - 1) * basis.n_contacts)])
@@ -201,7 +201,7 @@ def test_crystals_under_isotropic_compression(frame, method):
     for mu in (INF, 0.5):
         fb = ForceBalance(basis, mu=mu, method=method)
         # ... so it is its own projection
-        if method in ("cone", "dual"):
+        if method in ("cone", "dual", "cvxpy"):
             sol = fb.solve(uniform)
             np.testing.assert_allclose(sol.F, uniform, atol=1e-8)
         sol = fb.solve(random_guess(basis, mu, np.random.default_rng(2)))
@@ -438,3 +438,22 @@ def test_hard_case_from_the_accuracy_sweep_is_solved():
     assert fn.min() >= -1e-12 * scale and np.all(ft <= fn + 1e-12 * scale)
     cone = frame_forces(frame, mu=1.0, method="cone", seed=[2, 225])
     assert cone.status == "solved"
+
+
+@pytest.mark.parametrize("mu", [1.0, INF])
+def test_cvxpy_model_is_the_same_projection_on_the_hard_case(mu):
+    """The readable cvxpy model and our Clarabel model: the projection is unique (a
+    strictly convex objective), so both reach one status and one F.  (The dual on this
+    network stalls and falls back to cone: see the test above; on the crystals all three
+    return the uniform solution as its own projection.)"""
+    frame = read_network(ROOT / "tests/data/hard_mu1_3d.h5").frames[0]
+    basis = contact_basis(frame)
+    guess = random_guess(basis, mu, np.random.default_rng(225))
+    methods = ("cvxpy", "cone")
+    sols = {m: ForceBalance(basis, mu=mu, method=m).solve(guess) for m in methods}
+    assert {s.status for s in sols.values()} == {"solved"}, {m: s.message for m, s in sols.items()}
+    for s in sols.values():
+        assert_valid(s, basis, mu)
+    scale = np.abs(guess).max()
+    for m in methods[1:]:
+        np.testing.assert_allclose(sols["cvxpy"].F, sols[m].F, atol=1e-6 * scale)

@@ -9,6 +9,7 @@ import pytest
 from networks import fcc_lattice, triangular_lattice
 
 from analysis.forces.equilibrium import stress_anisotropy
+from analysis.io.arrays import network_frame
 from analysis.io.geometry import minimum_image
 from analysis.io.neighbours import pairs_within
 from analysis.observables.contacts import fabric_anisotropy
@@ -23,7 +24,6 @@ from analysis.observables.pair_correlation import (
 from analysis.observables.power_law import fit_power_law, sample_power_law
 from analysis.observables.stability import StabilityRow, marginal_strain, strain_windows
 from analysis.observables.stress_correlation import stress_correlation
-from analysis.io.arrays import network_frame
 
 # --- power laws -----------------------------------------------------------------------
 

@@ -1,9 +1,9 @@
 """The Snakemake workflow end to end on the tiny `test` scene, and the DAG of every scene."""
 
 import csv
+import os
 import re
 import shutil
-import os
 import signal
 import subprocess
 import time
@@ -237,8 +237,15 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     import yaml
 
     cfg = yaml.safe_load((ROOT / f"workflow/scenes/{scene}.yaml").read_text())
-    r = snakemake(workdir, "-n", "--configfile", f"workflow/scenes/{scene}.yaml",
-                  "--forceall")
+    scene_file = f"workflow/scenes/{scene}.yaml"
+    if scene == "paper":
+        # the same scene with 3 seeds per system: every rule and key of it, and a DAG of
+        # ~100 jobs instead of 24 829 (38 s to build; its size is in docs/running.md)
+        for s in cfg["systems"].values():
+            s["seeds"] = min(s["seeds"], 3) if isinstance(s["seeds"], int) else s["seeds"][:3]
+        scene_file = "workflow/scenes/paper_3_seeds.yaml"
+        (workdir / scene_file).write_text(yaml.safe_dump(cfg))
+    r = snakemake(workdir, "-n", "--configfile", scene_file, "--forceall")
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
     if "accuracy" in cfg:
@@ -359,6 +366,26 @@ def test_protocol_study_end_to_end(workdir):
     quench = (out.parent / "test_protocol@init=quench/3d/N64/phi0.600/seed1/init.data").read_text()
     assert quench != (out / "3d/N64/phi0.600/seed1/init.data").read_text()
     assert "| init=quench | 3D | 0.600 |" in (out / "figures/protocol.md").read_text()
+
+
+def test_slurm_profile_groups_short_jobs_and_a_local_run_does_not(workdir):
+    """The SLURM profile's groups (profiles/slurm/config.yaml): initial state + AQS per
+    run, the analysis chain 5 runs at a time, the DEM tails 20 and 100 at a time; the
+    local default profile runs every job on its own."""
+    args = ("-n", "--forceall", "--configfile", "workflow/scenes/test.yaml")
+    r = snakemake(workdir, "--workflow-profile", "slurm", *args)
+    assert r.returncode == 0, r.stderr[-2000:]
+    counts = job_counts(r.stdout)
+    groups = {name: len(re.findall(rf"Group job {name} \(", r.stdout)) for name in ("aqs", "run", "dem", "dem_shear")}
+    runs = counts["import_network"]
+    assert groups == {"aqs": counts["lammps_aqs"], "run": -(-runs // 5),
+                      "dem": -(-counts["import_dem"] // 20), "dem_shear": -(-counts["dem_shear_series"] // 100)}
+    single = len(re.findall(r"^(?:local)?rule (\w+):", r.stdout, re.M))
+    grouped = ("lammps_init", "lammps_aqs", "import_network", "strain_series", "forces", "forces_ensemble",
+               "forces_method", "rigidity", "import_dem", "forces_dem", "dem_shear_series")
+    assert single == sum(counts.values()) - sum(counts.get(rule, 0) for rule in grouped)
+    local = snakemake(workdir, *args)
+    assert "Group job" not in local.stdout and "profiles/default" in local.stderr
 
 
 def test_density_override_and_dims(workdir):

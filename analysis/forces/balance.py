@@ -12,6 +12,8 @@ Methods (``method=``):
   canonicalisation of the vectorised model costs little, the KKT factorisations cost
   the time: see ``benchmarks/force_cost.py``); it also takes the paper's linearised
   3D Coulomb set (``coulomb="linear"``).
+* ``cvxpy``: the same projection written as a readable cvxpy model, solved by Clarabel
+  (``analysis.forces.cvxpy_model``: the one to edit for other contact laws).
 * ``nullspace``: the paper's null-space method.  An orthonormal basis X of null(M) from
   a dense SVD (so M X = 0 to rounding), then the coefficients x of F = X x from the
   bound-constrained minimisation of the paper's energy E' (its auxiliary variables
@@ -52,7 +54,7 @@ from analysis.forces.equilibrium import (
 )
 from analysis.forces.friction import Friction, project_cone
 
-METHODS = ("dual", "cone", "nullspace", "direct")
+METHODS = ("dual", "cone", "cvxpy", "nullspace", "direct")
 RTOL = 1e-12             # stored solutions: residual and violations <= RTOL x <f_c>
 UNJAMMED = 1e-8          # <f_c> of a solver's answer below UNJAMMED x scale: only F = 0
 
@@ -488,6 +490,11 @@ class ForceBalance:
         self.C = basis.n_contacts
         self.tol = tol
         self._cone = ConeSolver(self.M, self.friction, self.C, tol) if method == "cone" else None
+        self._cvxpy = None
+        if method == "cvxpy":
+            # cvxpy takes ~1 s to import: only for this method
+            from analysis.forces.cvxpy_model import CvxpyProjection
+            self._cvxpy = CvxpyProjection(self.M, self.friction, self.C, tol)
         self._nullspace = NullSpace(self.M) if method == "nullspace" else None
         self.setup_time = time.perf_counter() - t0
 
@@ -534,6 +541,12 @@ class ForceBalance:
                                      timings={"setup": self.setup_time,
                                               "solve": time.perf_counter() - t0})
             status_msg = f"Clarabel: {status_msg}"
+        elif method == "cvxpy":
+            F, failure, status_msg, nit = self._cvxpy.solve(guess)
+            if failure:
+                return ForceSolution(failure, status_msg, None, scale=scale, iterations=nit,
+                                     timings={"setup": self.setup_time,
+                                              "solve": time.perf_counter() - t0})
         elif method == "dual":
             with threadpool_limits(limits=1, user_api="blas"):
                 F, status_msg, nit = _solve_dual(self.M, guess, self.friction, C)

@@ -214,41 +214,70 @@ def _attr_value(v):
     return v
 
 
-def read_network(path, frames=None):
-    """Read and validate a network file; ``frames`` selects frame indices (default all)."""
+def _open(path):
     where = str(path)
     try:
-        h5 = h5py.File(path, "r")
+        return h5py.File(path, "r"), where
     except (OSError, ValueError) as err:
         _fail(where, f"cannot open as HDF5 ({err})")
+
+
+def _root(h5, where):
+    """(root attrs, dim, number of frames) of an open network file, validated."""
+    attrs = {k: _attr_value(v) for k, v in h5.attrs.items()}
+    if attrs.get("format") != FORMAT:
+        _fail(where, f"root attribute 'format' = {attrs.get('format')!r}, expected {FORMAT!r}")
+    if attrs.get("version") != VERSION:
+        _fail(where, f"root attribute 'version' = {attrs.get('version')!r}, expected {VERSION}")
+    dim = attrs.get("dim")
+    if dim not in (2, 3):
+        _fail(where, f"root attribute 'dim' = {dim!r}, expected 2 or 3")
+    if "frames" not in h5 or not isinstance(h5["frames"], h5py.Group):
+        _fail(where, "missing group '/frames'")
+    keys = list(h5["frames"].keys())
+    if not keys:
+        _fail(where, "group '/frames' holds no frame")
+    if not all(k.isdigit() for k in keys) or sorted(int(k) for k in keys) != list(range(len(keys))):
+        _fail(where, f"'/frames' must hold groups named 0, 1, ..., {len(keys)-1}; found {sorted(keys)[:6]}")
+    return attrs, int(dim), len(keys)
+
+
+def read_strains(path):
+    """(dim, root attrs, strain of every frame) from the file's attributes alone, without
+    reading any dataset: what a command needs to choose frames before it reads them."""
+    h5, where = _open(path)
     with h5:
-        attrs = {k: _attr_value(v) for k, v in h5.attrs.items()}
-        if attrs.get("format") != FORMAT:
-            _fail(where, f"root attribute 'format' = {attrs.get('format')!r}, expected {FORMAT!r}")
-        if attrs.get("version") != VERSION:
-            _fail(where, f"root attribute 'version' = {attrs.get('version')!r}, expected {VERSION}")
-        dim = attrs.get("dim")
-        if dim not in (2, 3):
-            _fail(where, f"root attribute 'dim' = {dim!r}, expected 2 or 3")
-        if "frames" not in h5 or not isinstance(h5["frames"], h5py.Group):
-            _fail(where, "missing group '/frames'")
-        keys = list(h5["frames"].keys())
-        if not keys:
-            _fail(where, "group '/frames' holds no frame")
-        if not all(k.isdigit() for k in keys) or sorted(int(k) for k in keys) != list(range(len(keys))):
-            _fail(where, f"'/frames' must hold groups named 0, 1, ..., {len(keys)-1}; found {sorted(keys)[:6]}")
+        attrs, dim, n = _root(h5, where)
+        contact_gap(attrs, where)
+        strains = []
+        for k in range(n):
+            value = h5[f"frames/{k}"].attrs.get("strain")
+            try:
+                strains.append(float(value))
+            except (TypeError, ValueError):
+                _fail(f"{where}: /frames/{k}", f"attribute 'strain' = {value!r}, expected a float")
+    _check_strain_order(strains, where)
+    return dim, attrs, np.array(strains)
+
+
+def read_network(path, frames=None):
+    """Read and validate a network file; ``frames`` selects frame indices (default all):
+    only those frames' datasets are read."""
+    h5, where = _open(path)
+    with h5:
+        attrs, dim, n = _root(h5, where)
         gap = contact_gap(attrs, where)
-        wanted = range(len(keys)) if frames is None else frames
+        wanted = range(n) if frames is None else frames
         out = []
         for k in wanted:
-            if not 0 <= k < len(keys):
-                _fail(where, f"frame {k} requested; the file has frames 0..{len(keys)-1}")
+            if not 0 <= k < n:
+                _fail(where, f"frame {k} requested; the file has frames 0..{n-1}")
             out.append(_read_frame(h5[f"frames/{k}"], f"{where}: /frames/{k}", dim))
     for k, frame in zip(wanted, out):
         validate_frame(frame, dim, f"{where}: /frames/{k}", gap)
     if frames is None:
         _check_strain_order([f.strain for f in out], where)
-    return Network(dim=int(dim), frames=out, attrs=attrs)
+    return Network(dim=dim, frames=out, attrs=attrs)
 
 
 def _read_frame(g, where, dim):

@@ -135,6 +135,17 @@ def rigidity(frame, sliding=None):
                     percolation=count, percolation_periodic=periodic, timings=timings)
 
 
+def load_compiled():
+    """Load the compiled (numba) pebble game and percolation, compiling them the first
+    time, by analysing a tiny lattice: no frame's timers then include it.  Returns the
+    seconds it took (~0.5 s from numba's cache, ~10 s compiling)."""
+    from analysis.rigidity.lattices import diluted_triangular
+
+    t0 = time.perf_counter()
+    rigidity(diluted_triangular(4, 4))
+    return time.perf_counter() - t0
+
+
 def sliding_contacts(force_normal, force_tangential, mu, rtol=1e-9):
     """Contacts at the Coulomb limit |f_t| >= mu f_n (1 - rtol) of one force solution."""
     fn = np.asarray(force_normal, float)

@@ -133,7 +133,7 @@ properties:
             - {type: number, exclusiveMinimum: 0}
             - {enum: [inf, .inf]}
         description: friction coefficients; inf imposes f_n >= 0 only (no Coulomb constraint)
-      method: {enum: [dual, cone, nullspace, direct], default: dual}
+      method: {enum: [dual, cone, cvxpy, nullspace, direct], default: dual}
       coulomb: {enum: [exact, linear], default: exact}
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
@@ -296,7 +296,7 @@ properties:
           minProperties: 1
           additionalProperties: false
           properties:
-            method: {enum: [dual, cone, nullspace, direct]}
+            method: {enum: [dual, cone, cvxpy, nullspace, direct]}
             coulomb: {enum: [exact, linear]}
             tol: {type: number, exclusiveMinimum: 0}
       solutions:
