@@ -440,6 +440,19 @@ def test_hard_case_from_the_accuracy_sweep_is_solved():
     assert cone.status == "solved"
 
 
+def test_a_dual_that_does_not_converge_is_never_read_as_unjammed():
+    """On the hard network another guess leaves the dual at its iteration limit with
+    max |M F| ~ 1e-3; polished, that F collapsed to zero and was reported `unjammed`
+    (a jammed network: cone solves it).  Not converged is a failure, and the fallback
+    solves it."""
+    frame = read_network(ROOT / "tests/data/hard_mu1_3d.h5").frames[0]
+    basis = contact_basis(frame)
+    guess = random_guess(basis, 1.0, np.random.default_rng(1))
+    sol = ForceBalance(basis, mu=1.0, method="dual").solve(guess)
+    assert sol.status == "solved" and "iteration limit" in sol.message and "cone fallback" in sol.message
+    assert_valid(sol, basis, 1.0)
+
+
 @pytest.mark.parametrize("mu", [1.0, INF])
 def test_cvxpy_model_is_the_same_projection_on_the_hard_case(mu):
     """The readable cvxpy model and our Clarabel model: the projection is unique (a

@@ -250,8 +250,11 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
     D = friction.dim
     A = M[np.diff(M.indptr) > 0].tocsr()
     AT = A.T.tocsr()
-    lam = np.zeros(A.shape[0])
-    F = _project(F0, friction, D, C)
+    # v = F0 - A^T lam is carried instead of lam (v += -t A^T d at each step), and the
+    # accepted trial's A F is the next gradient: one product with A^T per iteration and
+    # one with A per trial step, where each product streams the whole matrix from memory
+    v = F0.copy()
+    F = _project(v, friction, D, C)
     g = -(A @ F)
     S, Y, R = [], [], []
     evals = 1
@@ -279,17 +282,17 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
             S, Y, R = [], [], []
             d, h0 = -g, -dot(g, g)
         w = AT @ d
-        v = F0 - AT @ lam
 
         def slope(t):
             Ft = _project(v - t * w, friction, D, C)
-            return -dot(d, A @ Ft), Ft
+            AFt = A @ Ft
+            return -dot(d, AFt), Ft, AFt
 
         # h(t) = d . grad phi(lam + t d) grows with t (phi convex): bracket its zero
         lo, h_lo, hi, h_hi = 0.0, h0, None, None
         t = 1.0
         for _ in range(30):
-            h, Ft = slope(t)
+            h, Ft, AFt = slope(t)
             evals += 1
             if abs(h) <= 0.5 * abs(h0):
                 break
@@ -302,9 +305,9 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
                 if not lo < t < hi:
                     t = 0.5 * (lo + hi)
         step = t * d
-        lam = lam + step
+        v -= t * w
         F = Ft
-        g_new = -(A @ F)
+        g_new = -AFt
         y = g_new - g
         sy = dot(step, y)
         if sy > 1e-300:
@@ -319,7 +322,7 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
                                            else "iteration limit")
     msg = (f"dual L-BFGS: {state} after {nit} iterations, "
            f"{evals} projections, max |M F| = {np.abs(g).max():.3g}")
-    return F, msg, nit
+    return F, msg, nit, state
 
 
 # ----------------------------------------------------------------------------- polish
@@ -338,7 +341,9 @@ def min_norm_solution(A, r, target):
     for _ in range(4):
         if np.linalg.norm(res, np.inf) <= target:
             return delta
-        step = spla.lsqr(A, res, atol=0.0, btol=1e-3 * target / max(np.linalg.norm(res), 1e-300),
+        # |res|_inf <= |res|_2: a 2-norm 10x below the target is enough (the loop checks
+        # the true residual); asking 1e-3x cost 2.5-3x the iterations for nothing
+        step = spla.lsqr(A, res, atol=0.0, btol=0.1 * target / max(np.linalg.norm(res), 1e-300),
                          iter_lim=max(1000, 2 * A.shape[1]))[0]
         delta += step
         res = r - A @ delta
@@ -549,7 +554,13 @@ class ForceBalance:
                                               "solve": time.perf_counter() - t0})
         elif method == "dual":
             with threadpool_limits(limits=1, user_api="blas"):
-                F, status_msg, nit = _solve_dual(self.M, guess, self.friction, C)
+                F, status_msg, nit, state = _solve_dual(self.M, guess, self.friction, C)
+            if state == "iteration limit":
+                # not converged: its F is no answer (polished, it can collapse to zero and
+                # read as unjammed where the network is jammed); solve() falls back to cone
+                return ForceSolution("numerical-failure", status_msg, None, scale=scale, iterations=nit,
+                                     timings={"setup": self.setup_time,
+                                              "solve": time.perf_counter() - t0})
         elif method == "nullspace":
             F, status_msg, nit = _solve_nullspace(self._nullspace, guess, self.friction, C)
         else:
