@@ -45,6 +45,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.linalg import get_blas_funcs
 from threadpoolctl import threadpool_limits
 
 from analysis.forces.equilibrium import (
@@ -260,6 +261,7 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
     evals = 1
     nit = 0
     dot = np.dot
+    axpy = get_blas_funcs("axpy", dtype=np.float64)      # y += a x, in place
     mean_cap = UNJAMMED * contact_norm_mean(F0, D, C)
     for nit in range(1, max_iter + 1):
         if np.abs(g).max() <= tol:
@@ -267,15 +269,15 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
         if contact_norm_mean(F, D, C) <= mean_cap:
             break                                  # the projection is F = 0 (unjammed)
         q = g.copy()                               # two-loop recursion: d = -H g
-        alpha = []
+        alpha = []                                 # (axpy in place: the loop is memory-bound)
         for s_, y_, r_ in zip(reversed(S), reversed(Y), reversed(R)):
             a = r_ * dot(s_, q)
             alpha.append(a)
-            q -= a * y_
+            axpy(y_, q, a=-a)
         if S:
             q *= dot(S[-1], Y[-1]) / dot(Y[-1], Y[-1])
         for (s_, y_, r_), a in zip(zip(S, Y, R), reversed(alpha)):
-            q += (a - r_ * dot(y_, q)) * s_
+            axpy(s_, q, a=a - r_ * dot(y_, q))
         d = -q
         h0 = dot(d, g)
         if h0 >= 0:                                # not a descent direction: restart
