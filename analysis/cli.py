@@ -192,6 +192,41 @@ def cmd_rigidity(args):
     print(f"{args.output}: {len(results)} frames (compiled code loaded in {load_s:.2f} s)")
 
 
+def cmd_backbone(args):
+    from analysis.forces.backbone import backbone
+    from analysis.forces.equilibrium import ForceInputError
+    from analysis.io.backbone_file import write_backbone
+    from analysis.io.network import read_network, read_strains
+
+    if not args.mu > 0:
+        raise NetworkFormatError(f"--mu {args.mu}: expected a positive number or inf")
+    dim, _, strains = read_strains(args.network)
+    indices = _parse_frames(args.frames, len(strains), args.network)
+    net = read_network(args.network, frames=indices)     # only the frames asked for
+    if dim == 2:
+        from analysis.rigidity.clusters import flat_flags, set_percolation
+    results, failed = [], 0
+    for index, frame in zip(indices, net.frames):
+        try:
+            bb = backbone(frame, mu=args.mu, coulomb=args.coulomb, where=f"{args.network}: /frames/{index}")
+        except ForceInputError as err:
+            raise NetworkFormatError(str(err)) from None
+        flags = {}
+        if dim == 2:
+            flags = flat_flags(set_percolation(frame, bb.particle, bb.contact))
+        failed += bb.status == "numerical-failure"
+        print(f"  frame {index:>4} strain {frame.strain:<9.5g} {bb.status:<17} contacts {bb.n_contacts:>7} of "
+              f"{frame.n_contacts:<7} particles {bb.n_particles:>7} of {frame.n_particles:<7} Z_b {bb.z:.4f}"
+              + (f"  percolates (all): {flags['percolates_all']}" if flags else ""))
+        results.append((index, frame.strain, frame.contacts, bb, flags))
+    write_backbone(args.output, dim, results, {"network": str(args.network), "mu": args.mu,
+                                               "coulomb": args.coulomb})
+    print(f"{args.output}: {len(results)} frames, mu = {args.mu:g}"
+          + (f"; {failed} frame(s) numerical-failure" if failed else ""))
+    if failed and args.strict:
+        raise SystemExit(1)
+
+
 def cmd_percolation(args):
     import json
 
@@ -296,6 +331,16 @@ def build_parser():
     s.add_argument("--forces", help="force file: contacts at the Coulomb limit count as one bond")
     s.add_argument("--mu", type=float, help="friction coefficient of --forces")
     s.set_defaults(func=cmd_rigidity)
+
+    s = sub.add_parser("backbone", help="load-bearing backbone: contacts that can carry force -> HDF5")
+    s.add_argument("network")
+    s.add_argument("-o", "--output", required=True, help="backbone file to write (.h5)")
+    s.add_argument("--mu", type=float, default=float("inf"), help="friction coefficient (default inf)")
+    s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
+                   help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
+    s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
+    s.add_argument("--strict", action="store_true", help="exit 1 if a frame is a numerical-failure")
+    s.set_defaults(func=cmd_backbone)
 
     s = sub.add_parser("percolation", help="percolation probabilities over configurations -> CSV")
     s.add_argument("rigidity", nargs="+", help="rigidity files, one per configuration")

@@ -14,6 +14,7 @@ __getattr__, __dir__, __all__ = lazy_api(__name__, {
     "lammps_dump": ["import_lammps", "read_dump", "DumpFormatError"],
     "force_file": ["read_forces", "write_forces"],
     "rigidity_file": ["read_rigidity", "write_rigidity"],
+    "backbone_file": ["read_backbone", "write_backbone"],
     "geometry": ["box_matrix", "minimum_image"],
     "neighbours": ["gap_contacts", "pair_vectors"],
     "atomic": ["atomic_path"],

@@ -23,8 +23,7 @@
 import h5py
 import numpy as np
 
-from analysis.io.atomic import atomic_path
-from analysis.io.result_files import read_frames_file
+from analysis.io.result_files import read_frames_file, write_frames_file
 
 FORMAT = "shearjam-forces"
 VERSION = 1
@@ -32,34 +31,25 @@ VERSION = 1
 
 def write_forces(path, dim, frames, attrs):
     """``frames``: list of (network_frame_index, strain, contacts, FrameForces)."""
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as h5:
-            h5.attrs["format"] = FORMAT
-            h5.attrs["version"] = VERSION
-            h5.attrs["dim"] = dim
-            for k, v in attrs.items():
-                h5.attrs[k] = v
-            group = h5.create_group("frames")
-            for k, (index, strain, contacts, ff) in enumerate(frames):
-                g = group.create_group(str(k))
-                g.attrs["strain"] = float(strain)
-                g.attrs["network_frame"] = int(index)
-                f = g.create_group("forces")
-                per = ff.per_solution
-                f.attrs.update({
-                    "mu": ff.mu, "method": ff.method, "coulomb": ff.coulomb,
-                    "status": ff.status, "message": ff.message,
-                    "max_residual": float(np.max(per["residual"])) if per["residual"].size else float("nan"),
-                    "rel_residual": float(np.max(per["rel_residual"])) if per["rel_residual"].size else float("nan"),
-                    "wall_time_s": float(np.sum(per["wall_time_s"])),
-                    "alpha_mean": ff.alpha_mean, "null_space_dim": ff.null_space_dim,
-                    **ff.attrs})
-                f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
-                f.create_dataset("normal", data=ff.normal)
-                f.create_dataset("tangential", data=ff.tangential)
-                f.create_dataset("status", data=np.array(ff.statuses, dtype=h5py.string_dtype()))
-                for name, value in per.items():
-                    f.create_dataset(name, data=value)
+    write_frames_file(path, FORMAT, VERSION, {"dim": dim, **attrs}, frames, "forces", _fill)
+
+
+def _fill(f, contacts, ff):
+    per = ff.per_solution
+    f.attrs.update({
+        "mu": ff.mu, "method": ff.method, "coulomb": ff.coulomb,
+        "status": ff.status, "message": ff.message,
+        "max_residual": float(np.max(per["residual"])) if per["residual"].size else float("nan"),
+        "rel_residual": float(np.max(per["rel_residual"])) if per["rel_residual"].size else float("nan"),
+        "wall_time_s": float(np.sum(per["wall_time_s"])),
+        "alpha_mean": ff.alpha_mean, "null_space_dim": ff.null_space_dim,
+        **ff.attrs})
+    f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
+    f.create_dataset("normal", data=ff.normal)
+    f.create_dataset("tangential", data=ff.tangential)
+    f.create_dataset("status", data=np.array(ff.statuses, dtype=h5py.string_dtype()))
+    for name, value in per.items():
+        f.create_dataset(name, data=value)
 
 
 def read_forces(path):

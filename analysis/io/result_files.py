@@ -1,13 +1,30 @@
-"""Reading the per-frame result files (forces, rigidity): one reader for both layouts.
+"""The per-frame result files (forces, rigidity, backbone): one writer and one reader
+for their common layout.
 
-Both files keep the network's frame layout: ``/frames/<k>/`` with attrs ``strain`` and
-``network_frame``, and one group of results per frame (``forces`` or ``rigidity``).
+Each keeps the network's frame layout: ``/frames/<k>/`` with attrs ``strain`` and
+``network_frame``, and one group of results per frame (``forces``, ``rigidity`` or
+``backbone``).
 """
 
 import h5py
 import numpy as np
 
+from analysis.io.atomic import atomic_path
 from analysis.io.network import NetworkFormatError
+
+
+def write_frames_file(path, fmt, version, attrs, frames, group, fill):
+    """Write ``frames`` (items (network_frame_index, strain, *rest)) under a temporary name:
+    root attrs, then per frame its group, filled by ``fill(h5_group, *rest)``."""
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as h5:
+            h5.attrs.update({"format": fmt, "version": version, **attrs})
+            frames_group = h5.create_group("frames")
+            for k, (index, strain, *rest) in enumerate(frames):
+                g = frames_group.create_group(str(k))
+                g.attrs["strain"] = float(strain)
+                g.attrs["network_frame"] = int(index)
+                fill(g.create_group(group), *rest)
 
 
 def _value(v):

@@ -21,11 +21,9 @@
 ```
 """
 
-import h5py
 import numpy as np
 
-from analysis.io.atomic import atomic_path
-from analysis.io.result_files import read_frames_file
+from analysis.io.result_files import read_frames_file, write_frames_file
 
 FORMAT = "shearjam-rigidity"
 VERSION = 1
@@ -33,33 +31,28 @@ VERSION = 1
 
 def write_rigidity(path, frames, attrs):
     """``frames``: list of (network_frame_index, strain, contacts, Rigidity, sliding)."""
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as h5:
-            h5.attrs.update({"format": FORMAT, "version": VERSION, "dim": 2, **attrs})
-            group = h5.create_group("frames")
-            for k, (index, strain, contacts, r, sliding) in enumerate(frames):
-                g = group.create_group(str(k))
-                g.attrs["strain"] = float(strain)
-                g.attrs["network_frame"] = int(index)
-                f = g.create_group("rigidity")
-                largest = int(np.argmax(r.cluster_sizes)) if r.n_clusters else -1
-                f.attrs.update({
-                    "n_sites": r.n_sites, "n_contacts": r.n_contacts, "n_bonds": r.n_bonds,
-                    "n_independent": r.n_independent, "n_redundant": r.n_redundant,
-                    "n_redundant_periodic": r.n_redundant_periodic, "n_clusters": r.n_clusters,
-                    "free_pebbles": r.free_pebbles,
-                    "n_overconstrained": int(r.overconstrained.sum()),
-                    "largest_cluster": int(r.cluster_sizes[largest]) if largest >= 0 else 0,
-                    "largest_cluster_wraps": bool(r.cluster_wraps[largest]) if largest >= 0 else False,
-                    **{f"time_{k}_s": float(v) for k, v in r.timings.items()},
-                    **r.flags()})
-                f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
-                f.create_dataset("contact_cluster", data=r.contact_cluster)
-                f.create_dataset("site_cluster", data=r.site_cluster)
-                f.create_dataset("overconstrained", data=r.overconstrained)
-                f.create_dataset("sliding", data=np.asarray(sliding, bool))
-                f.create_dataset("cluster_sizes", data=r.cluster_sizes.astype(np.int64))
-                f.create_dataset("cluster_wraps", data=r.cluster_wraps)
+    write_frames_file(path, FORMAT, VERSION, {"dim": 2, **attrs}, frames, "rigidity", _fill)
+
+
+def _fill(f, contacts, r, sliding):
+    largest = int(np.argmax(r.cluster_sizes)) if r.n_clusters else -1
+    f.attrs.update({
+        "n_sites": r.n_sites, "n_contacts": r.n_contacts, "n_bonds": r.n_bonds,
+        "n_independent": r.n_independent, "n_redundant": r.n_redundant,
+        "n_redundant_periodic": r.n_redundant_periodic, "n_clusters": r.n_clusters,
+        "free_pebbles": r.free_pebbles,
+        "n_overconstrained": int(r.overconstrained.sum()),
+        "largest_cluster": int(r.cluster_sizes[largest]) if largest >= 0 else 0,
+        "largest_cluster_wraps": bool(r.cluster_wraps[largest]) if largest >= 0 else False,
+        **{f"time_{k}_s": float(v) for k, v in r.timings.items()},
+        **r.flags()})
+    f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
+    f.create_dataset("contact_cluster", data=r.contact_cluster)
+    f.create_dataset("site_cluster", data=r.site_cluster)
+    f.create_dataset("overconstrained", data=r.overconstrained)
+    f.create_dataset("sliding", data=np.asarray(sliding, bool))
+    f.create_dataset("cluster_sizes", data=r.cluster_sizes.astype(np.int64))
+    f.create_dataset("cluster_wraps", data=r.cluster_wraps)
 
 
 def read_rigidity(path):

@@ -8,7 +8,7 @@ Imports ``analysis.io`` and itself only (never forces, observables or figures).
 from analysis._api import lazy_api
 
 __getattr__, __dir__, __all__ = lazy_api(__name__, {
-    "clusters": ["rigidity", "Rigidity", "sliding_contacts", "load_compiled"],
+    "clusters": ["rigidity", "Rigidity", "sliding_contacts", "load_compiled", "set_percolation"],
     "pebble_game": ["pebble_game", "PebbleGame"],
     "percolation": ["percolation"],
     "percolation_stats": ["percolation_statistics", "PercolationStats", "first_crossing"],

@@ -51,12 +51,7 @@ class Rigidity:
         out = {}
         for tag, table in (("", self.percolation), ("_periodic", self.percolation_periodic)):
             for what, defs in table.items():
-                for definition, dirs in defs.items():
-                    for d, v in dirs.items():
-                        name = f"percolates_{what}_{d}"
-                        if definition != "extended":
-                            name += f"_{definition}"
-                        out[name + tag] = bool(v)
+                out.update({k + tag: v for k, v in flat_flags(defs, f"percolates_{what}").items()})
         return out
 
 
@@ -75,6 +70,32 @@ def _set_percolation(frame, frac, tol, sites, contacts, shifts):
     local[sites] = np.arange(len(sites))
     edges = local[contacts[keep]]
     return percolation(frac[sites], tol, edges, shifts[keep])
+
+
+def set_percolation(frame, particles, contacts):
+    """Percolation flags ({definition: {direction: bool}}) of the discs of the mask
+    ``particles`` (N,) joined by the frame's contacts of the mask ``contacts`` (C,):
+    the rigidity analysis's definitions, for any set (the backbone, for example)."""
+    if frame.dim != 2:
+        raise ValueError("percolation flags are defined for 2D frames")
+    contacts = np.asarray(contacts, bool)
+    pairs = np.asarray(frame.contacts, np.int64).reshape(-1, 2)
+    H = box_matrix(frame.box_lengths, frame.box_tilt)
+    frac = np.linalg.solve(H, frame.position.T).T
+    frac -= np.floor(frac)
+    tol = 2 * frame.radius.max() / frame.box_lengths.min()
+    return _set_percolation(frame, frac, tol, np.flatnonzero(particles), pairs[contacts],
+                            lattice_shifts(frame, pairs)[contacts])
+
+
+def flat_flags(table, prefix="percolates"):
+    """{definition: {direction: bool}} -> {prefix_<direction>[_<definition>]: bool} (the
+    extended-system definition unsuffixed), the attribute names of the result files."""
+    out = {}
+    for definition, dirs in table.items():
+        for d, v in dirs.items():
+            out[f"{prefix}_{d}" + ("" if definition == "extended" else f"_{definition}")] = bool(v)
+    return out
 
 
 def rigidity(frame, sliding=None):

@@ -1,0 +1,157 @@
+"""The load-bearing backbone (analysis.forces.backbone): known answers, an independent
+check contact by contact (scipy's HiGHS linear programs), relabelling."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from scipy.optimize import linprog
+
+from analysis.forces.backbone import backbone
+from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
+from analysis.forces.friction import Friction
+from analysis.io.arrays import network_frame
+from analysis.io.lammps_dump import import_lammps
+from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
+from tests.test_forces import assert_valid
+
+INF = float("inf")
+
+
+def _certified(bb, frame, mu):
+    """The certificate is an admissible balanced solution loading every backbone contact
+    and no other (checked with the force tests' own, M-independent checks)."""
+    basis = contact_basis(frame)
+    assert_valid(SimpleNamespace(status="solved", F=bb.certificate, rel_residual=bb.rel_residual), basis, mu)
+    fn = bb.certificate[:frame.n_contacts]
+    assert np.all(fn[bb.contact] > 0) and np.all(fn[~bb.contact] == 0)
+
+
+@pytest.mark.parametrize("frame", [triangular_lattice(), fcc_lattice()], ids=["triangular", "fcc"])
+@pytest.mark.parametrize("mu", [INF, 0.5])
+def test_compressed_crystal_is_all_backbone(frame, mu):
+    bb = backbone(frame, mu)
+    assert bb.status == "solved" and bb.contact.all() and bb.particle.all()
+    assert bb.z == pytest.approx(2 * frame.n_contacts / frame.n_particles)
+    _certified(bb, frame, mu)
+
+
+def test_pendant_chain_and_dangling_disc_are_out():
+    """A straight chain wrapping the box (its uniform compression is the only
+    self-stress) with a disc on top of one chain disc and a two-disc column on another:
+    nothing can push back on a disc with one contact, so those contacts carry nothing."""
+    chain = zigzag_chain(8, 0.0)
+    x2, x5, y = chain.position[2, 0], chain.position[5, 0], chain.position[0, 1]
+    extra = [[x2, y + 0.999], [x5, y + 0.999], [x5, y + 1.998]]
+    frame = network_frame(np.vstack([chain.position, extra]), 0.5, chain.box_lengths)
+    assert frame.n_contacts == 8 + 3
+    for mu in (INF, 1.0):
+        bb = backbone(frame, mu)
+        in_chain = np.all(frame.contacts < 8, axis=1)
+        np.testing.assert_array_equal(bb.contact, in_chain)
+        np.testing.assert_array_equal(bb.particle, np.arange(11) < 8)
+        _certified(bb, frame, mu)
+
+
+@pytest.mark.parametrize("theta_deg", [20.0, 35.0])
+def test_frictional_chain_is_in_above_tan_theta_and_out_below(theta_deg):
+    frame = zigzag_chain(8, np.radians(theta_deg))
+    need = np.tan(np.radians(theta_deg))
+    above, below = backbone(frame, 1.1 * need), backbone(frame, 0.9 * need)
+    assert above.status == "solved" and above.contact.all()
+    _certified(above, frame, 1.1 * need)
+    assert below.status == "unjammed" and not below.contact.any() and not below.particle.any()
+
+
+@pytest.mark.parametrize("frame", [ring(3), ring(8), pair()], ids=["triangle", "ring8", "pair"])
+def test_clusters_that_do_not_wrap_have_no_backbone(frame):
+    """Virial theorem: sum_c f_n |b| = 0 for a balanced cluster that does not wrap, so
+    no contact carries a repulsive force, at any mu."""
+    for mu in (INF, 10.0):
+        bb = backbone(frame, mu)
+        assert bb.status == "unjammed" and not bb.contact.any()
+
+
+def _max_normal_force(frame, mu, c):
+    """max f_n,c over balanced admissible forces with every f_n <= 1 (HiGHS; 2D or mu = inf:
+    the admissible set is linear)."""
+    basis = contact_basis(frame)
+    D, C = basis.dim, basis.n_contacts
+    M = equilibrium_matrix(basis)
+    M = M[np.diff(M.indptr) > 0]
+    rows = Friction(D, mu).rows                          # a . f >= 0 per contact
+    blocks = [sp.hstack([sp.diags(np.full(C, -a[k])) for k in range(D)]) for a in rows]
+    cost = np.zeros(D * C)
+    cost[c] = -1.0
+    bounds = [(None, 1.0)] * C + [(None, None)] * ((D - 1) * C)
+    res = linprog(cost, A_ub=sp.vstack(blocks).tocsr(), b_ub=np.zeros(len(rows) * C), A_eq=M, b_eq=np.zeros(M.shape[0]),
+                  bounds=bounds, method="highs")
+    assert res.status == 0, res.message
+    return -res.fun
+
+
+@pytest.mark.parametrize("dim, mu", [(2, INF), (2, 1.0), (3, INF)])
+def test_backbone_is_the_set_of_contacts_that_can_carry_force_one_by_one(lammps_runs, dim, mu):
+    """Each contact's normal force maximised alone by an independent LP solver: positive
+    exactly on the backbone (a real AQS frame, the first where only part of the network
+    carries force)."""
+    folder = lammps_runs[(dim, 1)]
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+    checked = 0
+    for frame in net.frames:
+        bb = backbone(frame, mu)
+        if bb.status != "solved" or bb.contact.all():
+            continue
+        # every contact left out (the claim a certificate cannot prove), and a sample of
+        # those in (each also loaded by the certificate)
+        out = np.flatnonzero(~bb.contact)
+        sample = np.random.default_rng(0).choice(np.flatnonzero(bb.contact), 20, replace=False)
+        for c in np.concatenate([out, sample]):
+            assert (_max_normal_force(frame, mu, c) > 1e-7) == bb.contact[c], (frame.strain, c)
+        checked += 1
+        break
+    assert checked == 1, "no partly loaded frame in this run"
+
+
+def test_relabelled_particles_and_reordered_contacts_give_the_same_backbone(lammps_runs):
+    folder = lammps_runs[(2, 1)]
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", 2)
+    frame = next(f for f in net.frames if backbone(f, INF).status == "solved")
+    bb = backbone(frame, INF)
+    rng = np.random.default_rng(5)
+    perm = rng.permutation(frame.n_particles)              # new index of each particle
+    order = rng.permutation(frame.n_contacts)
+    position = np.empty_like(frame.position)
+    position[perm] = frame.position
+    radius = np.empty_like(frame.radius)
+    radius[perm] = frame.radius
+    pairs = perm[frame.contacts[order]][:, ::-1]           # swapped pairs too: j, i
+    other = network_frame(position, radius, frame.box_lengths, frame.box_tilt, contacts=pairs,
+                          branch=-frame.branch[order])
+    bb2 = backbone(other, INF)
+    key = {tuple(sorted(p)): k for k, p in enumerate(other.contacts.tolist())}
+    mapped = np.array([bb2.contact[key[tuple(sorted(p))]] for p in perm[frame.contacts].tolist()])
+    np.testing.assert_array_equal(mapped, bb.contact)
+    np.testing.assert_array_equal(bb2.particle[perm], bb.particle)
+
+
+def test_command_line_writes_the_backbone_file_and_refuses_bad_input(tmp_path):
+    from analysis.io.backbone_file import read_backbone
+    from analysis.io.network import Network, write_network
+    from tests.conftest import run_cli
+
+    chain = zigzag_chain(8, 0.0)
+    x2, y = chain.position[2, 0], chain.position[0, 1]
+    frame = network_frame(np.vstack([chain.position, [[x2, y + 0.999]]]), 0.5, chain.box_lengths)
+    write_network(tmp_path / "net.h5", Network(dim=2, frames=[frame]))
+    r = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bb.h5", "--mu", "inf")
+    assert r.returncode == 0, r.stderr
+    attrs, frames = read_backbone(tmp_path / "bb.h5")
+    f = frames[0]
+    np.testing.assert_array_equal(f["contact"], backbone(frame).contact)
+    assert f["attrs"]["status"] == "solved" and f["attrs"]["n_contacts"] == 8 and f["attrs"]["n_particles"] == 8
+    # the chain wraps the box along x (flow), not along y
+    assert f["attrs"]["percolates_x_wrapping"] and not f["attrs"]["percolates_y_wrapping"]
+    bad = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bad.h5", "--mu", "0")
+    assert bad.returncode == 2 and "--mu" in bad.stderr and not (tmp_path / "bad.h5").exists()
