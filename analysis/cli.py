@@ -346,7 +346,7 @@ def build_parser():
     s.add_argument("rigidity", nargs="+", help="rigidity files, one per configuration")
     s.add_argument("--series", nargs="+", required=True, help="series.csv of the same runs, same order")
     s.add_argument("-o", "--output-dir", required=True)
-    s.add_argument("--z-column", default="z_all", choices=("z_all", "z_single_pass", "z"),
+    s.add_argument("--z-column", default="z_all", choices=("z_all", "z_single_pass", "z", "z_core2"),
                    help="which Z of series.csv (default z_all = 2C/N: the (D+1)-core Z removes "
                         "discs with 2 contacts, which rigid triangles are made of)")
     s.set_defaults(func=cmd_percolation)
