@@ -203,21 +203,18 @@ def cmd_backbone(args):
     dim, _, strains = read_strains(args.network)
     indices = _parse_frames(args.frames, len(strains), args.network)
     net = read_network(args.network, frames=indices)     # only the frames asked for
-    if dim == 2:
-        from analysis.rigidity.clusters import flat_flags, set_percolation
+    from analysis.rigidity.clusters import flat_flags, set_percolation
     results, failed = [], 0
     for index, frame in zip(indices, net.frames):
         try:
             bb = backbone(frame, mu=args.mu, coulomb=args.coulomb, where=f"{args.network}: /frames/{index}")
         except ForceInputError as err:
             raise NetworkFormatError(str(err)) from None
-        flags = {}
-        if dim == 2:
-            flags = flat_flags(set_percolation(frame, bb.particle, bb.contact))
+        flags = flat_flags(set_percolation(frame, bb.particle, bb.contact))
         failed += bb.status == "numerical-failure"
         print(f"  frame {index:>4} strain {frame.strain:<9.5g} {bb.status:<17} contacts {bb.n_contacts:>7} of "
               f"{frame.n_contacts:<7} particles {bb.n_particles:>7} of {frame.n_particles:<7} Z_b {bb.z:.4f}"
-              + (f"  percolates (all): {flags['percolates_all']}" if flags else ""))
+              + f"  percolates (all): {flags['percolates_all']}")
         results.append((index, frame.strain, frame.contacts, bb, flags))
     write_backbone(args.output, dim, results, {"network": str(args.network), "mu": args.mu,
                                                "coulomb": args.coulomb})

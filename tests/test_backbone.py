@@ -155,3 +155,42 @@ def test_command_line_writes_the_backbone_file_and_refuses_bad_input(tmp_path):
     assert f["attrs"]["percolates_x_wrapping"] and not f["attrs"]["percolates_y_wrapping"]
     bad = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bad.h5", "--mu", "0")
     assert bad.returncode == 2 and "--mu" in bad.stderr and not (tmp_path / "bad.h5").exists()
+
+
+def _chain_3d(axis, n=6, box=8.0):
+    """n spheres in a straight line along a box axis, wrapping it (d = box / n apart)."""
+    d = box / n
+    pos = np.full((n, 3), box / 2)
+    pos[:, axis] = (np.arange(n) + 0.5) * d
+    return network_frame(pos, 0.5 * d * 1.001, [box] * 3)
+
+
+@pytest.mark.parametrize("axis, name", [(0, "x"), (1, "y"), (2, "z")])
+def test_3d_percolation_of_a_wrapping_chain_is_along_its_axis_only(axis, name):
+    from analysis.rigidity.clusters import flat_flags, set_percolation
+
+    frame = _chain_3d(axis)
+    bb = backbone(frame)
+    assert bb.contact.all()
+    flags = flat_flags(set_percolation(frame, bb.particle, bb.contact))
+    for d in ("x", "y", "z", "dilative", "compressive"):
+        assert flags[f"percolates_{d}_wrapping"] == (d == name), d
+        assert flags[f"percolates_{d}"] == (d == name), d          # the 3 x 3 x 3 extended system
+    assert flags["percolates_one"] and not flags["percolates_all"]
+
+
+def test_3d_percolation_of_a_crystal_and_of_a_layer():
+    from analysis.rigidity.clusters import flat_flags, set_percolation
+
+    crystal = fcc_lattice()
+    flags = flat_flags(set_percolation(crystal, np.ones(crystal.n_particles, bool), np.ones(crystal.n_contacts, bool)))
+    assert all(flags[f"percolates_{d}_{w}"] for d in ("x", "y", "z", "dilative", "compressive", "all")
+               for w in ("box", "wrapping"))
+    # one FCC (100) layer normal to y, cut from the crystal: it wraps the shear plane x-z
+    # (both diagonals too) and nothing along y (vorticity)
+    layer = np.abs(crystal.position[:, 1] - crystal.position[0, 1]) < 1e-9
+    inside = layer[crystal.contacts].all(axis=1)
+    flags = flat_flags(set_percolation(crystal, layer, inside))
+    for d, expected in (("x", True), ("z", True), ("dilative", True), ("compressive", True), ("y", False)):
+        assert flags[f"percolates_{d}_wrapping"] == expected, d
+    assert flags["percolates_one"] and not flags["percolates_all"]

@@ -6,11 +6,11 @@
 /frames/<k>/backbone/  attrs: status (solved | unjammed: empty | numerical-failure),
                               message, n_contacts, n_particles (in the backbone), z
                               (2 n_contacts / n_particles), rel_residual (of the
-                              certificate), wall_time_s, and in 2D the percolation flags
-                              of the backbone's particles and contacts,
-                              percolates_<x|y|dilative|compressive|one|all> (the
+                              certificate), wall_time_s, and the percolation flags of
+                              the backbone's particles and contacts,
+                              percolates_<x|y|[z|]dilative|compressive|one|all> (the
                               extended-system definition) and the same with _box and
-                              _wrapping (as in the rigidity file)
+                              _wrapping (as in the rigidity file; 3D adds z)
     contacts     int64 (C, 2) the network frame's contacts
     contact      bool  (C,)   in the backbone: f_n > 0 in some admissible balanced solution
     particle     bool  (N,)   touches a backbone contact

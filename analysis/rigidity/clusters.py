@@ -75,9 +75,8 @@ def _set_percolation(frame, frac, tol, sites, contacts, shifts):
 def set_percolation(frame, particles, contacts):
     """Percolation flags ({definition: {direction: bool}}) of the discs of the mask
     ``particles`` (N,) joined by the frame's contacts of the mask ``contacts`` (C,):
-    the rigidity analysis's definitions, for any set (the backbone, for example)."""
-    if frame.dim != 2:
-        raise ValueError("percolation flags are defined for 2D frames")
+    the rigidity analysis's definitions (in 3D their extension, ``analysis.rigidity.percolation``),
+    for any set: the load-bearing backbone, for example."""
     contacts = np.asarray(contacts, bool)
     pairs = np.asarray(frame.contacts, np.int64).reshape(-1, 2)
     H = box_matrix(frame.box_lengths, frame.box_tilt)

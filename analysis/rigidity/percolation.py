@@ -21,40 +21,44 @@ where Lees-Edwards images are the integer lattice):
 Directions: x (flow), y (gradient), dilative and compressive (the principal axes of
 the shear: with the tilt growing, (1, 1) stretches and (1, -1) compresses).  "one":
 x or y or compressive; "all": (x and y) or (compressive and dilative), as in the SI.
+The same in 3D (for the load-bearing backbone): x (flow), y (vorticity), z (gradient),
+the shear plane's diagonals (1, 0, +-1), the 3 x 3 x 3 extended system; "one": x, y, z
+or compressive; "all": (x, y and z) or (compressive, dilative and y).
 """
+
+import itertools
 
 import numpy as np
 import scipy.sparse as sp
 from numba import njit
 from scipy.sparse.csgraph import connected_components
 
-DIRECTIONS = ("x", "y", "dilative", "compressive")
 DEFINITIONS = ("box", "extended", "wrapping")
 DIAGONAL_SLACK = 0.25   # diagonals: reach within a quarter of the span of each corner
-
-
-def _coordinate(s, direction):
-    if direction == "x":
-        return s[:, 0]
-    if direction == "y":
-        return s[:, 1]
-    return s[:, 0] + s[:, 1] if direction == "dilative" else s[:, 0] - s[:, 1]
+# directions in the box's lattice coordinates; the diagonals lie in the shear plane (flow x
+# and gradient: y in 2D, z in 3D)
+DIRECTION_VECTORS = {
+    2: {"x": (1, 0), "y": (0, 1), "dilative": (1, 1), "compressive": (1, -1)},
+    3: {"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1), "dilative": (1, 0, 1), "compressive": (1, 0, -1)},
+}
+DIRECTIONS = tuple(DIRECTION_VECTORS[2])          # the 2D ones (the rigidity analysis)
 
 
 def _spanning(n_nodes, edges, s, tol, scale):
     """Per direction: does a component of this (non-periodic) graph span ``scale`` boxes?"""
+    dirs = DIRECTION_VECTORS[s.shape[1]]
     if n_nodes == 0:
-        return {d: False for d in DIRECTIONS}
+        return {d: False for d in dirs}
     g = sp.coo_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n_nodes, n_nodes))
     _, label = connected_components(g, directed=False)
     out = {}
-    for d in DIRECTIONS:
-        xi = _coordinate(s, d)
+    for d, v in dirs.items():
+        xi = s @ np.asarray(v, float)
         hi = np.full(label.max() + 1, -np.inf)
         lo = np.full(label.max() + 1, np.inf)
         np.maximum.at(hi, label, xi)
         np.minimum.at(lo, label, xi)
-        if d in ("x", "y"):
+        if sum(map(abs, v)) == 1:
             need = scale - tol                 # edge to edge, one diameter of slack
         else:
             need = 2.0 * scale * (1 - DIAGONAL_SLACK)
@@ -63,14 +67,32 @@ def _spanning(n_nodes, edges, s, tol, scale):
 
 
 @njit(cache=True)
-def _unwrap(n_nodes, ptr, nbr, shift):
-    """BFS lattice offsets; per component the first non-zero cycle shift and whether
-    the cycle shifts span the plane (rank 2)."""
+def _independent(basis, rank, c, dim):
+    """Is the integer vector c independent of the rank vectors in basis (rank < dim)?"""
+    if rank == 0:
+        return c[0] != 0 or c[1] != 0 or (dim == 3 and c[2] != 0)
+    a = basis[0]
+    if dim == 2:
+        return a[0] * c[1] - a[1] * c[0] != 0
+    cx = a[1] * c[2] - a[2] * c[1]
+    cy = a[2] * c[0] - a[0] * c[2]
+    cz = a[0] * c[1] - a[1] * c[0]
+    if rank == 1:
+        return cx != 0 or cy != 0 or cz != 0
+    b = basis[1]                            # rank 2 in 3D: the triple product
+    return cx * b[0] + cy * b[1] + cz * b[2] != 0
+
+
+@njit(cache=True)
+def _unwrap(n_nodes, ptr, nbr, shift, dim):
+    """BFS lattice offsets; per component a basis of its cycle shifts (up to dim - 1
+    vectors kept) and their rank."""
     comp = -np.ones(n_nodes, np.int64)
-    off = np.zeros((n_nodes, 2), np.int64)
-    first = np.zeros((n_nodes, 2), np.int64)
+    off = np.zeros((n_nodes, dim), np.int64)
+    basis = np.zeros((n_nodes, 2, dim), np.int64)
     rank = np.zeros(n_nodes, np.int64)
     queue = np.zeros(n_nodes, np.int64)
+    c = np.zeros(dim, np.int64)
     n_comp = 0
     for root in range(n_nodes):
         if comp[root] >= 0:
@@ -83,87 +105,102 @@ def _unwrap(n_nodes, ptr, nbr, shift):
             head += 1
             for p in range(ptr[v], ptr[v + 1]):
                 w = nbr[p]
-                ox = off[v, 0] + shift[p, 0]
-                oy = off[v, 1] + shift[p, 1]
                 if comp[w] < 0:
                     comp[w] = n_comp
-                    off[w, 0] = ox
-                    off[w, 1] = oy
+                    for a in range(dim):
+                        off[w, a] = off[v, a] + shift[p, a]
                     queue[tail] = w
                     tail += 1
                     continue
-                cx = ox - off[w, 0]
-                cy = oy - off[w, 1]
-                if cx == 0 and cy == 0:
+                r = rank[n_comp]
+                if r == dim:
                     continue
-                if rank[n_comp] == 0:
-                    first[n_comp, 0] = cx
-                    first[n_comp, 1] = cy
-                    rank[n_comp] = 1
-                elif first[n_comp, 0] * cy - first[n_comp, 1] * cx != 0:
-                    rank[n_comp] = 2
+                for a in range(dim):
+                    c[a] = off[v, a] + shift[p, a] - off[w, a]
+                if _independent(basis[n_comp], r, c, dim):
+                    if r < 2:
+                        for a in range(dim):
+                            basis[n_comp, r, a] = c[a]
+                    rank[n_comp] = r + 1
         n_comp += 1
-    return comp, first[:n_comp], rank[:n_comp]
+    return comp, basis[:n_comp], rank[:n_comp]
 
 
 def wrapping_components(n_nodes, edges, shifts):
-    """Component of each node and, per component, whether it wraps along x, y, the
-    dilative (1, 1) and the compressive (1, -1) lattice direction: whether the lattice
-    of its cycle shifts holds a non-zero vector along that direction (all of them when
-    the cycles span the plane).  Returns (component (n,), wraps (n_comp, 4) bool, rank
-    (n_comp,): 0 no wrapping, 1 along one lattice vector, 2 both)."""
+    """Component of each node and, per component, whether it wraps along each direction
+    of DIRECTION_VECTORS (2D: x, y, dilative (1, 1), compressive (1, -1); 3D: x, y, z,
+    and the shear plane's (1, 0, 1), (1, 0, -1)): whether the lattice of its cycle shifts
+    holds a non-zero vector along it (all of them when the cycles span the space).
+    Returns (component (n,), wraps (n_comp, directions) bool, rank (n_comp,): 0 no
+    wrapping, up to dim)."""
+    shifts = np.asarray(shifts, np.int64)
+    dim = shifts.shape[1] if shifts.ndim == 2 and shifts.shape[1] in (2, 3) else 2
     edges = np.asarray(edges, np.int64).reshape(-1, 2)
-    shifts = np.asarray(shifts, np.int64).reshape(-1, 2)
+    shifts = shifts.reshape(-1, dim)
     ends = np.concatenate([edges[:, 0], edges[:, 1]])
     other = np.concatenate([edges[:, 1], edges[:, 0]])
     sh = np.concatenate([shifts, -shifts])
     order = np.argsort(ends, kind="stable")
     ptr = np.zeros(n_nodes + 1, np.int64)
     np.cumsum(np.bincount(ends, minlength=n_nodes), out=ptr[1:])
-    comp, g, rank = _unwrap(n_nodes, ptr, other[order], sh[order])
-    one = rank == 1
-    wraps = np.zeros((len(rank), 4), bool)
-    wraps[rank == 2] = True
-    wraps[one, 0] = g[one, 1] == 0
-    wraps[one, 1] = g[one, 0] == 0
-    wraps[one, 2] = g[one, 0] == g[one, 1]
-    wraps[one, 3] = g[one, 0] == -g[one, 1]
+    comp, basis, rank = _unwrap(n_nodes, ptr, other[order], np.ascontiguousarray(sh[order]), dim)
+    dirs = np.array(list(DIRECTION_VECTORS[dim].values()), np.int64)
+    wraps = np.zeros((len(rank), len(dirs)), bool)
+    wraps[rank == dim] = True
+    for k, v in enumerate(dirs):
+        a = basis[:, 0]
+        if dim == 2:
+            along = a[:, 0] * v[1] - a[:, 1] * v[0] == 0
+            wraps[rank == 1, k] = along[rank == 1]
+        else:
+            cross = np.cross(a, v)
+            wraps[rank == 1, k] = ~np.any(cross[rank == 1], axis=1)
+            triple = np.einsum("ij,ij->i", np.cross(a, basis[:, 1]), np.broadcast_to(v, a.shape))
+            wraps[rank == 2, k] = triple[rank == 2] == 0
     return comp, wraps, rank
 
 
 def percolation(frac, diameter, edges, shifts):
-    """Percolation flags of the sites with fractional positions ``frac`` (n, 2) joined by
-    ``edges`` (E, 2) with lattice image shifts ``shifts`` (E, 2) (branch = x_j - x_i + H n).
+    """Percolation flags of the sites with fractional positions ``frac`` (n, dim) joined by
+    ``edges`` (E, 2) with lattice image shifts ``shifts`` (E, dim) (branch = x_j - x_i + H n).
 
-    ``diameter``: one disc diameter in fractional units per axis (the edge tolerance).
+    ``diameter``: one particle diameter in fractional units per axis (the edge tolerance).
     Returns {definition: {direction: bool}}, plus "one" and "all" per definition.
     """
-    frac = np.asarray(frac, float).reshape(-1, 2)
+    frac = np.asarray(frac, float)
+    dim = frac.shape[1] if frac.ndim == 2 and frac.shape[1] in (2, 3) else 2
+    frac = frac.reshape(-1, dim)
     edges = np.asarray(edges, np.int64).reshape(-1, 2)
-    shifts = np.asarray(shifts, np.int64).reshape(-1, 2)
+    shifts = np.asarray(shifts, np.int64).reshape(-1, dim)
     n = len(frac)
     tol = float(diameter)
     inside = np.all(shifts == 0, axis=1)
     flags = {"box": _spanning(n, edges[inside], frac, tol, 1.0)}
-    # the 3 x 3 extended system: node (v, copy) with copy offsets c in {-1, 0, 1}^2
-    copies = np.array([(a, b) for a in (-1, 0, 1) for b in (-1, 0, 1)], np.int64)
+    # the 3^dim extended system: node (v, copy) with copy offsets c in {-1, 0, 1}^dim
+    copies = np.array(list(itertools.product((-1, 0, 1), repeat=dim)), np.int64)
+    place = 3 ** np.arange(dim - 1, -1, -1)           # copy c has index sum((c + 1) 3^(dim-1-a))
     src, dst = [], []
-    for k, c in enumerate(copies):                 # copy k = 3 (a + 1) + (b + 1)
+    for k, c in enumerate(copies):
         target = c + shifts
         ok = np.all(np.abs(target) <= 1, axis=1)
-        tk = 3 * (target[ok, 0] + 1) + target[ok, 1] + 1
+        tk = (target[ok] + 1) @ place
         src.append(k * n + edges[ok, 0])
         dst.append(tk * n + edges[ok, 1])
     big_edges = np.column_stack([np.concatenate(src), np.concatenate(dst)]) if n else np.zeros((0, 2), np.int64)
-    big_frac = (frac[None, :, :] + copies[:, None, :]).reshape(-1, 2)
-    flags["extended"] = _spanning(9 * n, big_edges, big_frac, tol, 3.0)
+    big_frac = (frac[None, :, :] + copies[:, None, :]).reshape(-1, dim)
+    flags["extended"] = _spanning(len(copies) * n, big_edges, big_frac, tol, 3.0)
+    names = list(DIRECTION_VECTORS[dim])
     if n:
         _, wraps, _ = wrapping_components(n, edges, shifts)
-        any_wrap = wraps.any(axis=0) if len(wraps) else np.zeros(4, bool)
+        any_wrap = wraps.any(axis=0) if len(wraps) else np.zeros(len(names), bool)
     else:
-        any_wrap = np.zeros(4, bool)
-    flags["wrapping"] = dict(zip(DIRECTIONS, map(bool, any_wrap)))
+        any_wrap = np.zeros(len(names), bool)
+    flags["wrapping"] = dict(zip(names, map(bool, any_wrap)))
     for f in flags.values():
-        f["one"] = f["x"] or f["y"] or f["compressive"]
-        f["all"] = (f["x"] and f["y"]) or (f["compressive"] and f["dilative"])
+        if dim == 2:
+            f["one"] = f["x"] or f["y"] or f["compressive"]
+            f["all"] = (f["x"] and f["y"]) or (f["compressive"] and f["dilative"])
+        else:
+            f["one"] = f["x"] or f["y"] or f["z"] or f["compressive"]
+            f["all"] = (f["x"] and f["y"] and f["z"]) or (f["compressive"] and f["dilative"] and f["y"])
     return flags
