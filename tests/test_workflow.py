@@ -177,13 +177,19 @@ def test_a_scene_killed_mid_run_recovers_after_unlock_with_the_same_command(work
     assert _tables_without_timings(test_scene_run / "figures") == uninterrupted
 
 
-def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):
-    r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_accuracy.yaml")
+def _run_study(workdir, scene, figure):
+    """Run a study scene end to end; (its results folder, the rows of its figure's table)."""
+    r = snakemake(workdir, "--cores", "2", "--configfile", f"workflow/scenes/{scene}.yaml")
     assert r.returncode == 0, r.stderr[-3000:]
-    out = workdir / "results/test_accuracy/figures"
-    assert (out / "accuracy.png").stat().st_size > 50_000
-    with open(out / "accuracy.csv") as fh:
-        rows = list(csv.DictReader(fh))
+    out = workdir / f"results/{scene}"
+    assert (out / f"figures/{figure}.png").stat().st_size > 50_000
+    with open(out / f"figures/{figure}.csv") as fh:
+        return out, list(csv.DictReader(fh))
+
+
+def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):
+    out, rows = _run_study(workdir, "test_accuracy", "accuracy")
+    out = out / "figures"
     def value(stage, setting, quantity):
         return [row["value"] for row in rows
                 if row["stage"] == stage and row["setting"].startswith(setting) and row["quantity"] == quantity]
@@ -343,12 +349,7 @@ def test_protocol_study_end_to_end(workdir):
     """The tiny protocol study: figure and tables; a gap variant re-imports the same AQS
     dumps (its contacts contain the h_c = 0 ones), the quench variant has its own
     initial state; the table has a row per setting, system and density."""
-    r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_protocol.yaml")
-    assert r.returncode == 0, r.stderr[-3000:]
-    out = workdir / "results/test_protocol"
-    assert (out / "figures/protocol.png").stat().st_size > 50_000
-    with open(out / "figures/protocol.csv") as fh:
-        rows = list(csv.DictReader(fh))
+    out, rows = _run_study(workdir, "test_protocol", "protocol")
     assert sorted((row["setting"], row["dim"]) for row in rows) == sorted(
         [("scene", "3"), ("scene", "2"), ("gap=0", "3"), ("gap=0", "2"), ("init=quench", "3")])
     for row in rows:
