@@ -10,7 +10,9 @@ import time
 
 import numpy as np
 import pytest
+import yaml
 
+from analysis.io.backbone_file import read_backbone
 from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
 from analysis.io.rigidity_file import read_rigidity
@@ -23,7 +25,7 @@ pytestmark = pytest.mark.slow
 SCENES = sorted(p.stem for p in (ROOT / "workflow/scenes").glob("*.yaml"))
 FIGURE_NAMES = ("z_stress", "force_strain", "phase_diagram", "force_distributions", "marginal_stability",
                 "ensemble", "anisotropy", "stress_correlation", "methods", "percolation", "overlay",
-                "dem", "dem_shear")
+                "dem", "dem_shear", "backbone")
 
 
 def snakemake(cwd, *args):
@@ -120,6 +122,36 @@ def test_test_scene_builds_every_figure_and_table_1(test_scene_run):
             assert (f["attrs"]["null_space_dim"] >= 0) == ("/3d/" in str(path))
 
 
+def test_test_scene_backbone_agrees_with_force_balance_on_which_frames_are_jammed(test_scene_run):
+    """Every run has a backbone file per mu on the frames asked for; in every frame the
+    backbone (one conic program) is empty exactly when BCM (the dual projection, another
+    solver) finds only F = 0; the 2D overlap with the over-constrained discs is a Jaccard
+    index."""
+    from analysis.io.backbone_file import read_backbone
+
+    paths = sorted(test_scene_run.glob("*/N*/phi*/seed*/backbone_mu*.h5"))
+    assert len(paths) == 2 * 3 and {p.name for p in paths} == {"backbone_muinf.h5", "backbone_mu1.h5"}
+    for path in paths:
+        root, frames = read_backbone(path)
+        assert [f["network_frame"] for f in frames] == [0, 4, 8, 12]
+        for f in frames:
+            assert f["contact"].shape == (len(f["contacts"]),)
+            particle = np.zeros_like(f["particle"])
+            particle[f["contacts"][f["contact"]].ravel()] = True
+            assert np.array_equal(particle, f["particle"])
+            assert (f["attrs"]["status"] == "unjammed") == (not f["contact"].any())
+    for dim in ("2d", "3d"):
+        with open(test_scene_run / f"figures/backbone_thresholds_{dim}.csv") as fh:
+            rows = [r for r in csv.DictReader(fh) if r["threshold"].startswith("backbone")]
+        assert len(rows) == 2                            # one density, two mu
+        for r in rows:
+            assert int(r["frames_compared_with_bcm"]) > 0
+            assert r["frames_agreeing_with_bcm"] == r["frames_compared_with_bcm"], r
+    with open(test_scene_run / "figures/backbone_2d.csv") as fh:
+        jaccard = np.array([float(r["jaccard_overconstrained_mean"]) for r in csv.DictReader(fh)])
+    assert np.all(np.isnan(jaccard) | ((jaccard >= 0) & (jaccard <= 1))) and np.isfinite(jaccard).any()
+
+
 def test_report_collects_the_figures(workdir, test_scene_run):
     r = snakemake(workdir, "--configfile", "workflow/scenes/test.yaml", "--report", "report.html")
     assert r.returncode == 0, r.stderr[-2000:]
@@ -172,6 +204,10 @@ def test_a_scene_killed_mid_run_recovers_after_unlock_with_the_same_command(work
             read_forces(path)
         elif path.name.startswith("rigidity"):
             read_rigidity(path)
+        elif path.name.startswith("backbone"):
+            read_backbone(path)
+        else:
+            raise AssertionError(f"{path}: a result file this test does not validate")
     for path in test_scene_run.rglob("series.csv"):
         read_series_csv(path)
     assert _tables_without_timings(test_scene_run / "figures") == uninterrupted
@@ -240,8 +276,6 @@ def test_run_variant_reuses_the_stages_it_does_not_change(workdir, test_scene_ru
 
 @pytest.mark.parametrize("scene", SCENES)
 def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
-    import yaml
-
     cfg = yaml.safe_load((ROOT / f"workflow/scenes/{scene}.yaml").read_text())
     scene_file = f"workflow/scenes/{scene}.yaml"
     if scene == "paper":
@@ -276,6 +310,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     assert counts.get("forces_method", 0) == (2 * n_3d if "methods" in cfg["figures"] else 0)
     for rule in ("lammps_dem", "import_dem", "forces_dem"):    # DEM only when asked for
         assert counts.get(rule, 0) == (n_runs if "dem" in cfg["figures"] else 0)
+    backbones = n_runs * len(cfg["backbone"]["mu"]) if "backbone" in cfg["figures"] else 0
+    assert counts.get("backbone", 0) == backbones      # only the backbone figure asks for them
     if "forces" in cfg:
         assert counts["forces"] == n_runs * len(cfg["forces"]["mu"])
     else:
@@ -382,8 +418,8 @@ def test_slurm_profile_groups_short_jobs_and_a_local_run_does_not(workdir):
     assert groups == {"aqs": counts["lammps_aqs"], "run": -(-runs // 5),
                       "dem": -(-counts["import_dem"] // 20), "dem_shear": -(-counts["dem_shear_series"] // 100)}
     single = len(re.findall(r"^(?:local)?rule (\w+):", r.stdout, re.M))
-    grouped = ("lammps_init", "lammps_aqs", "import_network", "strain_series", "forces", "forces_ensemble",
-               "forces_method", "rigidity", "import_dem", "forces_dem", "dem_shear_series")
+    profile = yaml.safe_load((workdir / "profiles/slurm/config.yaml").read_text())
+    grouped = [g.split("=")[0] for g in profile["groups"]]
     assert single == sum(counts.values()) - sum(counts.get(rule, 0) for rule in grouped)
     local = snakemake(workdir, *args)
     assert "Group job" not in local.stdout and "profiles/default" in local.stderr

@@ -12,6 +12,7 @@ __getattr__, __dir__, __all__ = lazy_api(__name__, {
                "stress_correlation_figure", "methods_figure"],
     "thresholds": ["phase_diagram_figure", "marginal_stability_figure"],
     "rigidity": ["percolation_figure", "overlay_figure"],
+    "backbone": ["backbone_figure"],
     "accuracy": ["accuracy_figure"],
     "protocol": ["protocol_figure"],
 })

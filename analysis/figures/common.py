@@ -22,7 +22,11 @@ def save_figure(plt, fig, png, table, header, rows):
     with atomic_path(png) as tmp:
         fig.savefig(tmp, dpi=120, format="png")
     plt.close(fig)
-    with atomic_path(table) as tmp:
+    write_csv(table, header, rows)
+
+
+def write_csv(path, header, rows):
+    with atomic_path(path) as tmp:
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh)
             w.writerow(header)

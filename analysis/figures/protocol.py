@@ -3,7 +3,7 @@
 import numpy as np
 
 from analysis.figures.common import Z_LABELS, pyplot, save_figure
-from analysis.figures.thresholds import MARKERS, _threshold_points
+from analysis.figures.thresholds import MARKERS, threshold_points
 from analysis.io.atomic import atomic_path
 from analysis.observables.jamming import summarize_transitions
 from analysis.observables.protocol_study import (
@@ -44,15 +44,15 @@ def protocol_figure(records, rows, settings, base, curve_phis, gamma_max, png, c
         for k, setting in enumerate(settings):
             by_phi = _by_phi(records, setting, dim, lambda r: r.jamming)
             if by_phi:
-                _threshold_points(ax, phis, by_phi, setting, MARKERS[k % len(MARKERS)],
+                threshold_points(ax, phis, by_phi, setting, MARKERS[k % len(MARKERS)],
                                   colors[k % 10], gamma_max)
         ax.set_title(f"{dim}D: BCM jamming strain (mu = inf) per setting; open circles at 0: "
                      f"jammed from the first frame, open triangles: never", fontsize=8)
         ax = axes[row_k, 1]
-        _threshold_points(ax, phis, _by_phi(records, base, dim, lambda r: r.jamming),
+        threshold_points(ax, phis, _by_phi(records, base, dim, lambda r: r.jamming),
                           f"BCM jamming ({base})", "o", "k", gamma_max)
         for k, c in enumerate(Z_CONVENTIONS):
-            _threshold_points(ax, phis, _by_phi(records, base, dim, lambda r, c=c: r.isostatic[c]),
+            threshold_points(ax, phis, _by_phi(records, base, dim, lambda r, c=c: r.isostatic[c]),
                               f"{Z_LABELS[c]} = {dim + 1}", MARKERS[(k + 1) % len(MARKERS)],
                               colors[(k + 1) % 10], gamma_max)
         ax.set_title(f"{dim}D, {base}: where each Z convention reaches D + 1 = {dim + 1}, "

@@ -9,7 +9,7 @@ from analysis.observables.stability import TABLE_HEADER, table_row
 MARKERS = "osD^v<>ph*"
 
 
-def _threshold_points(ax, phis, summaries, label, marker, color, top):
+def threshold_points(ax, phis, summaries, label, marker, color, top):
     """Found thresholds as filled markers with the seed spread; densities where every
     run was above it from the first frame at strain 0 (open), never reached at ``top``
     (open triangles): a phase diagram shows those cases instead of dropping them."""
@@ -41,7 +41,7 @@ def phase_diagram_figure(summaries, phis, dim, gamma_max, png, table):
     colors = plt.cm.tab10(np.arange(len(summaries)))
     rows = []
     for k, (label, by_phi) in enumerate(summaries.items()):
-        _threshold_points(ax, phis, by_phi, label, MARKERS[k % len(MARKERS)], colors[k], gamma_max)
+        threshold_points(ax, phis, by_phi, label, MARKERS[k % len(MARKERS)], colors[k], gamma_max)
         rows += [[label, phi, s.mean, s.std, s.n_found, s.n_from_start, s.n_never]
                  for phi, s in sorted(by_phi.items())]
     ax.set_xlabel(r"packing fraction $\phi$")
@@ -109,7 +109,7 @@ def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png,
     phis = sorted(by_phi)
     tcolors = plt.cm.tab10(np.arange(len(thresholds)))
     for k, (label, values) in enumerate(thresholds.items()):
-        _threshold_points(ax_d, phis, values, label, MARKERS[k % len(MARKERS)], tcolors[k], gamma_max)
+        threshold_points(ax_d, phis, values, label, MARKERS[k % len(MARKERS)], tcolors[k], gamma_max)
     ax_d.set_xlabel(r"packing fraction $\phi$")
     ax_d.set_ylabel(r"strain $\gamma$")
     ax_d.set_ylim(-0.03 * gamma_max, 1.05 * gamma_max)

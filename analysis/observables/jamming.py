@@ -6,6 +6,8 @@ Z reaches D + 1.  Each returns a ``Transition`` that says whether the threshold 
 found, or the run was above it from the first frame, or never reached it: a phase
 diagram must show those cases, not drop them.  ``quasistatic_transition``: the DEM shear
 protocol's jamming strain, where the inertial number falls below the quasistatic limit.
+``percolation_transition``: the first strain where a percolation flag is set (the
+backbone's).
 """
 
 from dataclasses import dataclass
@@ -47,15 +49,24 @@ def jamming_transition(strain, mean_force, fraction=JUMP_FRACTION):
     return Transition(float(strain[above[0]]), "found")
 
 
+def _first_strain(strain, mask):
+    """The first strain where ``mask`` holds ("from-start" at the first frame, "never")."""
+    hits = np.flatnonzero(mask)
+    if hits.size == 0:
+        return Transition(float("nan"), "never")
+    if hits[0] == 0:
+        return Transition(float("nan"), "from-start")
+    return Transition(float(np.asarray(strain, float)[hits[0]]), "found")
+
+
 def isostatic_transition(strain, z, dim):
     """First strain where Z >= D + 1 (kind "from-start" if at the first frame)."""
-    strain = np.asarray(strain, float)
-    above = np.flatnonzero(np.asarray(z, float) >= dim + 1)
-    if above.size == 0:
-        return Transition(float("nan"), "never")
-    if above[0] == 0:
-        return Transition(float("nan"), "from-start")
-    return Transition(float(strain[above[0]]), "found")
+    return _first_strain(strain, np.asarray(z, float) >= dim + 1)
+
+
+def percolation_transition(strain, percolates):
+    """First strain where a percolation flag (1 / 0; NaN: not known, counted as not) is set."""
+    return _first_strain(strain, np.nan_to_num(np.asarray(percolates, float), nan=0.0) > 0)
 
 
 def inertial_number(shear_rate, pressure, diameter, density):
@@ -72,13 +83,7 @@ def inertial_number(shear_rate, pressure, diameter, density):
 def quasistatic_transition(strain, inertial, threshold=QUASISTATIC_I):
     """First strain where the inertial number is below ``threshold`` (the DEM shear
     protocol's jamming strain; kind "from-start" if at the first frame)."""
-    strain = np.asarray(strain, float)
-    below = np.flatnonzero(np.asarray(inertial, float) < threshold)
-    if below.size == 0:
-        return Transition(float("nan"), "never")
-    if below[0] == 0:
-        return Transition(float("nan"), "from-start")
-    return Transition(float(strain[below[0]]), "found")
+    return _first_strain(strain, np.asarray(inertial, float) < threshold)
 
 
 def dem_inertial_number(series, dim, shear_rate, diam_ratio=1.4):

@@ -20,7 +20,7 @@ set-resources:
 # Fewer, larger submissions (groups matter only to a cluster executor; a local run
 # ignores them): each run's initial state and AQS in one (both LAMMPS, the same ranks, in
 # series); the chain of short analysis jobs of 5 runs in one (network import, series,
-# force balance, ensembles, the paper's methods, rigidity); the DEM runs' imports and
+# force balance, ensembles, the paper's methods, rigidity, backbone); the DEM runs' imports and
 # forces 20 runs at a time, their shear series 100 at a time.  Paper scene: 24 829 jobs
 # in 6 223 submissions (docs/running.md).
 groups:
@@ -32,6 +32,7 @@ groups:
   - forces_ensemble=run
   - forces_method=run
   - rigidity=run
+  - backbone=run
   - import_dem=dem
   - forces_dem=dem
   - dem_shear_series=dem_shear

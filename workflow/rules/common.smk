@@ -62,6 +62,7 @@ Z_HEADLINE = config.get("z_headline", "z")   # the Z convention of Fig. 1(a) and
 LAMMPS = config["lammps"]
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
+BACKBONE = config.get("backbone")  # None: no backbone (used only by the "backbone" figure)
 DEM = {"mu": 1.0, **config.get("dem", {})}   # used only when figures include "dem"
 DEM_SHEAR = config.get("dem_shear", {})        # used only by the "dem_shear" figure
 ENSEMBLE = {"strain_min": 0.5, "every": 100, "solutions": 8, **config.get("ensemble", {})}
@@ -82,6 +83,7 @@ FIGURES = {
     "stress_correlation": (("3d",), ()),
     "methods": (("3d",), ()),
     "percolation": (("2d",), ("rigidity",)),
+    "backbone": (("3d", "2d"), ("backbone", "forces")),
     "overlay": (("2d",), ("rigidity", "forces")),
     "dem": (("3d", "2d"), ()),
     "dem_shear": (("3d", "2d"), ()),
@@ -198,6 +200,10 @@ def scene_mus():
     return [fmt_mu(m) for m in FORCES["mu"]] if FORCES else []
 
 
+def backbone_mus():
+    return [fmt_mu(m) for m in BACKBONE["mu"]] if BACKBONE else []
+
+
 def forces_files(dim, mu, scene):
     """Force files of every run of a system at one mu (which must be in the scene's forces)."""
     if mu not in scene_mus():
@@ -234,6 +240,9 @@ def scene_targets():
         missing = [n for n in needs if not config.get(n)]
         if missing:
             raise ValueError(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
+        if fig == "backbone" and not set(backbone_mus()) <= set(scene_mus()):
+            raise ValueError(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
+                             f"{backbone_mus()}: each must be in forces.mu {scene_mus()}")
         if fig == "overlay" and "inf" not in scene_mus():
             raise ValueError(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
         if fig == "accuracy":        # one figure for the whole sweep (3D and 2D runs)

@@ -219,3 +219,24 @@ rule figure_overlay:
         panels=OVERLAY["panels"],
     script:
         "../scripts/figure_overlay.py"
+
+
+rule figure_backbone:
+    input:
+        backbones=lambda w: [f for mu in backbone_mus() for f in run_files(w.dim, f"backbone_mu{mu}.h5", w.scene)],
+        forces=lambda w: [f for mu in backbone_mus() for f in forces_files(w.dim, mu, w.scene)],
+        series=lambda w: run_files(w.dim, "series.csv", w.scene),
+        rigidity=lambda w: run_files("2d", "rigidity.h5", w.scene) if w.dim == "2d" and RIGIDITY else [],
+    output:
+        png=fig_report("backbone"),
+        csv=FIG + "backbone_{dim}.csv",
+        thresholds=FIG + "backbone_thresholds_{dim}.csv",
+    log:
+        FIG_LOG + "backbone_{dim}.log",
+    params:
+        z_column=Z_HEADLINE,
+        phis=phis_of,
+        mus=lambda w: backbone_mus(),
+        gamma_max=AQS["gamma_max"],
+    script:
+        "../scripts/figure_backbone.py"

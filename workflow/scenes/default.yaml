@@ -3,7 +3,8 @@
 scene: default
 description: Every figure of the paper at reduced size, 3D (N=256) and 2D (N=1000), AQS + BCM + rigidity + DEM.
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
-          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear]
+          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear,
+          backbone]
 systems:
   3d:
     N: 256
@@ -33,6 +34,9 @@ forces:            # force balance (BCM) on every 10th strain step (0.02 of stra
   mu: [.inf, 1.0]
   method: dual
   solutions: 1
+  every: 10
+backbone:          # the load-bearing backbone on the force-balance frames, mu = inf and 1
+  mu: [.inf, 1.0]
   every: 10
 rigidity:          # 2D: pebble game on every 5th strain step, percolation over seeds
   every: 5

@@ -2,7 +2,8 @@
 scene: test
 description: Tiny end-to-end check (N=64 3D, N=64 2D, 2 seeds, 12 strain steps).
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
-          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear]
+          anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear,
+          backbone]
 systems:
   3d:
     N: 64
@@ -24,6 +25,9 @@ contacts:
 forces:
   mu: [.inf, 1.0]
   solutions: 2
+  every: 4
+backbone:
+  mu: [.inf, 1.0]
   every: 4
 rigidity:
   every: 2

@@ -18,7 +18,7 @@ properties:
     items:
       enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
              ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
-             dem_shear, accuracy, protocol]
+             dem_shear, accuracy, protocol, backbone]
     description: >
       Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
       numbers; docs/results.md's figure table says what each shows and which paper figure it
@@ -34,7 +34,11 @@ properties:
       the frictional DEM validation and shear protocol (the only figures that run DEM);
       accuracy: cost against accuracy of every knob (needs the accuracy section);
       protocol: where shear jamming is found for each contact rule, initial state, strain
-      step and stopping rule (needs the protocol and forces sections)
+      step and stopping rule (needs the protocol and forces sections); backbone: the
+      load-bearing backbone's size, percolation and Z vs strain, its percolation strain
+      beside the BCM jamming strain, in 2D its overlap with the over-constrained discs
+      (needs the backbone section, each of its mu in forces.mu; in 2D rigidity for the
+      overlap)
   systems:
     type: object
     additionalProperties: false
@@ -138,6 +142,27 @@ properties:
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
       tol: {type: number, exclusiveMinimum: 0, default: 1.0e-10, description: "Clarabel tolerance (method cone)"}
+  backbone:
+    type: object
+    additionalProperties: false
+    required: [mu]
+    description: >
+      the load-bearing backbone (contacts with f_n > 0 in some admissible balanced
+      solution) of every run's network, one file per mu
+      (results/<scene>/<dim>/N<N>/phi<phi>/seed<seed>/backbone_mu<mu>.h5); only the
+      backbone figure asks for it
+    properties:
+      mu:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          anyOf:
+            - {type: number, exclusiveMinimum: 0}
+            - {enum: [inf, .inf]}
+        description: friction coefficients (each must be in forces.mu, for the comparison with BCM)
+      every: {type: integer, minimum: 1, default: 1, description: "every k-th frame (and the last)"}
+      coulomb: {enum: [exact, linear], default: exact}
   rigidity:
     type: object
     additionalProperties: false

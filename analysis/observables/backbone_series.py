@@ -1,0 +1,86 @@
+"""Per-frame backbone observables of one backbone file, along the strain, and the overlap
+of the backbone with the pebble game's over-constrained discs (2D).
+
+``backbone_series(path)``: per frame the fraction of particles and of contacts in the
+backbone, its Z, and whether it percolates (the extended-system definition of the
+rigidity analysis: "all" and "one").  A ``numerical-failure`` frame is NaN everywhere;
+an ``unjammed`` frame has an empty backbone (0, and does not percolate).
+
+``overconstrained_overlap(backbone_path, rigidity_path)``: on the network frames both
+files hold, the Jaccard index |B & O| / |B | O| of the backbone's particles B and the
+over-constrained (rigid + stressed) discs O; NaN where both are empty.
+"""
+
+import numpy as np
+
+from analysis.io.backbone_file import read_backbone
+from analysis.io.rigidity_file import read_rigidity
+from analysis.observables.strain_series import StrainSeries
+
+BACKBONE_COLUMNS = ("strain", "network_frame", "solved", "particle_fraction", "contact_fraction",
+                    "z_backbone", "percolates_all", "percolates_one")
+OVERLAP_COLUMNS = ("strain", "network_frame", "jaccard", "backbone_fraction", "overconstrained_fraction")
+
+
+def backbone_series(path):
+    _, frames = read_backbone(path)
+    rows = {c: [] for c in BACKBONE_COLUMNS}
+    for f in frames:
+        a = f["attrs"]
+        ok = a["status"] != "numerical-failure"
+        nan = np.nan
+        rows["strain"].append(f["strain"])
+        rows["network_frame"].append(f["network_frame"])
+        rows["solved"].append(1.0 if a["status"] == "solved" else 0.0)
+        rows["particle_fraction"].append(float(np.mean(f["particle"])) if ok and len(f["particle"]) else nan)
+        rows["contact_fraction"].append(float(np.mean(f["contact"])) if ok and len(f["contact"]) else nan)
+        rows["z_backbone"].append(float(a["z"]) if ok else nan)
+        for which in ("all", "one"):
+            rows[f"percolates_{which}"].append(float(bool(a[f"percolates_{which}"])) if ok else nan)
+    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
+
+
+def jaccard(a, b):
+    """|a & b| / |a | b| of two boolean masks (NaN when both are empty)."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    union = int(np.sum(a | b))
+    return float(np.sum(a & b)) / union if union else float("nan")
+
+
+def overconstrained_overlap(backbone_path, rigidity_path):
+    _, bframes = read_backbone(backbone_path)
+    _, rframes = read_rigidity(rigidity_path)
+    rigid = {f["network_frame"]: f for f in rframes}
+    rows = {c: [] for c in OVERLAP_COLUMNS}
+    for f in bframes:
+        r = rigid.get(f["network_frame"])
+        if r is None:
+            continue
+        failed = f["attrs"]["status"] == "numerical-failure"
+        bb = np.asarray(f["particle"], bool)
+        over = np.asarray(r["overconstrained"], bool)
+        if bb.shape != over.shape:
+            raise ValueError(f"{backbone_path} and {rigidity_path}: network frame {f['network_frame']} has "
+                             f"{bb.size} backbone particles but {over.size} rigidity sites (not the same network?)")
+        rows["strain"].append(f["strain"])
+        rows["network_frame"].append(f["network_frame"])
+        rows["jaccard"].append(np.nan if failed else jaccard(bb, over))
+        rows["backbone_fraction"].append(np.nan if failed else float(np.mean(bb)))
+        rows["overconstrained_fraction"].append(float(np.mean(over)))
+    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
+
+
+def agreement_with_forces(backbone, forces):
+    """(frames compared, frames that agree) of a backbone series and a force series
+    (``analysis.observables.force_series``) of the same run and mu: an empty backbone
+    and an ``unjammed`` force solution are the same statement (only F = 0 balances),
+    reached by two different solvers.  Frames where either failed are not compared."""
+    fmap = {int(k): (s, f) for k, s, f in zip(forces["network_frame"], forces["solved"], forces["mean_force"])}
+    compared = agree = 0
+    for k, fraction in zip(backbone["network_frame"], backbone["particle_fraction"]):
+        solved, mean_force = fmap.get(int(k), (np.nan, np.nan))
+        if np.isnan(fraction) or np.isnan(mean_force):
+            continue
+        compared += 1
+        agree += (fraction > 0) == (solved > 0)
+    return compared, agree

@@ -1,0 +1,19 @@
+# The load-bearing backbone per run and friction coefficient (2D and 3D): the contacts
+# that carry f_n > 0 in some admissible balanced solution, and whether they percolate.
+
+
+rule backbone:
+    input:
+        lambda w: variant_run(w, "contacts") + "/network.h5",
+    output:
+        RUN + "/backbone_mu{mu}.h5",
+    log:
+        RUN + "/logs/backbone_mu{mu}.log",
+    benchmark:
+        RUN + "/benchmarks/backbone_mu{mu}.tsv"
+    params:
+        every=lambda w: BACKBONE.get("every", 1),
+        coulomb=lambda w: BACKBONE.get("coulomb", "exact"),
+    shell:
+        "python -m analysis backbone {input} -o {output} --mu {wildcards.mu} --coulomb {params.coulomb}"
+        " --frames every:{params.every} > {log} 2>&1"
