@@ -8,8 +8,14 @@ import numpy as np
 import pytest
 
 from analysis.forces.equilibrium import contact_basis, from_lab, max_residual
-from analysis.io import (NetworkFormatError, make_network, network_frame, read_forces,
-                         read_network, read_rigidity)
+from analysis.io import (
+    NetworkFormatError,
+    make_network,
+    network_frame,
+    read_forces,
+    read_network,
+    read_rigidity,
+)
 from tests.conftest import ROOT, run_cli, two_disc_frame
 
 

@@ -73,22 +73,65 @@ def test_clusters_that_do_not_wrap_have_no_backbone(frame):
         assert bb.status == "unjammed" and not bb.contact.any()
 
 
-def _max_normal_force(frame, mu, c):
+def _max_normal_force(frame, mu, c, unsigned=(), solution=False):
     """max f_n,c over balanced admissible forces with every f_n <= 1 (HiGHS; 2D or mu = inf:
-    the admissible set is linear)."""
+    the admissible set is linear).  Contacts in ``unsigned`` have no sign or Coulomb
+    condition (f_n < 0 allowed).  With ``solution``: (max, the optimal F)."""
     basis = contact_basis(frame)
     D, C = basis.dim, basis.n_contacts
     M = equilibrium_matrix(basis)
     M = M[np.diff(M.indptr) > 0]
     rows = Friction(D, mu).rows                          # a . f >= 0 per contact
-    blocks = [sp.hstack([sp.diags(np.full(C, -a[k])) for k in range(D)]) for a in rows]
+    signed = np.setdiff1d(np.arange(C), np.asarray(unsigned, int))
+    blocks = [sp.hstack([sp.diags(np.full(C, -a[k])) for k in range(D)]).tocsr()[signed] for a in rows]
     cost = np.zeros(D * C)
     cost[c] = -1.0
     bounds = [(None, 1.0)] * C + [(None, None)] * ((D - 1) * C)
-    res = linprog(cost, A_ub=sp.vstack(blocks).tocsr(), b_ub=np.zeros(len(rows) * C), A_eq=M, b_eq=np.zeros(M.shape[0]),
-                  bounds=bounds, method="highs")
+    res = linprog(cost, A_ub=sp.vstack(blocks).tocsr(), b_ub=np.zeros(len(rows) * signed.size), A_eq=M,
+                  b_eq=np.zeros(M.shape[0]), bounds=bounds, method="highs")
     assert res.status == 0, res.message
-    return -res.fun
+    return (-res.fun, res.x) if solution else -res.fun
+
+
+def _diamond_and_chain(overlap=1e-3):
+    """Two chains wrapping the box along x.  The first: a rhombus of two equilateral
+    triangles (discs P, Q1, Q2, R; P-R along x) closed by a straight tail back to P's
+    image.  Without friction its one self-stress compresses the chain and the rhombus's
+    sides but pulls Q1 and Q2 together (their compressed sides push both away from the
+    P-R line): the Q1-Q2 contact needs f_n < 0, so nothing of the first chain can carry
+    force; friction on the sides holds Q1 and Q2 once mu >= tan 30 deg.  The second chain:
+    straight, uniform compression (always in)."""
+    d = 1.0 - overlap
+    c, s = d * np.cos(np.radians(30)), d * np.sin(np.radians(30))
+    rhombus = [[0.1, 3.0], [0.1 + c, 3.0 + s], [0.1 + c, 3.0 - s], [0.1 + 2 * c, 3.0]]
+    tail = [[0.1 + 2 * c + k * d, 3.0] for k in (1, 2, 3)]
+    length = 2 * c + 4 * d
+    straight = [[0.3 + k * length / 6, 7.0] for k in range(6)]
+    return network_frame(np.array(rhombus + tail + straight), 0.5, [length, 10.0])
+
+
+def test_a_chain_whose_only_self_stress_pulls_one_contact_carries_nothing():
+    frame = _diamond_and_chain()
+    C = frame.n_contacts
+    first = np.all(frame.contacts < 7, axis=1)
+    assert C == 15 and first.sum() == 9
+    q1q2 = int(np.flatnonzero((frame.contacts == [1, 2]).all(axis=1))[0])
+    link = int(np.flatnonzero((frame.contacts == [0, 6]).all(axis=1))[0])   # the tail's closing link
+    need = np.tan(np.radians(30))
+    for mu in (0.1, 0.9 * need):
+        # the claim: with the Q1-Q2 contact free of sign, the first chain can be loaded,
+        # and only with f_n < 0 there
+        value, F = _max_normal_force(frame, mu, link, unsigned=[q1q2], solution=True)
+        assert value == pytest.approx(1.0) and F[q1q2] < -1e-3
+        bb = backbone(frame, mu)
+        assert bb.status == "solved"
+        np.testing.assert_array_equal(bb.contact, ~first)        # the first chain out, all of it
+        np.testing.assert_array_equal(bb.particle, np.arange(13) >= 7)
+        _certified(bb, frame, mu)
+    for mu in (1.1 * need, INF):
+        bb = backbone(frame, mu)
+        assert bb.status == "solved" and bb.contact.all()
+        _certified(bb, frame, mu)
 
 
 @pytest.mark.parametrize("dim, mu", [(2, INF), (2, 1.0), (3, INF)])
@@ -194,3 +237,37 @@ def test_3d_percolation_of_a_crystal_and_of_a_layer():
     for d, expected in (("x", True), ("z", True), ("dilative", True), ("compressive", True), ("y", False)):
         assert flags[f"percolates_{d}_wrapping"] == expected, d
     assert flags["percolates_one"] and not flags["percolates_all"]
+
+
+def test_backbone_series_and_overlap_read_what_the_command_wrote(tmp_path):
+    """The figure's observables from the files of the commands: the diamond network at
+    mu = 0.3 (first chain out: 6 of 13 discs, 6 of 15 contacts in), its percolation along
+    x only, the same jammed status as BCM, and the Jaccard index with the pebble game's
+    over-constrained discs recomputed from both files."""
+    from analysis.io.network import Network, write_network
+    from analysis.io.rigidity_file import read_rigidity
+    from analysis.observables.backbone_series import (
+        agreement_with_forces,
+        backbone_series,
+        overconstrained_overlap,
+    )
+    from analysis.observables.force_series import force_series
+    from tests.conftest import run_cli
+
+    frame = _diamond_and_chain()
+    write_network(tmp_path / "net.h5", Network(dim=2, frames=[frame]))
+    for args in (("backbone", "-o", tmp_path / "bb.h5", "--mu", "0.3"),
+                 ("forces", "-o", tmp_path / "f.h5", "--mu", "0.3"),
+                 ("rigidity", "-o", tmp_path / "r.h5")):
+        r = run_cli(args[0], tmp_path / "net.h5", *args[1:])
+        assert r.returncode == 0, r.stderr
+    s = backbone_series(tmp_path / "bb.h5")
+    assert s["particle_fraction"][0] == pytest.approx(6 / 13) and s["contact_fraction"][0] == pytest.approx(6 / 15)
+    assert s["z_backbone"][0] == pytest.approx(2.0) and s["solved"][0] == 1.0
+    assert s["percolates_one"][0] == 1.0 and s["percolates_all"][0] == 0.0    # along x, not y
+    assert agreement_with_forces(s, force_series(tmp_path / "f.h5")) == (1, 1)
+    _, rig = read_rigidity(tmp_path / "r.h5")
+    over = rig[0]["overconstrained"]
+    inside = np.arange(13) >= 7
+    expected = (over & inside).sum() / (over | inside).sum()
+    assert overconstrained_overlap(tmp_path / "bb.h5", tmp_path / "r.h5")["jaccard"][0] == pytest.approx(expected)

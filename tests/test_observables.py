@@ -15,7 +15,11 @@ from analysis.io.neighbours import pairs_within
 from analysis.observables.contacts import fabric_anisotropy
 from analysis.observables.ensemble_stats import null_space_zero, random_angle_baseline
 from analysis.observables.force_distribution import force_distribution
-from analysis.observables.jamming import isostatic_transition, jamming_transition
+from analysis.observables.jamming import (
+    isostatic_transition,
+    jamming_transition,
+    percolation_transition,
+)
 from analysis.observables.pair_correlation import (
     gap_statistics,
     gaps,
@@ -233,3 +237,10 @@ def test_isostatic_transition():
     assert isostatic_transition(strain, np.full(11, 4.5), 3).kind == "from-start"
     assert isostatic_transition(strain, np.full(11, 3.0), 2).kind == "from-start"
     assert isostatic_transition(strain, np.zeros(11), 2).kind == "never"
+
+
+def test_percolation_transition_counts_unknown_frames_as_not_percolating():
+    strain = np.linspace(0, 1, 6)
+    assert percolation_transition(strain, [0, np.nan, 0, 1, 0, 1]).strain == pytest.approx(0.6)
+    assert percolation_transition(strain, [1, 0, 0, 0, 0, 0]).kind == "from-start"
+    assert percolation_transition(strain, [np.nan] * 6).kind == "never"

@@ -17,7 +17,13 @@ import numpy as np
 
 from analysis.io.geometry import minimum_image
 from analysis.io.neighbours import gap_contacts
-from analysis.io.network import Frame, Network, NetworkFormatError, validate_frame, validate_network
+from analysis.io.network import (
+    Frame,
+    Network,
+    NetworkFormatError,
+    validate_frame,
+    validate_network,
+)
 
 
 def _pairs(contacts, n, where):
