@@ -1,6 +1,7 @@
 """Force and torque balance: the matrix M, the three methods, statuses, hard cases."""
 
 import dataclasses
+from types import SimpleNamespace
 
 import h5py
 import numpy as np
@@ -470,3 +471,54 @@ def test_cvxpy_model_is_the_same_projection_on_the_hard_case(mu):
     scale = np.abs(guess).max()
     for m in methods[1:]:
         np.testing.assert_allclose(sols["cvxpy"].F, sols[m].F, atol=1e-6 * scale)
+
+
+# ------------------------------------------------------------------ warm starts
+
+@pytest.mark.parametrize("dim, mu", [(2, 1.0), (3, 1.0), (3, float("inf"))])
+def test_dual_warm_started_from_the_previous_frame_finds_the_same_projection(lammps_runs, dim, mu):
+    """Consecutive AQS frames, both jammed, the second with contacts lost and gained: the
+    dual started from the first frame's multipliers converges to the same F as from zero
+    (the projection is unique), and both polish to an admissible balanced solution."""
+    from analysis.forces.balance import _solve_dual, contact_norm_mean, polish
+
+    folder = lammps_runs[(dim, 1)]
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+    friction = Friction(dim, mu)
+    rng = np.random.default_rng(11)
+    pairs = [
+        (a, b) for a, b in zip(net.frames, net.frames[1:])
+        if {tuple(p) for p in a.contacts.tolist()} - {tuple(p) for p in b.contacts.tolist()}
+        and {tuple(p) for p in b.contacts.tolist()} - {tuple(p) for p in a.contacts.tolist()}]
+    tested = 0
+    for a, b in pairs:
+        ba, bb = contact_basis(a), contact_basis(b)
+        Ma, Mb = equilibrium_matrix(ba), equilibrium_matrix(bb)
+        F0a = random_guess(ba, mu, rng)
+        Fa, _, _, state, lam = _solve_dual(Ma, F0a, friction, ba.n_contacts)
+        if state != "converged" or contact_norm_mean(Fa, dim, ba.n_contacts) < 1e-3:
+            continue                                   # the first frame must carry force
+        # the second frame's guess: the first's on the contacts both have, fresh on the new
+        index = {tuple(p): k for k, p in enumerate(a.contacts.tolist())}
+        F0b = random_guess(bb, mu, rng).reshape(dim, -1)
+        for k, p in enumerate(b.contacts.tolist()):
+            if tuple(p) in index:
+                F0b[:, k] = F0a.reshape(dim, -1)[:, index[tuple(p)]]
+        F0b = F0b.ravel()
+        cold = _solve_dual(Mb, F0b, friction, bb.n_contacts)
+        warm = _solve_dual(Mb, F0b, friction, bb.n_contacts, lam0=lam)
+        assert cold[3] == warm[3] == "converged"
+        scale = contact_norm_mean(F0b, dim, bb.n_contacts)
+        if contact_norm_mean(cold[0], dim, bb.n_contacts) < 1e-3 * scale:
+            continue                                   # the second must carry force too
+        np.testing.assert_allclose(warm[0], cold[0], atol=1e-6 * scale)
+        for F in (cold[0], warm[0]):
+            Fp, res, _, ok, note = polish(F, Mb, bb, friction, 1.0)
+            mean = contact_norm_mean(Fp, dim, bb.n_contacts)
+            sol = SimpleNamespace(status="solved", message=note, F=Fp, rel_residual=res / mean)
+            assert ok, note
+            assert_valid(sol, bb, mu)
+        tested += 1
+        if tested == 2:
+            break
+    assert tested >= 1, f"no pair of consecutive jammed frames with contacts lost and gained ({len(pairs)} pairs)"

@@ -238,7 +238,7 @@ def _project(F, friction, D, C):
     raise ValueError("method dual: the linearised 3D Coulomb set is not supported; use --coulomb exact")
 
 
-def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
+def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=None):
     """The projection min |F - F0|^2 s.t. M F = 0, F in K through its dual.
 
     With F(lam) = P_K(F0 - M^T lam) (P_K: the exact per-contact projection), the dual
@@ -247,14 +247,19 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
     minimised by L-BFGS with a line search on the directional derivative alone (phi's
     own values lose the small changes to rounding near the optimum), until
     max |M F| <= tol x scale.
+
+    ``lam0``: starting multipliers, one per row of M (a warm start; default 0).  Returns
+    (F, message, iterations, state, the final multipliers per row of M).
     """
     D = friction.dim
-    A = M[np.diff(M.indptr) > 0].tocsr()
+    rows = np.diff(M.indptr) > 0
+    A = M[rows].tocsr()
     AT = A.T.tocsr()
+    lam = np.zeros(A.shape[0]) if lam0 is None else np.asarray(lam0, float)[rows].copy()
     # v = F0 - A^T lam is carried instead of lam (v += -t A^T d at each step), and the
     # accepted trial's A F is the next gradient: one product with A^T per iteration and
     # one with A per trial step, where each product streams the whole matrix from memory
-    v = F0.copy()
+    v = F0 - AT @ lam if lam0 is not None else F0.copy()
     F = _project(v, friction, D, C)
     g = -(A @ F)
     S, Y, R = [], [], []
@@ -308,6 +313,7 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
                     t = 0.5 * (lo + hi)
         step = t * d
         v -= t * w
+        lam += step
         F = Ft
         g_new = -AFt
         y = g_new - g
@@ -324,7 +330,9 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20):
                                            else "iteration limit")
     msg = (f"dual L-BFGS: {state} after {nit} iterations, "
            f"{evals} projections, max |M F| = {np.abs(g).max():.3g}")
-    return F, msg, nit, state
+    lam_rows = np.zeros(M.shape[0])
+    lam_rows[rows] = lam
+    return F, msg, nit, state, lam_rows
 
 
 # ----------------------------------------------------------------------------- polish
@@ -556,7 +564,7 @@ class ForceBalance:
                                               "solve": time.perf_counter() - t0})
         elif method == "dual":
             with threadpool_limits(limits=1, user_api="blas"):
-                F, status_msg, nit, state = _solve_dual(self.M, guess, self.friction, C)
+                F, status_msg, nit, state, _ = _solve_dual(self.M, guess, self.friction, C)
             if state == "iteration limit":
                 # not converged: its F is no answer (polished, it can collapse to zero and
                 # read as unjammed where the network is jammed); solve() falls back to cone
