@@ -522,3 +522,42 @@ def test_dual_warm_started_from_the_previous_frame_finds_the_same_projection(lam
         if tested == 2:
             break
     assert tested >= 1, f"no pair of consecutive jammed frames with contacts lost and gained ({len(pairs)} pairs)"
+
+
+# ------------------------------------------------------------------ the AMG preconditioner
+
+@pytest.mark.parametrize("mu", [1.0, float("inf")])
+def test_amg_preconditioned_dual_finds_the_same_projection(lammps_runs, mu):
+    """The preconditioner changes the path, not the answer: on real 2D AQS frames (rattlers:
+    empty rows of M) the AMG-preconditioned dual and polish reach the same status and the
+    same F as the plain dual (the projection is unique), admissible and balanced."""
+    folder = lammps_runs[(2, 1)]
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", 2)
+    solved = 0
+    for frame in net.frames[::3]:
+        basis = contact_basis(frame)
+        guess = random_guess(basis, mu, np.random.default_rng(4))
+        plain = ForceBalance(basis, mu=mu, precondition="none").solve(guess)
+        amg = ForceBalance(basis, mu=mu, precondition="amg")
+        assert amg.precondition
+        sol = amg.solve(guess)
+        assert sol.status == plain.status, (sol.message, plain.message)
+        if sol.status == "solved":
+            assert_valid(sol, basis, mu)
+            np.testing.assert_allclose(sol.F, plain.F, atol=1e-6 * sol.scale)
+            solved += 1
+    assert solved >= 1
+
+
+def test_auto_preconditions_large_2d_networks_only():
+    big = contact_basis(triangular_lattice(120, 120))       # 14 400 discs, 43 200 contacts
+    assert ForceBalance(big, mu=1.0).precondition
+    assert not ForceBalance(contact_basis(triangular_lattice()), mu=1.0).precondition
+    assert not ForceBalance(contact_basis(fcc_lattice()), mu=1.0).precondition
+    sol = ForceBalance(big, mu=1.0).solve(random_guess(big, 1.0, np.random.default_rng(0)))
+    assert_valid(sol, big, 1.0)
+    # the preconditioner acts: its iteration count does not grow with the size (27-42 at
+    # 10^4-10^5 discs), the plain dual's does as sqrt(C) (~700 at 10^4: docs/performance.md)
+    assert sol.iterations < 200
+    with pytest.raises(ValueError, match="precondition"):
+        ForceBalance(big, mu=1.0, precondition="ilu")

@@ -238,7 +238,37 @@ def _project(F, friction, D, C):
     raise ValueError("method dual: the linearised 3D Coulomb set is not supported; use --coulomb exact")
 
 
-def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=None):
+# 2D networks from this many contacts get the AMG preconditioner under precondition="auto":
+# below it one V-cycle costs more than the iterations it saves, and in 3D (6 x 6 blocks)
+# it saves 5x the iterations but costs more per iteration than it saves (measured:
+# docs/performance.md, "The dual's preconditioner")
+AMG_MIN_CONTACTS_2D = 20_000
+
+
+def amg_inverse(A, rows_per_particle):
+    """An approximate (A A^T)^-1 as a function of a vector: one V-cycle of smoothed-
+    aggregation algebraic multigrid (pyamg) on A A^T + delta I, aggregated by particle
+    (blocks of its force and torque rows), with one constant vector per row kind as the
+    near-null space (uniform translations).  A A^T is the dual's Hessian wherever no
+    contact is at the edge of its cone: the elastic operator of the network, whose
+    condition number grows with the system's linear size; multigrid inverts it at a cost
+    linear in N.  delta = 1e-8 x mean diagonal lifts the zero rows of rattlers and the
+    translations."""
+    import pyamg
+
+    P = (A @ A.T).tocsr()
+    P = (P + 1e-8 * max(float(P.diagonal().mean()), 1e-300) * sp.identity(P.shape[0], format="csr")).tocsr()
+    R = rows_per_particle
+    near_null = np.zeros((P.shape[0], R))
+    for k in range(R):
+        near_null[k::R, k] = 1.0
+    solver = pyamg.smoothed_aggregation_solver(P.tobsr(blocksize=(R, R)), B=near_null, symmetry="symmetric",
+                                               max_coarse=500)
+    cycle = solver.aspreconditioner(cycle="V")
+    return lambda q: cycle @ q
+
+
+def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=None, inverse=None):
     """The projection min |F - F0|^2 s.t. M F = 0, F in K through its dual.
 
     With F(lam) = P_K(F0 - M^T lam) (P_K: the exact per-contact projection), the dual
@@ -248,11 +278,15 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=N
     own values lose the small changes to rounding near the optimum), until
     max |M F| <= tol x scale.
 
-    ``lam0``: starting multipliers, one per row of M (a warm start; default 0).  Returns
+    ``lam0``: starting multipliers, one per row of M (a warm start; default 0).
+    ``inverse``: an approximate (M M^T)^-1 (``amg_inverse``), the L-BFGS initial matrix
+    in place of a multiple of the identity (every row of M is then kept).  Returns
     (F, message, iterations, state, the final multipliers per row of M).
     """
     D = friction.dim
     rows = np.diff(M.indptr) > 0
+    if inverse is not None:
+        rows[:] = True                    # the preconditioner works on whole particles
     A = M[rows].tocsr()
     AT = A.T.tocsr()
     lam = np.zeros(A.shape[0]) if lam0 is None else np.asarray(lam0, float)[rows].copy()
@@ -279,7 +313,9 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=N
             a = r_ * dot(s_, q)
             alpha.append(a)
             axpy(y_, q, a=-a)
-        if S:
+        if inverse is not None:
+            q = inverse(q)
+        elif S:
             q *= dot(S[-1], Y[-1]) / dot(Y[-1], Y[-1])
         for (s_, y_, r_), a in zip(zip(S, Y, R), reversed(alpha)):
             axpy(s_, q, a=a - r_ * dot(y_, q))
@@ -287,7 +323,8 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=N
         h0 = dot(d, g)
         if h0 >= 0:                                # not a descent direction: restart
             S, Y, R = [], [], []
-            d, h0 = -g, -dot(g, g)
+            d = -(inverse(g) if inverse is not None else g)
+            h0 = dot(d, g)
         w = AT @ d
 
         def slope(t):
@@ -337,24 +374,36 @@ def _solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=N
 
 # ----------------------------------------------------------------------------- polish
 
-def min_norm_solution(A, r, target):
+def min_norm_solution(A, r, target, inverse=None):
     """Minimum-norm delta with |A delta - r|_inf <= target (A sparse, r in its range).
 
     LSQR from zero converges to the minimum-norm solution of a consistent system; the
     residual it has to remove is small (the solver's), so a few hundred iterations
-    usually do.  Where LSQR stalls (ill-conditioned, near-isostatic networks): a dense
-    least-squares solve for small systems, else regularised normal equations factorised
-    once with iterative refinement on the true residual.
+    usually do.  With ``inverse`` (an approximate (A A^T)^-1, ``amg_inverse``): conjugate
+    gradients on A A^T y = r preconditioned by it, delta = A^T y (the same minimum-norm
+    solution; its residual is CG's).  Where these stall (ill-conditioned, near-isostatic
+    networks): a dense least-squares solve for small systems, else regularised normal
+    equations factorised once with iterative refinement on the true residual.
     """
     delta = np.zeros(A.shape[1])
     res = np.asarray(r, float).copy()
+    if inverse is not None:
+        # A A^T + delta I as amg_inverse regularises it: A A^T is singular (translations,
+        # empty rows), and the preconditioner's 1/delta on its null space would break CG
+        n = A.shape[0]
+        lift = 1e-8 * max(float(A.multiply(A).sum()) / n, 1e-300)
+        normal = spla.LinearOperator((n, n), matvec=lambda y: A @ (A.T @ y) + lift * y, dtype=float)
+        precond = spla.LinearOperator((n, n), matvec=inverse, dtype=float)
     for _ in range(4):
         if np.linalg.norm(res, np.inf) <= target:
             return delta
         # |res|_inf <= |res|_2: a 2-norm 10x below the target is enough (the loop checks
         # the true residual); asking 1e-3x cost 2.5-3x the iterations for nothing
-        step = spla.lsqr(A, res, atol=0.0, btol=0.1 * target / max(np.linalg.norm(res), 1e-300),
-                         iter_lim=max(1000, 2 * A.shape[1]))[0]
+        rel = 0.1 * target / max(np.linalg.norm(res), 1e-300)
+        if inverse is not None:
+            step = A.T @ spla.cg(normal, res, rtol=rel, atol=0.0, maxiter=1000, M=precond)[0]
+        else:
+            step = spla.lsqr(A, res, atol=0.0, btol=rel, iter_lim=max(1000, 2 * A.shape[1]))[0]
         delta += step
         res = r - A @ delta
     if np.linalg.norm(res, np.inf) <= target:
@@ -444,8 +493,9 @@ def _admissible(G, friction, D, C):
     return f.T.ravel()
 
 
-def polish(F, M, basis, friction, scale, rtol=RTOL, taus=(1e-9, 1e-7, 1e-11, 1e-5)):
-    """Snap F onto the exact solution set; returns (F, residual, violation, ok, note)."""
+def polish(F, M, basis, friction, scale, rtol=RTOL, taus=(1e-9, 1e-7, 1e-11, 1e-5), inverse=None):
+    """Snap F onto the exact solution set; returns (F, residual, violation, ok, note).
+    ``inverse``: an approximate (M M^T)^-1 for the minimum-norm steps (``min_norm_solution``)."""
     D, C = basis.dim, basis.n_contacts
 
     def quality(G):
@@ -465,7 +515,7 @@ def polish(F, M, basis, friction, scale, rtol=RTOL, taus=(1e-9, 1e-7, 1e-11, 1e-
                 B = _basis_matrix(apex, bases, C, D)
                 z = B.T @ G
                 Mr = (M @ B).tocsr()
-                z += min_norm_solution(Mr, -(Mr @ z), 0.1 * rtol * max(np.abs(z).mean(), 1e-300))
+                z += min_norm_solution(Mr, -(Mr @ z), 0.1 * rtol * max(np.abs(z).mean(), 1e-300), inverse)
                 G = _admissible(B @ z, friction, D, C)
             mean, res, viol = quality(G)
             if mean == 0.0:
@@ -489,12 +539,18 @@ class ForceBalance:
     """Force balance on one frame's contact basis, with reusable set-up for ensembles.
 
     ``fb = ForceBalance(basis, mu=1.0, method="dual"); sol = fb.solve(F0)``.
+
+    ``precondition`` (method dual): "amg" (``amg_inverse``, built once per frame and
+    shared by its solutions and the polish), "none", or "auto": amg for 2D networks of at
+    least AMG_MIN_CONTACTS_2D contacts, where it is measured faster.
     """
 
     def __init__(self, basis, mu=float("inf"), method="dual", coulomb="exact", tol=1e-10,
-                 rtol=RTOL):
+                 rtol=RTOL, precondition="auto"):
         if method not in METHODS:
             raise ValueError(f"method = {method!r}: expected one of {', '.join(METHODS)}")
+        if precondition not in ("auto", "amg", "none"):
+            raise ValueError(f"precondition = {precondition!r}: expected auto, amg or none")
         if method == "dual" and coulomb == "linear" and basis.dim == 3 and np.isfinite(mu):
             raise ValueError("method dual projects onto the exact cone; the linearised 3D "
                              "Coulomb set needs --method cone (or nullspace, direct)")
@@ -504,6 +560,9 @@ class ForceBalance:
         self.M = equilibrium_matrix(basis)
         self.C = basis.n_contacts
         self.tol = tol
+        self.precondition = precondition == "amg" or (
+            precondition == "auto" and basis.dim == 2 and self.C >= AMG_MIN_CONTACTS_2D)
+        self._inverse = None                       # built at the first dual solve
         self._cone = ConeSolver(self.M, self.friction, self.C, tol) if method == "cone" else None
         self._cvxpy = None
         if method == "cvxpy":
@@ -539,6 +598,10 @@ class ForceBalance:
 
     def _solve(self, F0, method):
         D, C = self.basis.dim, self.C
+        if method == "dual" and self.precondition and self._inverse is None:
+            t_amg = time.perf_counter()            # set-up, once per frame
+            self._inverse = amg_inverse(self.M, self.basis.rows_per_particle)
+            self.setup_time += time.perf_counter() - t_amg
         F0 = np.asarray(F0, float).reshape(D * C)
         if not np.all(np.isfinite(F0)):
             raise ValueError("initial guess has non-finite entries")
@@ -564,7 +627,7 @@ class ForceBalance:
                                               "solve": time.perf_counter() - t0})
         elif method == "dual":
             with threadpool_limits(limits=1, user_api="blas"):
-                F, status_msg, nit, state, _ = _solve_dual(self.M, guess, self.friction, C)
+                F, status_msg, nit, state, _ = _solve_dual(self.M, guess, self.friction, C, inverse=self._inverse)
             if state == "iteration limit":
                 # not converged: its F is no answer (polished, it can collapse to zero and
                 # read as unjammed where the network is jammed); solve() falls back to cone
@@ -585,7 +648,8 @@ class ForceBalance:
             F, res, viol, ok, note = np.zeros(D * C), 0.0, 0.0, True, "forces collapse to zero"
         else:
             with threadpool_limits(limits=1, user_api="blas"):
-                F, res, viol, ok, note = polish(F, self.M, self.basis, self.friction, 1.0, self.rtol)
+                F, res, viol, ok, note = polish(F, self.M, self.basis, self.friction, 1.0, self.rtol,
+                                                inverse=self._inverse if method == "dual" else None)
         t2 = time.perf_counter()
         mean = float(contact_force_magnitude(F, self.basis).mean())
         timings = {"setup": self.setup_time, "solve": t1 - t0, "polish": t2 - t1,
