@@ -54,6 +54,7 @@ from analysis.forces.equilibrium import (
     max_residual,
 )
 from analysis.forces.friction import Friction, project_cone
+from analysis.io import checks
 
 METHODS = ("dual", "cone", "cvxpy", "nullspace", "direct")
 RTOL = 1e-12             # stored solutions: residual and violations <= RTOL x <f_c>
@@ -114,7 +115,7 @@ def null_space_dimension(M):
 
 # ----------------------------------------------------------------------------- methods
 
-def _clarabel_settings(tol, max_iter=200):
+def clarabel_settings(tol, max_iter=200):
     import clarabel
     s = clarabel.DefaultSettings()
     s.verbose = False
@@ -167,7 +168,7 @@ class ConeSolver:
     def solve(self, F0):
         import clarabel
         solver = clarabel.DefaultSolver(self.P, -F0, self.A, self.b, self.cones,
-                                        _clarabel_settings(self.tol))
+                                        clarabel_settings(self.tol))
         sol = solver.solve()
         status = str(sol.status)
         return np.asarray(sol.x), status, int(sol.iterations)
@@ -547,13 +548,14 @@ class ForceBalance:
 
     def __init__(self, basis, mu=float("inf"), method="dual", coulomb="exact", tol=1e-10,
                  rtol=RTOL, precondition="auto"):
-        if method not in METHODS:
-            raise ValueError(f"method = {method!r}: expected one of {', '.join(METHODS)}")
-        if precondition not in ("auto", "amg", "none"):
-            raise ValueError(f"precondition = {precondition!r}: expected auto, amg or none")
+        checks.choice(method, "method", METHODS)
+        checks.choice(precondition, "precondition", ("auto", "amg", "none"))
+        tol = checks.tolerance(tol, "tol")
+        mu = checks.friction(mu, "mu")
         if method == "dual" and coulomb == "linear" and basis.dim == 3 and np.isfinite(mu):
-            raise ValueError("method dual projects onto the exact cone; the linearised 3D "
-                             "Coulomb set needs --method cone (or nullspace, direct)")
+            raise checks.OptionError("coulomb", coulomb, "exact with method dual",
+                                     "coulomb linear: method dual projects onto the exact cone; the "
+                                     "linearised 3D Coulomb set needs method cone (or nullspace, direct)")
         t0 = time.perf_counter()
         self.basis, self.method, self.rtol = basis, method, rtol
         self.friction = Friction(basis.dim, float(mu), coulomb)

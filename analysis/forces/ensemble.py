@@ -23,6 +23,7 @@ from analysis.forces.equilibrium import (
     stress_anisotropy,
     tangential_lab,
 )
+from analysis.io import checks
 
 LOAD_BEARING = 1e-10     # a contact carries load when |F_c| > LOAD_BEARING x scale
 
@@ -92,6 +93,10 @@ def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, cou
     ``guess="network"``: the first initial guess is the frame's own forces
     (force_normal / force_tangential, e.g. DEM), the others random.
     """
+    solutions = checks.count(solutions, "solutions")
+    for s in (seed if isinstance(seed, (list, tuple)) else [seed]):
+        checks.seed(s, "seed")
+    checks.choice(guess, "guess", ("random", "network"))
     if frame.n_contacts == 0:
         return _empty_frame(frame.dim, mu, method, coulomb, solutions)
     basis = contact_basis(frame, where)
@@ -104,8 +109,6 @@ def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, cou
         ft = (frame.force_tangential if frame.force_tangential is not None
               else np.zeros_like(frame.branch))
         guesses.append(from_lab(frame.force_normal, ft, basis))
-    elif guess != "random":
-        raise ValueError(f"guess = {guess!r}: expected 'random' or 'network'")
     while len(guesses) < solutions:
         guesses.append(random_guess(basis, mu, rng))
 

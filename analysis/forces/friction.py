@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from analysis.io import checks
+
 
 @dataclass(frozen=True)
 class Friction:
@@ -25,10 +27,8 @@ class Friction:
     coulomb: str = "exact"      # "exact" | "linear" (3D only; 2D is exact and linear at once)
 
     def __post_init__(self):
-        if not (self.mu > 0):
-            raise ValueError(f"mu = {self.mu}: expected a positive number or inf")
-        if self.coulomb not in ("exact", "linear"):
-            raise ValueError(f"coulomb = {self.coulomb!r}: expected 'exact' or 'linear'")
+        checks.friction(self.mu, "mu")
+        checks.choice(self.coulomb, "coulomb", ("exact", "linear"))
 
     @property
     def is_cone(self):

@@ -18,4 +18,5 @@ __getattr__, __dir__, __all__ = lazy_api(__name__, {
     "geometry": ["box_matrix", "minimum_image"],
     "neighbours": ["gap_contacts", "pair_vectors"],
     "atomic": ["atomic_path"],
+    "checks": ["OptionError"],
 })

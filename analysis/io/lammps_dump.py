@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.io import checks
 from analysis.io.neighbours import gap_contacts
 from analysis.io.network import Frame, Network, NetworkFormatError
 
@@ -41,6 +42,8 @@ def read_dump(path):
         lines = path.read_text().splitlines()
     except OSError as err:
         _fail(path, f"cannot read ({err.strerror})")
+    except UnicodeDecodeError:
+        _fail(path, "not a text file (a LAMMPS dump is text)")
     frames, pos = [], 0
     while pos < len(lines):
         if not lines[pos].strip():
@@ -136,10 +139,10 @@ def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, g
     The rule and its parameter are recorded in the root attributes ``contact_rule``
     ("overlap" | "gap"), ``contact_overlap_min`` and ``contact_gap``.
     """
-    if dim not in (2, 3):
-        raise ValueError(f"dim must be 2 or 3, got {dim}")
-    if gap is not None and (not np.isfinite(gap) or gap < 0):
-        raise ValueError(f"contact gap must be a finite number >= 0, got {gap}")
+    checks.choice(dim, "dim", (2, 3))
+    overlap_min = checks.gap(overlap_min, "overlap_min")
+    if gap is not None:
+        gap = checks.gap(gap, "gap")
     steps = read_steps(steps_path)
     missing = [c for c in STEP_COLUMNS if c not in steps]
     if missing:

@@ -10,6 +10,7 @@ coordinates of order 10.
 import numpy as np
 from MDAnalysis.lib.distances import self_capped_distance
 
+from analysis.io import checks
 from analysis.io.geometry import box_matrix, minimum_image
 
 PAD = 1e-4                     # relative margin on the float32 search radius
@@ -71,9 +72,7 @@ def gap_contacts(position, radius, box_lengths, box_tilt, gap):
     minimised packing has zero energy and its overlaps (~1e-14) are set by where the
     minimiser stopped; the gap rule counts a pair 1e-9 apart like one 1e-9 inside.
     """
-    gap = float(gap)
-    if not np.isfinite(gap) or gap < 0:
-        raise ValueError(f"contact gap must be a finite number >= 0, got {gap}")
+    gap = checks.gap(gap, "gap")
     radius = np.asarray(radius, float)
     if radius.size == 0:
         return np.zeros((0, 2), np.int64), np.zeros((0, np.shape(position)[1]))

@@ -1,0 +1,97 @@
+"""The one place where a value the user passes is checked: command-line options and the
+Python API's arguments call the same functions here, at their boundary.
+
+A bad value raises :class:`OptionError` naming the option or argument, the value and
+what was expected (a bad *file* raises :class:`~analysis.io.network.NetworkFormatError`
+instead, naming the file and the field).  Every check returns the value converted
+(text from the command line becomes a number), so a caller checks and converts at once.
+"""
+
+import math
+import numbers
+
+
+class OptionError(ValueError):
+    """An option (command line) or argument (Python API) has a value it cannot have."""
+
+    def __init__(self, name, value, expected, message=None):
+        self.name, self.value, self.expected = name, value, expected
+        super().__init__(message or f"{name} {value!r}: expected {expected}")
+
+
+def _float(value, name, expected):
+    if isinstance(value, bool):
+        raise OptionError(name, value, expected)
+    try:
+        return float(value)
+    except (TypeError, ValueError, OverflowError):
+        raise OptionError(name, value, expected) from None
+
+
+def _int(value, name, expected):
+    if isinstance(value, bool) or (isinstance(value, float) and not value.is_integer()):
+        raise OptionError(name, value, expected)
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    try:
+        return int(str(value).strip())
+    except (TypeError, ValueError, OverflowError):
+        raise OptionError(name, value, expected) from None
+
+
+def friction(value, name="mu"):
+    """A friction coefficient: a number > 0, or inf (f_n >= 0 only)."""
+    expected = "a friction coefficient > 0 or inf"
+    mu = _float(value, name, expected)
+    if not mu > 0:                    # also NaN
+        raise OptionError(name, value, expected)
+    return mu
+
+
+def tolerance(value, name="tol"):
+    """A solver tolerance: a finite number in (0, 1)."""
+    expected = "a tolerance, a number in (0, 1)"
+    tol = _float(value, name, expected)
+    if not 0 < tol < 1:
+        raise OptionError(name, value, expected)
+    return tol
+
+
+def gap(value, name="gap"):
+    """A contact rule's relative gap or overlap threshold: a finite number >= 0."""
+    expected = "a finite number >= 0"
+    x = _float(value, name, expected)
+    if not (math.isfinite(x) and x >= 0):
+        raise OptionError(name, value, expected)
+    return x
+
+
+def finite(value, name):
+    """Any finite number."""
+    x = _float(value, name, "a finite number")
+    if not math.isfinite(x):
+        raise OptionError(name, value, "a finite number")
+    return x
+
+
+def seed(value, name="seed"):
+    """A random seed: an integer >= 0."""
+    s = _int(value, name, "an integer >= 0")
+    if s < 0:
+        raise OptionError(name, value, "an integer >= 0")
+    return s
+
+
+def count(value, name, minimum=1):
+    """A count: an integer >= ``minimum``."""
+    n = _int(value, name, f"an integer >= {minimum}")
+    if n < minimum:
+        raise OptionError(name, value, f"an integer >= {minimum}")
+    return n
+
+
+def choice(value, name, choices):
+    """One of ``choices``."""
+    if value not in choices:
+        raise OptionError(name, value, "one of " + ", ".join(map(str, choices)))
+    return value
