@@ -23,7 +23,7 @@ from analysis.forces.equilibrium import (
 from analysis.forces.friction import Friction
 from analysis.io.force_file import read_forces
 from analysis.io.lammps_dump import import_lammps
-from analysis.io.network import Network, read_network, write_network
+from analysis.io.network import Network, NetworkFormatError, read_network, write_network
 from tests.conftest import ROOT, run_cli
 from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
 
@@ -379,8 +379,14 @@ def test_bad_input_is_named_and_leaves_no_output(tmp_path):
     assert r.returncode == 0, r.stderr
     _, frames = read_forces(tmp_path / "empty.h5")
     assert frames[0]["attrs"]["status"] == "unjammed" and frames[0]["normal"].shape == (2, 0)
-    for bad, expect in ((same, "zero-length branch"),):
-        path = _write(tmp_path, bad, 2)
+    # a zero-length branch: the writer refuses it, a file written elsewhere is refused on read
+    with pytest.raises(NetworkFormatError, match="'branch' is zero"):
+        _write(tmp_path, same, 2)
+    for bad, expect in ((same, "'branch' is zero"),):
+        path = _write(tmp_path, frame, 2)
+        with h5py.File(path, "r+") as h5:
+            h5["frames/0/position"][...] = bad.position
+            h5["frames/0/branch"][...] = bad.branch
         out = tmp_path / "forces.h5"
         r = run_cli("forces", path, "-o", out)
         assert r.returncode == 2 and expect in r.stderr and "/frames/0" in r.stderr, r.stderr

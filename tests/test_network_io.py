@@ -11,8 +11,14 @@ def test_round_trip(tmp_path, small_network):
     write_network(path, small_network)
     net = read_network(path)
     f, g = net.frames[0], small_network.frames[0]
-    for name in ("position", "radius", "contacts", "branch", "box_lengths"):
+    for name in ("radius", "contacts", "branch", "box_lengths"):
         np.testing.assert_array_equal(getattr(f, name), getattr(g, name))
+    # positions come back in the sheared cell {H s: 0 <= s < 1}: the same particles,
+    # moved by lattice vectors (disc 0 at (1, 9.8) lies left of the cell when xy = 3)
+    s = np.linalg.solve(f.box, (f.position - g.position).T).T
+    np.testing.assert_allclose(s, np.round(s), atol=1e-12)
+    cell = np.linalg.solve(f.box, f.position.T).T
+    assert np.all((cell >= 0) & (cell < 1)) and np.array_equal(np.round(s), [[1, 0], [0, 0]])
     assert net.dim == 2 and f.box_tilt == g.box_tilt and net.attrs["phi"] == 0.5
     assert f.contacts.dtype == np.int64 and f.position.dtype == np.float64
 

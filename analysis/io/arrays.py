@@ -15,25 +15,47 @@ Every frame is validated as a file's would be, so a bad array raises
 
 import numpy as np
 
-from analysis.io.geometry import minimum_image
+from analysis.io import checks
+from analysis.io.geometry import minimum_image, wrap_positions
 from analysis.io.neighbours import gap_contacts
 from analysis.io.network import (
     Frame,
     Network,
     NetworkFormatError,
+    check_not_empty,
     validate_frame,
     validate_network,
 )
 
 
 def _pairs(contacts, n, where):
-    pairs = np.asarray(contacts)
+    try:
+        pairs = np.asarray(contacts)
+    except (TypeError, ValueError):          # ragged rows
+        raise NetworkFormatError(f"{where}: 'contacts' is not a (C, 2) array of integer particle "
+                                 f"indices in [0, {n})") from None
     if pairs.size == 0:
         return np.zeros((0, 2), np.int64)
     if pairs.ndim != 2 or pairs.shape[1] != 2 or pairs.dtype.kind not in "iu":
         raise NetworkFormatError(f"{where}: 'contacts' has shape {pairs.shape} and dtype {pairs.dtype}, "
                                  f"expected (C, 2) integer particle indices in [0, {n})")
     return pairs.astype(np.int64)
+
+
+def _floats(value, name, where):
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise NetworkFormatError(f"{where}: '{name}' must be numbers; got {type(value).__name__} "
+                                 f"{str(value)[:40]!r}") from None
+    return arr
+
+
+def _number(value, name, where):
+    arr = _floats(value, name, where)
+    if arr.shape != ():
+        raise NetworkFormatError(f"{where}: '{name}' has shape {arr.shape}, expected one number")
+    return float(arr)
 
 
 def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, branch=None, *,
@@ -46,16 +68,25 @@ def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, br
     ``gap``: every pair with |r_ij| < (R_i + R_j)(1 + gap)); branch (C, D) or None;
     optional contact forces (force on i from j is -f_n n + f_t, f_t in the lab frame).
     """
-    position = np.asarray(position, float)
+    position = _floats(position, "position", where)
     if position.ndim != 2 or position.shape[1] not in (2, 3):
         raise NetworkFormatError(f"{where}: 'position' has shape {position.shape}, expected (N, 2) or (N, 3)")
     n, dim = position.shape
-    radius = np.broadcast_to(np.asarray(radius, float), (n,)).copy()
-    box_lengths = np.asarray(box_lengths, float).reshape(-1)
+    check_not_empty(n, where)
+    gap = checks.gap(gap, "gap")
+    radius = _floats(radius, "radius", where)
+    if radius.ndim == 0:
+        radius = np.full(n, float(radius))
+    if radius.shape != (n,):
+        raise NetworkFormatError(f"{where}: 'radius' has shape {radius.shape}, expected ({n},) "
+                                 f"(one per particle) or one number")
+    box_lengths = _floats(box_lengths, "box_lengths", where).reshape(-1)
     if box_lengths.shape != (dim,):
         raise NetworkFormatError(f"{where}: 'box_lengths' has {box_lengths.size} entries, expected {dim}")
-    normal = None if force_normal is None else np.asarray(force_normal, float)
-    tangential = None if force_tangential is None else np.asarray(force_tangential, float)
+    box_tilt, strain, energy = (_number(v, name, where) for v, name in
+                                ((box_tilt, "box_tilt"), (strain, "strain"), (energy, "energy")))
+    normal = None if force_normal is None else _floats(force_normal, "force_normal", where)
+    tangential = None if force_tangential is None else _floats(force_tangential, "force_tangential", where)
     if contacts is None:
         if branch is not None or normal is not None or tangential is not None:
             raise NetworkFormatError(f"{where}: 'branch' or forces given without 'contacts'")
@@ -69,15 +100,20 @@ def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, br
                 raise NetworkFormatError(f"{where}: contact {k} = ({int(pairs[k, 0])}, {int(pairs[k, 1])}): "
                                          f"index out of range [0, {n})")
             branch = minimum_image(position[pairs[:, 1]] - position[pairs[:, 0]], box_lengths, box_tilt)
-        branch = np.array(branch, float).reshape(len(pairs), dim)
+        branch = _floats(branch, "branch", where).copy()
+        if branch.shape != (len(pairs), dim):
+            raise NetworkFormatError(f"{where}: 'branch' has shape {branch.shape}, expected "
+                                     f"({len(pairs)}, {dim}): one vector per contact")
         swap = pairs[:, 0] > pairs[:, 1]
         pairs[swap] = pairs[swap][:, ::-1]
         branch[swap] *= -1
         if tangential is not None and tangential.shape == branch.shape:
             tangential = tangential.copy()
             tangential[swap] *= -1
-    frame = Frame(strain=float(strain), box_lengths=box_lengths, box_tilt=float(box_tilt),
-                  position=position, radius=radius, contacts=pairs, branch=branch, energy=float(energy),
+    if n and np.all(np.isfinite(position)) and np.all(np.isfinite(box_lengths)) and np.all(box_lengths > 0):
+        position = wrap_positions(position, box_lengths, box_tilt)     # any image: into the cell
+    frame = Frame(strain=strain, box_lengths=box_lengths, box_tilt=box_tilt,
+                  position=position, radius=radius, contacts=pairs, branch=branch, energy=energy,
                   force_normal=normal, force_tangential=tangential, attrs=dict(attrs or {}))
     validate_frame(frame, dim, where, gap)
     return frame

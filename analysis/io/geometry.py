@@ -55,3 +55,21 @@ def image_shift(branch, separation, box_lengths, box_tilt):
     H = box_matrix(box_lengths, box_tilt)
     diff = np.asarray(branch, float) - np.asarray(separation, float)
     return np.linalg.solve(H, diff.T).T
+
+
+def wrap_positions(position, box_lengths, box_tilt):
+    """Positions moved into the cell {H s : 0 <= s < 1} by lattice vectors (any periodic
+    image is the same particle).  Rows already inside are returned unchanged, bit for bit;
+    a wrapped row may land on s = 1 by round-off."""
+    position = np.asarray(position, dtype=float)
+    if position.size == 0:
+        return position
+    H = box_matrix(box_lengths, box_tilt)
+    frac = np.linalg.solve(H, position.T).T
+    outside = np.any((frac < 0) | (frac >= 1), axis=1)
+    if not outside.any():
+        return position
+    out = position.copy()
+    inside = frac[outside] - np.floor(frac[outside])
+    out[outside] = inside @ H.T
+    return out

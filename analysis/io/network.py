@@ -21,7 +21,7 @@ import h5py
 import numpy as np
 
 from analysis.io.atomic import atomic_path
-from analysis.io.geometry import box_matrix, image_shift
+from analysis.io.geometry import box_matrix, image_shift, wrap_positions
 
 FORMAT = "shearjam-network"
 VERSION = 1
@@ -31,6 +31,13 @@ VERSION = 1
 # relative amount: both far above float64 round-off of dumped coordinates.
 LATTICE_TOLERANCE = 1e-8
 CONTACT_TOLERANCE = 1e-6
+# A stored contact force may miss f_n >= 0 by this much of its own size (LAMMPS writes
+# %.17g; a force projected in float64 is off by ~1e-16), and f_t . n = 0 by
+# PERPENDICULAR_TOLERANCE: LAMMPS's granular Mindlin force, as compute pair/local reports
+# it, keeps a component along n of up to 5e-5 |F_c| (measured on the DEM tests' frames);
+# a force written in the wrong frame or with f_n and f_t mixed up is off by order one.
+FORCE_TOLERANCE = 1e-9
+PERPENDICULAR_TOLERANCE = 1e-3
 
 
 class NetworkFormatError(ValueError):
@@ -114,12 +121,19 @@ def contact_gap(attrs, where="network"):
     return gap
 
 
+def check_not_empty(n_particles, where):
+    """A frame has at least one particle (one rule for files, arrays and every command)."""
+    if n_particles == 0:
+        _fail(where, "'position' holds no particle (N = 0): a frame needs at least one")
+
+
 def validate_frame(frame, dim, where="frame", gap=0.0):
     """Check one frame for consistency; raise NetworkFormatError naming the field.
     ``gap``: the contact rule's h_c (a contact's |branch| may reach (R_i + R_j)(1 + h_c))."""
     if frame.position.ndim != 2 or frame.position.shape[1] != dim:
         _fail(where, f"'position' has shape {np.shape(frame.position)}, expected (N, {dim})")
     n = frame.position.shape[0]
+    check_not_empty(n, where)
     _check_array(where, "position", frame.position, "f", (n, dim))
     _check_array(where, "radius", frame.radius, "f", (n,))
     if n and np.any(frame.radius <= 0):
@@ -168,6 +182,11 @@ def validate_frame(frame, dim, where="frame", gap=0.0):
                      f"x_j - x_i through any periodic (Lees-Edwards) image of the box "
                      f"(off by {off[k]:.3g} box lengths)")
     length = np.linalg.norm(frame.branch, axis=1)
+    bad = np.flatnonzero(length == 0)
+    if bad.size:
+        k = int(bad[0])
+        _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): 'branch' is zero (the two centres "
+                     f"coincide): a contact needs a direction")
     reach = (frame.radius[i] + frame.radius[j]) * (1 + gap) * (1 + CONTACT_TOLERANCE)
     bad = np.flatnonzero(length > reach)
     if bad.size:
@@ -177,6 +196,29 @@ def validate_frame(frame, dim, where="frame", gap=0.0):
                 else f"r_i + r_j = {frame.radius[i[k]] + frame.radius[j[k]]:.9g}")
         _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): |branch| = {length[k]:.9g} "
                      f"exceeds {rule}: not in contact")
+    _check_forces(frame, where, length)
+
+
+def _check_forces(frame, where, length):
+    """f_n >= 0 (repulsive) and f_t perpendicular to the branch, to FORCE_TOLERANCE and
+    PERPENDICULAR_TOLERANCE of the contact's force."""
+    fn, ft = frame.force_normal, frame.force_tangential
+    if fn is None and ft is None:
+        return
+    fn = np.zeros(frame.n_contacts) if fn is None else np.asarray(fn, float)
+    ft = np.zeros_like(frame.branch) if ft is None else np.asarray(ft, float)
+    size = np.abs(fn) + np.linalg.norm(ft, axis=1)
+    bad = np.flatnonzero(fn < -FORCE_TOLERANCE * size)
+    if bad.size:
+        k = int(bad[0])
+        _fail(where, f"contact {k}: 'force_normal' = {fn[k]:.6g} < 0; f_n is the repulsive normal "
+                     f"force (>= 0; the force on i from j is -f_n n + f_t)")
+    along = np.abs(np.einsum("cd,cd->c", ft, frame.branch)) / length
+    bad = np.flatnonzero(along > PERPENDICULAR_TOLERANCE * size)
+    if bad.size:
+        k = int(bad[0])
+        _fail(where, f"contact {k}: 'force_tangential' has a component {along[k]:.6g} along the "
+                     f"branch; f_t must be perpendicular to it (|f_t . n| <= {PERPENDICULAR_TOLERANCE:g} |F_c|)")
 
 
 def _check_strain_order(strains, where):
@@ -314,8 +356,21 @@ def _read_frame(g, where, dim):
         data["contacts"] = data["contacts"].reshape(0, 2)
     if data["branch"].ndim == 1 and data["branch"].size == 0:
         data["branch"] = data["branch"].reshape(0, dim)
-    return Frame(strain=strain, box_lengths=box_lengths, box_tilt=box_tilt, energy=energy,
-                 attrs=attrs, **data)
+    frame = Frame(strain=strain, box_lengths=box_lengths, box_tilt=box_tilt, energy=energy,
+                  attrs=attrs, **data)
+    _wrap(frame, where, dim)
+    return frame
+
+
+def _wrap(frame, where, dim):
+    """Positions into the cell (docs/file_format.md: any periodic image is accepted and
+    wrapped on read); a box or position that cannot be wrapped is left to validate_frame."""
+    lengths = np.asarray(frame.box_lengths, float)
+    pos = frame.position
+    if (pos.ndim == 2 and pos.shape[1] == dim and pos.dtype.kind == "f" and np.all(np.isfinite(pos))
+            and lengths.shape == (dim,) and np.all(np.isfinite(lengths)) and np.all(lengths > 0)
+            and np.isfinite(frame.box_tilt)):
+        frame.position = wrap_positions(pos, lengths, frame.box_tilt)
 
 
 def write_network(path, net):
@@ -338,7 +393,8 @@ def write_network(path, net):
                 g.attrs["energy"] = float(f.energy)
                 for a, v in f.attrs.items():
                     g.attrs[a] = v
-                g.create_dataset("position", data=np.asarray(f.position, np.float64))
+                g.create_dataset("position", data=wrap_positions(np.asarray(f.position, np.float64),
+                                                                 f.box_lengths, f.box_tilt))
                 g.create_dataset("radius", data=np.asarray(f.radius, np.float64))
                 g.create_dataset("contacts", data=np.asarray(f.contacts, np.int64).reshape(-1, 2))
                 g.create_dataset("branch", data=np.asarray(f.branch, np.float64).reshape(-1, net.dim))
