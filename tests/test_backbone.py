@@ -13,7 +13,7 @@ from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
 from analysis.forces.friction import Friction
 from analysis.io.arrays import network_frame
 from analysis.io.lammps_dump import import_lammps
-from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
+from tests.networks import fcc_lattice, pair, ring, toggle_in_crystal, triangular_lattice, zigzag_chain
 from tests.test_forces import assert_valid
 
 INF = float("inf")
@@ -74,9 +74,10 @@ def test_clusters_that_do_not_wrap_have_no_backbone(frame):
 
 
 def _max_normal_force(frame, mu, c, unsigned=(), solution=False):
-    """max f_n,c over balanced admissible forces with every f_n <= 1 (HiGHS; 2D or mu = inf:
-    the admissible set is linear).  Contacts in ``unsigned`` have no sign or Coulomb
-    condition (f_n < 0 allowed).  With ``solution``: (max, the optimal F)."""
+    """max f_n,c over balanced admissible forces with every force component in [-1, 1]
+    (HiGHS; 2D or mu = inf: the admissible set is linear): the largest ratio of f_n,c to
+    the largest component that any solution reaches.  Contacts in ``unsigned`` have no
+    sign or Coulomb condition (f_n < 0 allowed).  With ``solution``: (max, the optimal F)."""
     basis = contact_basis(frame)
     D, C = basis.dim, basis.n_contacts
     M = equilibrium_matrix(basis)
@@ -86,7 +87,7 @@ def _max_normal_force(frame, mu, c, unsigned=(), solution=False):
     blocks = [sp.hstack([sp.diags(np.full(C, -a[k])) for k in range(D)]).tocsr()[signed] for a in rows]
     cost = np.zeros(D * C)
     cost[c] = -1.0
-    bounds = [(None, 1.0)] * C + [(None, None)] * ((D - 1) * C)
+    bounds = [(-1.0, 1.0)] * (D * C)
     res = linprog(cost, A_ub=sp.vstack(blocks).tocsr(), b_ub=np.zeros(len(rows) * signed.size), A_eq=M,
                   b_eq=np.zeros(M.shape[0]), bounds=bounds, method="highs")
     assert res.status == 0, res.message
@@ -132,6 +133,43 @@ def test_a_chain_whose_only_self_stress_pulls_one_contact_carries_nothing():
         bb = backbone(frame, mu)
         assert bb.status == "solved" and bb.contact.all()
         _certified(bb, frame, mu)
+
+
+@pytest.mark.parametrize("ratio", [1e-2, 1e-3, 1e-4, 3e-5])
+def test_a_contact_loadable_only_at_a_small_ratio_of_the_largest_force_is_in(ratio):
+    """The toggle's U-P contact carries force only at ~`ratio` of the largest force (HiGHS
+    says how much, independently); the backbone keeps it and every other contact, with a
+    certificate that loads it."""
+    theta = ratio / 3.5
+    frame, up, kp = toggle_in_crystal(theta)
+    mu = theta / 2
+    reached = _max_normal_force(frame, mu, up)
+    assert ratio / 3 < reached < 3 * ratio                # the construction does what it says
+    bb = backbone(frame, mu)
+    assert bb.status == "solved" and bb.contact.all(), bb.message
+    _certified(bb, frame, mu)
+    fn = bb.certificate[:frame.n_contacts]
+    assert fn[up] / np.abs(bb.certificate).max() <= reached * (1 + 1e-6)   # no solution does better
+
+
+@pytest.mark.parametrize("theta", [-1e-2, -1e-3, -1e-4])
+def test_a_toggle_bent_the_wrong_way_carries_nothing(theta):
+    """Bent away from U, nothing of P can carry force (HiGHS: zero on all three contacts,
+    each maximised alone); the backbone is the crystal without them, and the bound on what
+    the contacts left out could carry is within EXCLUDE."""
+    from analysis.forces.backbone import EXCLUDE
+
+    frame, up, kp = toggle_in_crystal(theta)
+    mu = abs(theta) / 2
+    for c in [up, *kp]:
+        assert _max_normal_force(frame, mu, c) < 1e-9
+    bb = backbone(frame, mu)
+    assert bb.status == "solved", bb.message
+    expected = np.ones(frame.n_contacts, bool)
+    expected[[up, *kp]] = False
+    np.testing.assert_array_equal(bb.contact, expected)
+    assert bb.exclusion_bound <= EXCLUDE
+    _certified(bb, frame, mu)
 
 
 @pytest.mark.parametrize("dim, mu", [(2, INF), (2, 1.0), (3, INF)])

@@ -6,7 +6,9 @@
 /frames/<k>/backbone/  attrs: status (solved | unjammed: empty | numerical-failure),
                               message, n_contacts, n_particles (in the backbone), z
                               (2 n_contacts / n_particles), rel_residual (of the
-                              certificate), wall_time_s, and the percolation flags of
+                              certificate), wall_time_s, rounds (conic programs
+                              solved), exclusion_bound (no contact left out can carry
+                              more than this of the largest force), and the percolation flags of
                               the backbone's particles and contacts,
                               percolates_<x|y|[z|]dilative|compressive|one|all> (the
                               extended-system definition) and the same with _box and
@@ -33,7 +35,8 @@ def write_backbone(path, dim, frames, attrs):
 def _fill(f, contacts, bb, flags):
     f.attrs.update({"status": bb.status, "message": bb.message, "n_contacts": bb.n_contacts,
                     "n_particles": bb.n_particles, "z": bb.z, "rel_residual": bb.rel_residual,
-                    "wall_time_s": bb.wall_time_s, **flags})
+                    "wall_time_s": bb.wall_time_s, "rounds": bb.rounds,
+                    "exclusion_bound": bb.exclusion_bound, **flags})
     f.create_dataset("contacts", data=np.asarray(contacts, np.int64).reshape(-1, 2))
     f.create_dataset("contact", data=np.asarray(bb.contact, bool))
     f.create_dataset("particle", data=np.asarray(bb.particle, bool))
