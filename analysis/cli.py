@@ -1,15 +1,21 @@
 """Command line: python -m analysis COMMAND ...
 
-Every command validates its input, exits non-zero with a one-line reason on bad
-input, and writes its output under a temporary name that is renamed on success.
+Every command checks its options and inputs before any work, exits 2 with a one-line
+reason on bad input (naming the option or the file and field), never writes over one of
+its inputs, and writes its output under a temporary name that is renamed on success.
 """
 
 import argparse
+import os
+import signal
 import sys
+import threading
 from pathlib import Path
 
 import numpy as np
 
+from analysis.io import checks
+from analysis.io.checks import OptionError
 from analysis.io.network import NetworkFormatError
 
 
@@ -27,9 +33,41 @@ def _meta(items):
     for item in items or []:
         key, sep, value = item.partition("=")
         if not sep or not key:
-            raise NetworkFormatError(f"--meta {item!r}: expected KEY=VALUE")
+            raise OptionError("--meta", item, "KEY=VALUE")
         out[key] = _parse_value(value)
     return out
+
+
+def check_inputs(*paths):
+    """Each input exists and is a file: one line naming it otherwise."""
+    for path in paths:
+        if path is None:
+            continue
+        p = Path(path)
+        if not p.exists():
+            raise NetworkFormatError(f"{path}: no such file")
+        if p.is_dir():
+            raise NetworkFormatError(f"{path}: is a directory, expected a file")
+
+
+def check_outputs(outputs, inputs):
+    """No output is (or resolves to, through links or '..') one of the inputs, and none is
+    a directory: refused before any work, so a user's file is never written over."""
+    from analysis.io.atomic import check_writable
+
+    for out in outputs:
+        check_writable(out)
+        for src in inputs:
+            if src is None:
+                continue
+            same = Path(out).resolve() == Path(src).resolve()
+            try:
+                same = same or (os.path.exists(out) and os.path.samefile(out, src))
+            except OSError:
+                pass
+            if same:
+                raise OptionError("-o", str(out), "an output path other than the inputs",
+                                  f"-o {out} is the input {src}: refusing to write over it")
 
 
 def cmd_import_lammps(args):
@@ -37,15 +75,15 @@ def cmd_import_lammps(args):
     from analysis.io.network import write_network
 
     steps = Path(args.steps) if args.steps else Path(args.atoms).with_name("steps.txt")
+    check_inputs(args.atoms, args.contacts, steps)
+    check_outputs([args.output], [args.atoms, args.contacts, steps])
+    if args.gap is not None and args.overlap_min:
+        raise OptionError("--gap", args.gap, "no --overlap-min with it: they are two contact rules")
     dim = args.dim
     if dim is None:  # a 2D run (fix enforce2d) has z = 0 for every atom in every frame
         first = read_dump(args.atoms)[0]
         z = first["data"][:, first["columns"].index("z")] if "z" in first["columns"] else None
         dim = 2 if z is not None and not np.any(z) else 3
-    if args.gap is not None and not (np.isfinite(args.gap) and args.gap >= 0):
-        raise NetworkFormatError(f"--gap {args.gap}: expected a number >= 0")
-    if args.gap is not None and args.overlap_min:
-        raise NetworkFormatError("--gap and --overlap-min are two contact rules: give one")
     net = import_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min,
                         gap=args.gap, attrs=_meta(args.meta))
     write_network(args.output, net)
@@ -56,6 +94,7 @@ def cmd_info(args):
     from analysis.io.network import read_network
     from analysis.observables.contacts import contact_number
 
+    check_inputs(args.file)
     net = read_network(args.file)
     print(f"{args.file}: shearjam-network v{net.attrs.get('version')}, dim {net.dim}, "
           f"{len(net.frames)} frames, N {net.frames[0].n_particles}")
@@ -72,6 +111,8 @@ def cmd_series(args):
     from analysis.io.network import read_network
     from analysis.observables.strain_series import strain_series
 
+    check_inputs(args.network)
+    check_outputs([args.output], [args.network])
     series = strain_series(read_network(args.network))
     series.write_csv(args.output)
     z = series["z"]
@@ -91,12 +132,12 @@ def _parse_frames(text, n_frames, where):
         except ValueError:
             step = 0
         if step < 1:
-            raise NetworkFormatError(f"--frames {text!r}: expected every:K with K >= 1")
+            raise OptionError("--frames", text, "every:K with K an integer >= 1")
         return sorted(set(range(0, n_frames, step)) | {n_frames - 1})
     try:
         picked = [int(t) for t in text.split(",")]
     except ValueError:
-        raise NetworkFormatError(f"--frames {text!r}: expected all, last or K,K,...") from None
+        raise OptionError("--frames", text, "all, last, every:K or K,K,... (frame indices)") from None
     out = []
     for k in picked:
         kk = k + n_frames if k < 0 else k
@@ -112,10 +153,8 @@ def cmd_forces(args):
     from analysis.io.force_file import write_forces
     from analysis.io.network import read_network, read_strains
 
-    if args.solutions < 1:
-        raise NetworkFormatError(f"--solutions {args.solutions}: expected >= 1")
-    if not args.mu > 0:
-        raise NetworkFormatError(f"--mu {args.mu}: expected a positive number or inf")
+    check_inputs(args.network)
+    check_outputs([args.output], [args.network])
     _, _, strains = read_strains(args.network)
     indices = _parse_frames(args.frames, len(strains), args.network)
     if args.strain_min is not None:
@@ -124,16 +163,19 @@ def cmd_forces(args):
             raise NetworkFormatError(f"{args.network}: no frame of --frames {args.frames} has "
                                      f"strain >= --strain-min {args.strain_min}")
     net = read_network(args.network, frames=indices)     # only the frames asked for
-    results, failed = [], 0
+    results, failed, unsolved = [], 0, 0
     for index, frame in zip(indices, net.frames):
         where = f"{args.network}: /frames/{index}"
         try:
             ff = frame_forces(frame, mu=args.mu, method=args.method, solutions=args.solutions,
                               seed=[args.seed, index], coulomb=args.coulomb, guess=args.guess,
                               tol=args.tol, with_null_space_dim=args.null_space_dim, where=where)
-        except (ForceInputError, ValueError) as err:   # bad frame or bad --guess: named
+        except OptionError:
+            raise
+        except (ForceInputError, ValueError) as err:   # a bad frame, or --guess network without forces
             raise NetworkFormatError(str(err)) from None
         failed += ff.status not in ("solved", "unjammed")
+        unsolved += ff.status != "solved"
         per = ff.per_solution
         fc = per["mean_force"].mean() if per["mean_force"].size else float("nan")
         rel = per["rel_residual"].max() if per["rel_residual"].size else float("nan")
@@ -146,7 +188,8 @@ def cmd_forces(args):
     write_forces(args.output, net.dim, results, attrs)
     print(f"{args.output}: {len(results)} frames, mu = {args.mu:g}, method {args.method}"
           + (f"; {failed} frame(s) NOT solved: see their status" if failed else ""))
-    if failed and args.strict:
+    if unsolved and args.strict:
+        print(f"{args.output}: --strict: {unsolved} frame(s) not solved", file=sys.stderr)
         raise SystemExit(1)
 
 
@@ -156,16 +199,27 @@ def cmd_rigidity(args):
     from analysis.io.rigidity_file import write_rigidity
     from analysis.rigidity.clusters import load_compiled, rigidity, sliding_contacts
 
+    check_inputs(args.network, args.forces)
+    check_outputs([args.output], [args.network, args.forces])
+    if args.mu is not None and not args.forces:
+        raise OptionError("--mu", args.mu, "--forces with it: it is the force file's friction "
+                          "(sliding contacts count as one bond)")
     dim, _, strains = read_strains(args.network)
     if dim != 2:
         raise NetworkFormatError(f"{args.network}: dim = {dim}; the (3,3) pebble game is for 2D networks")
-    if args.forces and args.mu is None:
-        raise NetworkFormatError("--forces needs --mu (contacts with |f_t| >= mu f_n count as one bond)")
     indices = _parse_frames(args.frames, len(strains), args.network)
     net = read_network(args.network, frames=indices)     # only the frames asked for
     forces = {}
     if args.forces:
-        _, fframes = read_forces(args.forces)
+        fattrs, fframes = read_forces(args.forces)
+        recorded = float(fattrs.get("mu", float("nan")))
+        if fattrs.get("dim", dim) != dim:
+            raise NetworkFormatError(f"{args.forces}: dim = {fattrs.get('dim')}, but {args.network} is {dim}D")
+        if args.mu is None:
+            args.mu = recorded
+        elif args.mu != recorded:
+            raise OptionError("--mu", args.mu, f"the mu the force file was solved at, {recorded:g} "
+                              f"({args.forces}); leave --mu out to use it")
         forces = {f["network_frame"]: f for f in fframes}
     load_s = load_compiled()          # apart from the per-frame timers
     results = []
@@ -198,8 +252,8 @@ def cmd_backbone(args):
     from analysis.io.backbone_file import write_backbone
     from analysis.io.network import read_network, read_strains
 
-    if not args.mu > 0:
-        raise NetworkFormatError(f"--mu {args.mu}: expected a positive number or inf")
+    check_inputs(args.network)
+    check_outputs([args.output], [args.network])
     dim, _, strains = read_strains(args.network)
     indices = _parse_frames(args.frames, len(strains), args.network)
     net = read_network(args.network, frames=indices)     # only the frames asked for
@@ -224,6 +278,10 @@ def cmd_backbone(args):
         raise SystemExit(1)
 
 
+PERCOLATION_OUTPUTS = ("percolation_strain.csv", "percolation_z.csv", "cluster_sizes.csv",
+                       "thresholds.json", "periodic_correction.json")
+
+
 def cmd_percolation(args):
     import json
 
@@ -232,7 +290,13 @@ def cmd_percolation(args):
     from analysis.rigidity.percolation_stats import percolation_statistics
 
     if len(args.rigidity) != len(args.series):
-        raise NetworkFormatError(f"{len(args.rigidity)} rigidity files but {len(args.series)} --series files")
+        raise OptionError("--series", f"{len(args.series)} files", f"one per rigidity file "
+                          f"({len(args.rigidity)})")
+    check_inputs(*args.rigidity, *args.series)
+    out = Path(args.output_dir)
+    if out.exists() and not out.is_dir():
+        raise OptionError("-o", str(out), "a directory (the five tables are written into it)")
+    check_outputs([out / name for name in PERCOLATION_OUTPUTS], [*args.rigidity, *args.series])
     runs = []
     for rpath, spath in zip(args.rigidity, args.series):
         _, frames = read_rigidity(rpath)
@@ -242,9 +306,16 @@ def cmd_percolation(args):
         z = series[args.z_column]
         if max(f["network_frame"] for f in frames) >= len(z):
             raise NetworkFormatError(f"{spath}: {len(z)} frames, fewer than {rpath} refers to")
+        if "z_all" in series.columns:     # the same run: each frame's 2C/N agrees
+            for f in frames:
+                k = f["network_frame"]
+                z_all = 2.0 * len(f["contacts"]) / f["attrs"]["n_sites"]
+                if not np.isclose(series["z_all"][k], z_all, rtol=1e-9, atol=0):
+                    raise NetworkFormatError(
+                        f"{spath}: frame {k} has Z_all = 2C/N = {series['z_all'][k]:.6g} but {rpath} "
+                        f"has {z_all:.6g}: not the series of the same run")
         runs.append((frames, z))
     st = percolation_statistics(runs)
-    out = Path(args.output_dir)
     out.mkdir(parents=True, exist_ok=True)
     from analysis.io.atomic import atomic_path
 
@@ -269,8 +340,27 @@ def cmd_percolation(args):
           f"{t['percolates_rigid_all']['z']:.4g} (rigid, all), {t['percolates_stressed_all']['z']:.4g} (stressed, all)")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, with an error as one line (the usage is one --help away)."""
+
+    def error(self, message):
+        self.exit(2, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
+
+
+def _option(check):
+    """An argparse type from a check of analysis.io.checks: its message names the value
+    and what was expected; argparse adds the option's name."""
+    def parse(text):
+        try:
+            return check(text, "value")
+        except OptionError as err:
+            raise argparse.ArgumentTypeError(f"{text!r}: expected {err.expected}") from None
+    parse.__name__ = check.__name__
+    return parse
+
+
 def build_parser():
-    p = argparse.ArgumentParser(prog="python -m analysis", description=__doc__.splitlines()[0])
+    p = _Parser(prog="python -m analysis", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
 
     s = sub.add_parser("import-lammps", help="LAMMPS AQS dumps -> contact-network HDF5")
@@ -279,10 +369,10 @@ def build_parser():
     s.add_argument("-o", "--output", required=True, help="network file to write (.h5)")
     s.add_argument("--steps", help="per-step table (default: steps.txt beside ATOMS)")
     s.add_argument("--dim", type=int, choices=(2, 3), help="default: 2 if every z is 0")
-    s.add_argument("--overlap-min", type=float, default=0.0,
+    s.add_argument("--overlap-min", type=_option(checks.gap), default=0.0,
                    help="overlap rule: contact when overlap > OVERLAP_MIN * (r_i + r_j) "
                         "(default 0)")
-    s.add_argument("--gap", type=float, metavar="H_C",
+    s.add_argument("--gap", type=_option(checks.gap), metavar="H_C",
                    help="gap rule instead: contact when |r_ij| < (r_i + r_j)(1 + H_C), "
                         "found from the positions over Lees-Edwards images")
     s.add_argument("--meta", action="append", metavar="KEY=VALUE",
@@ -300,25 +390,27 @@ def build_parser():
     s = sub.add_parser("forces", help="force and torque balance solutions (BCM) -> HDF5")
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")
-    s.add_argument("--mu", type=float, default=float("inf"),
-                   help="friction coefficient; inf (default) imposes f_n >= 0 only")
+    s.add_argument("--mu", type=_option(checks.friction), default=float("inf"),
+                   help="friction coefficient > 0; inf (default) imposes f_n >= 0 only")
     s.add_argument("--method", choices=("dual", "cone", "cvxpy", "nullspace", "direct"), default="dual",
                    help="dual (default) and cone: the projection of the guess, by L-BFGS on its "
                         "dual / by Clarabel; cvxpy: the same projection as a readable cvxpy model; "
                         "nullspace, direct: the paper's methods")
     s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
-    s.add_argument("--solutions", type=int, default=1, help="independent solutions per frame")
-    s.add_argument("--seed", type=int, default=1, help="seed of the random initial guesses")
+    s.add_argument("--solutions", type=_option(checks.count), default=1, help="independent solutions per frame")
+    s.add_argument("--seed", type=_option(checks.seed), default=1, help="seed (>= 0) of the random initial guesses")
     s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
-    s.add_argument("--strain-min", type=float, metavar="GAMMA",
+    s.add_argument("--strain-min", type=_option(checks.finite), metavar="GAMMA",
                    help="keep only the selected frames with strain >= GAMMA (steady state)")
     s.add_argument("--guess", choices=("random", "network"), default="random",
                    help="network: first guess from the frame's force_normal/force_tangential")
-    s.add_argument("--tol", type=float, default=1e-10, help="Clarabel tolerance (method cone)")
+    s.add_argument("--tol", type=_option(checks.tolerance), default=1e-10,
+                   help="solver tolerance in (0, 1) (Clarabel: methods cone and cvxpy)")
     s.add_argument("--null-space-dim", action="store_true",
                    help="also compute D_ns by a dense SVD (always done by --method nullspace)")
-    s.add_argument("--strict", action="store_true", help="exit 1 if a frame is not solved")
+    s.add_argument("--strict", action="store_true",
+                   help="exit 1 if a frame's status is not solved (unjammed, infeasible or numerical-failure)")
     s.set_defaults(func=cmd_forces)
 
     s = sub.add_parser("rigidity", help="2D (3,3) pebble game: rigid clusters, percolation -> HDF5")
@@ -326,13 +418,16 @@ def build_parser():
     s.add_argument("-o", "--output", required=True, help="rigidity file to write (.h5)")
     s.add_argument("--frames", default="all", help="all | last | every:K | K,K,...")
     s.add_argument("--forces", help="force file: contacts at the Coulomb limit count as one bond")
-    s.add_argument("--mu", type=float, help="friction coefficient of --forces")
+    s.add_argument("--mu", type=_option(checks.friction),
+                   help="friction coefficient of --forces (default: the one recorded in it; if given, "
+                        "it must be that one)")
     s.set_defaults(func=cmd_rigidity)
 
     s = sub.add_parser("backbone", help="load-bearing backbone: contacts that can carry force -> HDF5")
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True, help="backbone file to write (.h5)")
-    s.add_argument("--mu", type=float, default=float("inf"), help="friction coefficient (default inf)")
+    s.add_argument("--mu", type=_option(checks.friction), default=float("inf"),
+                   help="friction coefficient > 0 (default inf)")
     s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
     s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
@@ -350,11 +445,76 @@ def build_parser():
     return p
 
 
+def _values_after_options(parser):
+    """The long options (of every command) that take a value."""
+    out = set()
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                out |= _values_after_options(sub)
+        elif action.option_strings and action.nargs != 0:
+            out |= {o for o in action.option_strings if o.startswith("--")}
+    return out
+
+
+def _is_number(text):
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _join_negative_values(argv, takes_value):
+    """``--mu -inf`` -> ``--mu=-inf``: argparse reads a value that starts with '-' and is
+    not a plain negative number (-inf, -nan, -1e-5) as an option, and says 'expected one
+    argument'; joined, the option's own check names what is wrong with it."""
+    out, k = [], 0
+    while k < len(argv):
+        if (argv[k] in takes_value and k + 1 < len(argv) and argv[k + 1].startswith("-")
+                and _is_number(argv[k + 1])):
+            out.append(f"{argv[k]}={argv[k + 1]}")
+            k += 2
+        else:
+            out.append(argv[k])
+            k += 1
+    return out
+
+
+def _terminated(signum, frame):
+    raise KeyboardInterrupt          # unwinds through atomic_path: its temporary is removed
+
+
 def main(argv=None):
-    args = build_parser().parse_args(argv)
+    if threading.current_thread() is not threading.main_thread():
+        return _main(argv)
+    previous = signal.signal(signal.SIGTERM, _terminated)
+    try:
+        return _main(argv)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _main(argv):
+    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args = parser.parse_args(_join_negative_values(argv, _values_after_options(parser)))
     try:
         args.func(args)
-    except (NetworkFormatError, FileNotFoundError, OSError) as err:
-        print(f"error: {err}", file=sys.stderr)
+    except (OptionError, NetworkFormatError, OSError) as err:
+        print(f"error: {_one_line(err)}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted (no output written)", file=sys.stderr)
+        return 130
+    except Exception as err:      # a case no check foresaw: still one line, and no output
+        if os.environ.get("SHEARJAM_DEBUG"):
+            raise
+        print(f"error: unexpected {type(err).__name__}: {_one_line(err)} (no output written; "
+              f"SHEARJAM_DEBUG=1 shows the traceback; please report it)", file=sys.stderr)
         return 2
     return 0
+
+
+def _one_line(err):
+    return " ".join(str(err).split())

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.io.atomic import atomic_path
+from analysis.io.network import NetworkFormatError
 from analysis.observables.contacts import contact_number, fabric_anisotropy
 
 COLUMNS = ("strain", "z", "z_single_pass", "z_core2", "z_all", "n_rattlers", "n_contacts", "shear_stress", "pressure",
@@ -69,8 +70,35 @@ def strain_series(net):
 
 
 def read_series_csv(path):
-    with open(path) as fh:
-        reader = csv.reader(fh)
-        header = next(reader)
-        data = np.array([[float(x) for x in row] for row in reader]).reshape(-1, len(header))
+    """A table of numbers with a header line (series.csv, the percolation tables); a file
+    that is not one raises NetworkFormatError naming the file, line and column."""
+    rows = []
+    try:
+        with open(path, newline="") as fh:
+            reader = csv.reader(fh)
+            header = next(reader, None)
+            if not header or not all(name.strip() for name in header) or _is_float(header[0]):
+                raise NetworkFormatError(f"{path}: not a table of this package (its first line must "
+                                         f"be the column names)")
+            for line, row in enumerate(reader, start=2):
+                if len(row) != len(header):
+                    raise NetworkFormatError(f"{path}: line {line} has {len(row)} values, the header "
+                                             f"{len(header)}")
+                try:
+                    rows.append([float(x) for x in row])
+                except ValueError:
+                    bad = next(k for k, x in enumerate(row) if not _is_float(x))
+                    raise NetworkFormatError(f"{path}: line {line}, column {header[bad]!r}: "
+                                             f"{row[bad][:30]!r} is not a number") from None
+    except UnicodeDecodeError:
+        raise NetworkFormatError(f"{path}: not a text (CSV) series table") from None
+    data = np.array(rows, float).reshape(-1, len(header))
     return StrainSeries({c: data[:, k] for k, c in enumerate(header)})
+
+
+def _is_float(text):
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
