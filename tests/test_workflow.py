@@ -438,3 +438,25 @@ def test_bad_config_stops_with_a_message_naming_it(workdir, override, named):
     r = snakemake(workdir, "-n", "--config", override)
     assert r.returncode != 0
     assert named in r.stderr + r.stdout
+
+
+@pytest.mark.parametrize("contacts, named", [("{gap: .nan}", "contacts.gap = nan"),
+                                             ("{gap: .inf}", "contacts.gap = inf"),
+                                             ("{gap: 1.0e-5, overlap_min: 0.0}", "both gap and overlap_min")])
+def test_a_scene_with_a_contact_rule_it_cannot_have_is_refused_before_any_job(workdir, contacts, named):
+    """NaN passes JSON Schema's minimum (every comparison with it is false) and two contact
+    rules would silently use the gap: both refused at validation, naming the key."""
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene.update(scene="badcontacts", contacts=yaml.safe_load(contacts))
+    path = workdir / "badcontacts.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "--configfile", path)
+    assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]
+    assert not (workdir / "results/badcontacts").exists()
+
+
+def test_a_valid_scene_validates_without_a_schema_warning(workdir):
+    """The schema's draft is the one Snakemake's validator uses, so a real warning is seen."""
+    r = snakemake(workdir, "-n", "--configfile", "workflow/scenes/test.yaml")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "No validator found" not in r.stderr + r.stdout

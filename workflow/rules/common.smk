@@ -1,5 +1,6 @@
 # Scene loading and validation, paths, and the target list of a scene.
 import copy
+import math
 from pathlib import Path
 
 import yaml
@@ -33,7 +34,33 @@ if isinstance(config.get("phi"), list):
     except ValueError as err:
         raise ValueError(f"--config phi: expected a list of numbers ({err})") from None
 
+def _non_finite(node, where="", mu=False):
+    """The first number that is NaN, or infinite outside a friction coefficient (mu), as
+    (place, value); JSON Schema's minimum/maximum let NaN through (every comparison with
+    it is false)."""
+    if isinstance(node, dict):
+        for key, value in node.items():
+            found = _non_finite(value, f"{where}.{key}".lstrip("."), mu or key == "mu")
+            if found:
+                return found
+    elif isinstance(node, list):
+        for k, value in enumerate(node):
+            found = _non_finite(value, f"{where}[{k}]", mu)
+            if found:
+                return found
+    elif isinstance(node, float) and (math.isnan(node) or (math.isinf(node) and not mu)):
+        return where, node
+    return None
+
+
+_bad = _non_finite(dict(config))
+if _bad:
+    raise ValueError(f"scene {config.get('scene')}: {_bad[0]} = {_bad[1]}: expected a finite number")
 validate(config, "../schemas/scene.schema.yaml")
+if {"gap", "overlap_min"} <= set(config.get("contacts", {})):
+    raise ValueError(f"scene {config['scene']}: contacts has both gap and overlap_min: they are two "
+                     f"contact rules (the gap rule from positions, the overlap rule from LAMMPS's "
+                     f"pair list); give one")
 
 
 def _apply_overrides(cfg):
@@ -137,6 +164,13 @@ def stage_settings(scene_text, stage):
              if VARIANT_KEYS[k] == stage}
     if stage == "init" and "phi_start" in extra:       # one value for the run's system
         extra["phi_start"] = {"2d": extra["phi_start"], "3d": extra["phi_start"]}
+    if stage == "contacts" and extra:       # a variant's rule replaces the scene's other one
+        section = {k: v for k, v in section.items() if k not in ("gap", "overlap_min")}
+        if {"gap", "overlap_min"} <= set(extra):
+            raise ValueError(f"run variant {scene_text!r}: gap and overlap_min are two contact rules; give one")
+        for k, v in extra.items():
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise ValueError(f"run variant {scene_text!r}: {k}={v!r}, expected a finite number >= 0")
     out = {**section, **extra}
     if stage == "init" and out["protocol"] not in ("quench", "fluid"):
         raise ValueError(f"run variant {scene_text!r}: init={out['protocol']!r}, expected "

@@ -1,4 +1,4 @@
-$schema: "http://json-schema.org/draft-07/schema#"
+$schema: "https://json-schema.org/draft/2020-12/schema"
 title: shearjam scene
 description: >
   A scene names the outputs wanted and the parameter grid; the workflow builds only
@@ -111,8 +111,9 @@ properties:
       overlap_min:
         type: number
         minimum: 0
-        default: 0.0
-        description: overlap rule - a pair is a contact when overlap > overlap_min * (r_i + r_j)
+        description: >
+          overlap rule (the default, with overlap_min 0) - a pair is a contact when
+          overlap > overlap_min * (r_i + r_j); not together with gap
       gap:
         type: number
         minimum: 0
@@ -275,6 +276,7 @@ properties:
             overlap_min: {type: number, minimum: 0}
             every: {type: integer, minimum: 1}
           additionalProperties: false
+          not: {required: [gap, overlap_min]}
       large:
         type: object
         additionalProperties: false
