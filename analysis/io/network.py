@@ -281,6 +281,9 @@ def _root(h5, where):
         _fail(where, "group '/frames' holds no frame")
     if not all(k.isdigit() for k in keys) or sorted(int(k) for k in keys) != list(range(len(keys))):
         _fail(where, f"'/frames' must hold groups named 0, 1, ..., {len(keys)-1}; found {sorted(keys)[:6]}")
+    for k in keys:
+        if not isinstance(h5["frames"][k], h5py.Group):
+            _fail(where, f"'/frames/{k}' is a dataset, expected a group (one per frame)")
     return attrs, int(dim), len(keys)
 
 
@@ -322,6 +325,15 @@ def read_network(path, frames=None):
     return Network(dim=dim, frames=out, attrs=attrs)
 
 
+def _number_attr(attrs, name, where):
+    """Pop one numeric frame attribute (energy may be absent: NaN)."""
+    value = attrs.pop(name, float("nan"))
+    try:
+        return float(np.asarray(value, dtype=float).reshape(()))
+    except (TypeError, ValueError):
+        _fail(where, f"attribute '{name}' = {value!r}, expected one number")
+
+
 def _read_frame(g, where, dim):
     for name in _FRAME_DATASETS:
         if name not in g:
@@ -345,13 +357,11 @@ def _read_frame(g, where, dim):
                 arr = arr.astype(np.float64)
             data[name] = arr
     attrs = {k: _attr_value(v) for k, v in g.attrs.items()}
+    strain, box_tilt, energy = (_number_attr(attrs, name, where) for name in ("strain", "box_tilt", "energy"))
     try:
-        strain = float(attrs.pop("strain"))
-        box_tilt = float(attrs.pop("box_tilt"))
         box_lengths = np.asarray(attrs.pop("box_lengths"), dtype=float).reshape(-1)
-        energy = float(attrs.pop("energy", float("nan")))
-    except (TypeError, ValueError) as err:
-        _fail(where, f"frame attribute is not a number ({err})")
+    except (TypeError, ValueError):
+        _fail(where, f"attribute 'box_lengths' = {g.attrs['box_lengths']!r}, expected {dim} positive floats")
     if data["contacts"].ndim == 1 and data["contacts"].size == 0:
         data["contacts"] = data["contacts"].reshape(0, 2)
     if data["branch"].ndim == 1 and data["branch"].size == 0:
