@@ -28,12 +28,19 @@ def _parse_value(text):
     return text
 
 
+# root attributes the importer itself records: --meta may not set them
+RESERVED_META = ("format", "version", "dim", "contact_rule", "contact_gap", "contact_overlap_min", "N")
+
+
 def _meta(items):
     out = {}
     for item in items or []:
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise OptionError("--meta", item, "KEY=VALUE")
+        if key in RESERVED_META:
+            raise OptionError("--meta", item, f"a KEY other than {', '.join(RESERVED_META)} "
+                              f"(recorded by the importer itself)")
         out[key] = _parse_value(value)
     return out
 
@@ -74,18 +81,20 @@ def cmd_import_lammps(args):
     from analysis.io.lammps_dump import import_lammps, read_dump
     from analysis.io.network import write_network
 
+    meta = _meta(args.meta)
+    if args.gap is not None and args.overlap_min is not None:
+        raise OptionError("--gap", args.gap, "no --overlap-min with it",
+                          "--gap and --overlap-min are two contact rules: give one")
     steps = Path(args.steps) if args.steps else Path(args.atoms).with_name("steps.txt")
     check_inputs(args.atoms, args.contacts, steps)
     check_outputs([args.output], [args.atoms, args.contacts, steps])
-    if args.gap is not None and args.overlap_min:
-        raise OptionError("--gap", args.gap, "no --overlap-min with it: they are two contact rules")
     dim = args.dim
     if dim is None:  # a 2D run (fix enforce2d) has z = 0 for every atom in every frame
         first = read_dump(args.atoms)[0]
         z = first["data"][:, first["columns"].index("z")] if "z" in first["columns"] else None
         dim = 2 if z is not None and not np.any(z) else 3
-    net = import_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min,
-                        gap=args.gap, attrs=_meta(args.meta))
+    net = import_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min or 0.0,
+                        gap=args.gap, attrs=meta)
     write_network(args.output, net)
     print(f"{args.output}: dim {dim}, N {net.frames[0].n_particles}, {len(net.frames)} frames")
 
@@ -369,7 +378,7 @@ def build_parser():
     s.add_argument("-o", "--output", required=True, help="network file to write (.h5)")
     s.add_argument("--steps", help="per-step table (default: steps.txt beside ATOMS)")
     s.add_argument("--dim", type=int, choices=(2, 3), help="default: 2 if every z is 0")
-    s.add_argument("--overlap-min", type=_option(checks.gap), default=0.0,
+    s.add_argument("--overlap-min", type=_option(checks.gap),
                    help="overlap rule: contact when overlap > OVERLAP_MIN * (r_i + r_j) "
                         "(default 0)")
     s.add_argument("--gap", type=_option(checks.gap), metavar="H_C",
@@ -501,6 +510,13 @@ def _main(argv):
     args = parser.parse_args(_join_negative_values(argv, _values_after_options(parser)))
     try:
         args.func(args)
+    except BrokenPipeError:          # stdout closed early (| head)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        if getattr(args, "output", None) or getattr(args, "output_dir", None):
+            print("error: standard output closed before the command finished: no output written",
+                  file=sys.stderr)
+            return 2
+        return 0
     except (OptionError, NetworkFormatError, OSError) as err:
         print(f"error: {_one_line(err)}", file=sys.stderr)
         return 2

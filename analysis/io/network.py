@@ -260,7 +260,7 @@ def _open(path):
     where = str(path)
     try:
         return h5py.File(path, "r"), where
-    except (OSError, ValueError) as err:
+    except (OSError, ValueError, TypeError) as err:
         _fail(where, f"cannot open as HDF5 ({err})")
 
 

@@ -40,7 +40,7 @@ def read_frames_file(path, fmt, version, group):
     where = str(path)
     try:
         h5 = h5py.File(path, "r")
-    except (OSError, ValueError) as err:
+    except (OSError, ValueError, TypeError) as err:
         raise NetworkFormatError(f"{where}: cannot open as HDF5 ({err})") from None
     with h5:
         attrs = {k: _value(v) for k, v in h5.attrs.items()}
