@@ -417,3 +417,16 @@ def test_an_option_error_is_its_own_type_and_names_the_argument():
                          ({"tol": float("nan"), "method": "cone"}, "tol")):
         with pytest.raises(OptionError, match=name):
             frame_forces(frame, **kwargs)
+
+
+@pytest.mark.parametrize("argv, named", [
+    (["--meta", "dim=3"], "--meta"), (["--meta", "contact_gap=0.5"], "--meta"), (["--meta", "novalue"], "--meta"),
+    (["--gap", "1e-5", "--overlap-min", "0"], "two contact rules"), (["--gap", "nan"], "--gap"),
+])
+def test_import_options_are_checked_before_the_dumps_are_read(tmp_path, argv, named):
+    """Options first: a --meta that would overwrite what the importer records, or two
+    contact rules, are refused whatever the dumps (here: none)."""
+    before = _snapshot(tmp_path)
+    code, lines = run("import-lammps", tmp_path / "a.dump", tmp_path / "c.dump", "-o", tmp_path / "n.h5", *argv)
+    _check_refused(code, lines, before, tmp_path)
+    assert named in lines[0]
