@@ -460,3 +460,53 @@ def test_a_valid_scene_validates_without_a_schema_warning(workdir):
     r = snakemake(workdir, "-n", "--configfile", "workflow/scenes/test.yaml")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "No validator found" not in r.stderr + r.stdout
+
+
+def _subset_scene(workdir, name="subset", **seeds):
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene["scene"] = name
+    for section, value in seeds.items():
+        scene.setdefault(section, {})["seeds"] = value
+    path = workdir / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    return path
+
+
+SUBSET = dict(forces=1, backbone={"3d": [1]}, ensemble={"3d": [2]}, methods=1, dem={"3d": [2]},
+              dem_shear=1)
+
+
+def test_per_analysis_seeds_shrink_the_dag_to_the_runs_each_analysis_names(workdir):
+    """The test scene has 3D seeds [1, 2] and 2D [1]; each analysis section's `seeds` keeps
+    its jobs to those runs (the AQS runs and series stay on every seed)."""
+    full = job_counts(snakemake(workdir, "-n", "--forceall", "--configfile", "workflow/scenes/test.yaml").stdout)
+    r = snakemake(workdir, "-n", "--forceall", "--configfile", _subset_scene(workdir, **SUBSET))
+    assert r.returncode == 0, r.stderr[-2000:]
+    sub = job_counts(r.stdout)
+    runs = {"3d": 2, "2d": 1}
+    kept = {"forces": {"3d": 1, "2d": 1}, "backbone": {"3d": 1, "2d": 1}, "ensemble": {"3d": 1, "2d": 1},
+            "methods": {"3d": 1}, "dem": {"3d": 1, "2d": 1}, "dem_shear": {"3d": 1, "2d": 1}}
+    for rule, section, per_run in (("forces", "forces", 2), ("backbone", "backbone", 2),
+                                   ("forces_ensemble", "ensemble", 1), ("forces_method", "methods", 2),
+                                   ("lammps_dem", "dem", 1), ("lammps_dem_shear", "dem_shear", 1)):
+        assert full[rule] == per_run * sum(runs[d] for d in kept[section]), rule
+        assert sub[rule] == per_run * sum(kept[section].values()), rule
+    for rule in ("lammps_aqs", "strain_series", "rigidity"):
+        assert sub[rule] == full[rule]
+
+
+def test_per_analysis_seeds_run_end_to_end_and_each_figure_counts_its_own_runs(workdir):
+    r = snakemake(workdir, "--cores", "2", "--configfile", _subset_scene(workdir, "subsetrun", **SUBSET))
+    assert r.returncode == 0, r.stderr[-3000:]
+    with open(workdir / "results/subsetrun/figures/phase_diagram_3d.csv") as fh:
+        rows = {row["threshold"]: row for row in csv.DictReader(fh)}
+    counts = {k.split(",")[0].split(" =")[0]: sum(int(row[c]) for c in ("n_found", "n_from_start", "n_never"))
+              for k, row in rows.items()}
+    assert counts == {"Z": 2, "BCM jamming": 1, "DEM jamming": 1}, counts
+
+
+@pytest.mark.parametrize("seeds, named", [({"ensemble": [2]}, "not among the 2d system's seeds"),
+                                          ({"forces": 1, "backbone": 2}, "backbone.seeds must be among forces.seeds")])
+def test_per_analysis_seeds_that_a_system_lacks_are_refused(workdir, seeds, named):
+    r = snakemake(workdir, "-n", "--configfile", _subset_scene(workdir, "badseeds", **seeds))
+    assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]

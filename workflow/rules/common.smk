@@ -90,8 +90,9 @@ LAMMPS = config["lammps"]
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
 BACKBONE = config.get("backbone")  # None: no backbone (used only by the "backbone" figure)
-DEM = {"mu": 1.0, **config.get("dem", {})}   # used only when figures include "dem"
-DEM_SHEAR = config.get("dem_shear", {})        # used only by the "dem_shear" figure
+# (their keys are LAMMPS variables of dem.lmp / dem_shear.lmp; `seeds` is not one)
+DEM = {"mu": 1.0, **{k: v for k, v in config.get("dem", {}).items() if k != "seeds"}}
+DEM_SHEAR = {k: v for k, v in config.get("dem_shear", {}).items() if k != "seeds"}
 ENSEMBLE = {"strain_min": 0.5, "every": 100, "solutions": 8, **config.get("ensemble", {})}
 METHODS = {"strain_min": 0.5, "every": 250, **config.get("methods", {})}
 DISTRIBUTIONS = {"theta_range": [0.05, 0.7], "theta_b_range": [1e-4, 0.02],
@@ -204,17 +205,59 @@ wildcard_constraints:
 RUN = "results/{scene}/{dim}/N{N}/phi{phi}/seed{seed}"
 
 
-def runs(dim):
-    """(N, phi-text, seed) of every run of one system of the scene."""
+# Per-analysis sample counts: an analysis section's `seeds` limits that analysis (and the
+# figures made from it) to some of each system's seeds: a count n (the first n seeds, all
+# of them when a system has fewer), a list, or either per system ({2d: 5, 3d: [1, 2]});
+# default every seed.  The paper's 2D BCM curves average 5 configurations where its
+# percolation uses 300.
+ANALYSES = ("forces", "backbone", "ensemble", "methods", "dem", "dem_shear", "rigidity")
+
+
+def section_seeds(section, dim):
+    """The seeds of system ``dim`` that analysis ``section`` runs on (None: all)."""
+    seeds = list(SYSTEMS[dim]["seeds"])
+    want = (config.get(section) or {}).get("seeds") if section else None
+    if isinstance(want, dict):
+        want = want.get(dim)
+    if want is None:
+        return seeds
+    if isinstance(want, int):
+        return seeds[:want]
+    missing = [x for x in want if x not in seeds]
+    if missing:
+        raise ValueError(f"scene {SCENE}: {section}.seeds {want}: seeds {missing} are not among the "
+                         f"{dim} system's seeds {seeds}")
+    return [x for x in seeds if x in want]
+
+
+def runs(dim, section=None):
+    """(N, phi-text, seed) of the runs of one system of the scene (of one analysis section:
+    the seeds it runs on)."""
     s = SYSTEMS.get(dim)
     if s is None:
         return []
-    return [(s["N"], fmt_phi(p), seed) for p in s["phi"] for seed in s["seeds"]]
+    seeds = section_seeds(section, dim)
+    return [(s["N"], fmt_phi(p), seed) for p in s["phi"] for seed in seeds]
 
 
-def run_files(dim, name, scene=None):
+def run_files(dim, name, scene=None, section=None):
     return [RUN.format(scene=scene or SCENE, dim=dim, N=N, phi=p, seed=seed) + "/" + name
-            for N, p, seed in runs(dim)]
+            for N, p, seed in runs(dim, section)]
+
+
+def _check_section_seeds():
+    for dim in SYSTEMS:
+        for section in ANALYSES:
+            section_seeds(section, dim)               # raises on seeds the system lacks
+        subsets = [("backbone", "forces")]            # the backbone figure compares with BCM
+        if dim == "2d" and RIGIDITY:
+            subsets.append(("backbone", "rigidity"))  # ... and with the pebble game
+        for part, whole in subsets:
+            if config.get(part) and config.get(whole):
+                extra = set(section_seeds(part, dim)) - set(section_seeds(whole, dim))
+                if extra:
+                    raise ValueError(f"scene {SCENE}: {part} runs on {dim} seeds {sorted(extra)} that "
+                                     f"{whole} does not: {part}.seeds must be among {whole}.seeds")
 
 
 def lammps_launch(ranks):
@@ -238,11 +281,12 @@ def backbone_mus():
     return [fmt_mu(m) for m in BACKBONE["mu"]] if BACKBONE else []
 
 
-def forces_files(dim, mu, scene):
-    """Force files of every run of a system at one mu (which must be in the scene's forces)."""
+def forces_files(dim, mu, scene, section="forces"):
+    """Force files at one mu (which must be in the scene's forces) of the runs of a system
+    that ``section`` runs on."""
     if mu not in scene_mus():
         raise ValueError(f"scene {SCENE}: this figure needs mu = {mu} in forces.mu (has {scene_mus()})")
-    return run_files(dim, f"forces_mu{mu}.h5", scene)
+    return run_files(dim, f"forces_mu{mu}.h5", scene, section)
 
 
 # Figure outputs: every PNG (and Table 1) is registered for `snakemake --report`.
@@ -256,15 +300,16 @@ def fig_report(name, ext="png"):
                   category="Figures" if ext == "png" else "Tables", subcategory="{dim}")
 
 
-def phis_of(w):
-    return [p for _, p, _ in runs(w.dim)]
+def phis_of(w, section=None):
+    return [p for _, p, _ in runs(w.dim, section)]
 
 
 def scene_targets():
     targets = []
+    _check_section_seeds()
     for mu in scene_mus():
         for dim in SYSTEMS:
-            targets += run_files(dim, f"forces_mu{mu}.h5")
+            targets += run_files(dim, f"forces_mu{mu}.h5", section="forces")
     if RIGIDITY and "2d" in SYSTEMS:
         s = SYSTEMS["2d"]
         targets += [f"results/{SCENE}/2d/N{s['N']}/phi{fmt_phi(p)}/percolation/thresholds.json"

@@ -64,15 +64,15 @@ rule forces_dem:
 
 rule figure_dem:
     input:
-        networks=lambda w: run_files(w.dim, "dem/network.h5", w.scene),
-        forces=lambda w: run_files(w.dim, "dem/forces.h5", w.scene),
+        networks=lambda w: run_files(w.dim, "dem/network.h5", w.scene, "dem"),
+        forces=lambda w: run_files(w.dim, "dem/forces.h5", w.scene, "dem"),
     output:
         png=fig_report("dem"),
         csv="results/{scene}/figures/dem_{dim}.csv",
     log:
         "results/{scene}/logs/figure_dem_{dim}.log",
     params:
-        labels=lambda w: [f"phi {p} seed {s}" for _, p, s in runs(w.dim)],
+        labels=lambda w: [f"phi {p} seed {s}" for _, p, s in runs(w.dim, "dem")],
     script:
         "../scripts/figure_dem.py"
 
@@ -126,14 +126,14 @@ rule dem_shear_series:
 
 rule figure_dem_shear:
     input:
-        series=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene),
+        series=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene, "dem_shear"),
     output:
         png=fig_report("dem_shear"),
         csv="results/{scene}/figures/dem_shear_{dim}.csv",
     log:
         "results/{scene}/logs/figure_dem_shear_{dim}.log",
     params:
-        phis=lambda w: [p for _, p, _ in runs(w.dim)],
+        phis=lambda w: phis_of(w, "dem_shear"),
         erate=DEM_SHEAR.get("erate", 1e-3),        # dem_shear.lmp's default rate
     script:
         "../scripts/figure_dem_shear.py"

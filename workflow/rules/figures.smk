@@ -20,8 +20,8 @@ rule figure_z_stress:
 
 rule figure_force_strain:
     input:
-        series=lambda w: run_files(w.dim, "series.csv", w.scene),
-        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene)],
+        series=lambda w: run_files(w.dim, "series.csv", w.scene, "forces"),
+        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
     output:
         png=fig_report("force_strain"),
         csv=FIG + "force_strain_{dim}.csv",
@@ -29,7 +29,7 @@ rule figure_force_strain:
         FIG_LOG + "force_strain_{dim}.log",
     params:
         z_column=Z_HEADLINE,
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "forces"),
         mus=lambda w: scene_mus(),
     script:
         "../scripts/figure_force_strain.py"
@@ -43,8 +43,9 @@ def _percolation_dir(w):
 rule figure_phase_diagram:
     input:
         series=lambda w: run_files(w.dim, "series.csv", w.scene),
-        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene)],
-        dem=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene) if "dem_shear" in config["figures"] else [],
+        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
+        dem=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene, "dem_shear")
+                      if "dem_shear" in config["figures"] else [],
         thresholds=lambda w: [d + "thresholds.json" for d in _percolation_dir(w)]
                              if w.dim == "2d" and RIGIDITY else [],
     output:
@@ -55,6 +56,8 @@ rule figure_phase_diagram:
     params:
         z_column=Z_HEADLINE,
         phis=phis_of,
+        force_phis=lambda w: phis_of(w, "forces"),
+        dem_phis=lambda w: phis_of(w, "dem_shear"),
         mus=lambda w: scene_mus(),
         threshold_phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]] if w.dim == "2d" and RIGIDITY else [],
         erate=DEM_SHEAR.get("erate", 1e-3),
@@ -65,8 +68,8 @@ rule figure_phase_diagram:
 
 rule figure_force_distributions:
     input:
-        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene),
-        networks=lambda w: run_files(w.dim, "network.h5", w.scene),
+        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene, "ensemble"),
+        networks=lambda w: run_files(w.dim, "network.h5", w.scene, "ensemble"),
     output:
         png=fig_report("force_distributions"),
         csv=FIG + "force_distributions_{dim}.csv",
@@ -77,7 +80,7 @@ rule figure_force_distributions:
     benchmark:
         FIG_BENCH + "force_distributions_{dim}.tsv"
     params:
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "ensemble"),
         strain_min=ENSEMBLE["strain_min"],
         ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
                 "gap": DISTRIBUTIONS["gap_range"]},
@@ -87,9 +90,9 @@ rule figure_force_distributions:
 
 rule figure_marginal_stability:
     input:
-        forces=lambda w: forces_files(w.dim, "inf", w.scene),
-        networks=lambda w: run_files(w.dim, "network.h5", w.scene),
-        series=lambda w: run_files(w.dim, "series.csv", w.scene),
+        forces=lambda w: forces_files(w.dim, "inf", w.scene, "forces"),
+        networks=lambda w: run_files(w.dim, "network.h5", w.scene, "forces"),
+        series=lambda w: run_files(w.dim, "series.csv", w.scene, "forces"),
     output:
         png=fig_report("marginal_stability"),
         csv=FIG + "marginal_stability_{dim}.csv",
@@ -98,7 +101,7 @@ rule figure_marginal_stability:
     benchmark:
         FIG_BENCH + "marginal_stability_{dim}.tsv"
     params:
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "forces"),
         windows=DISTRIBUTIONS["windows"],
         gamma_max=AQS["gamma_max"],
         ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
@@ -109,14 +112,14 @@ rule figure_marginal_stability:
 
 rule figure_ensemble:
     input:
-        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene),
+        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene, "ensemble"),
     output:
         png=fig_report("ensemble"),
         csv=FIG + "ensemble_{dim}.csv",
     log:
         FIG_LOG + "ensemble_{dim}.log",
     params:
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "ensemble"),
         N=lambda w: SYSTEMS[w.dim]["N"],
     script:
         "../scripts/figure_ensemble.py"
@@ -124,23 +127,23 @@ rule figure_ensemble:
 
 rule figure_anisotropy:
     input:
-        series=lambda w: run_files(w.dim, "series.csv", w.scene),
-        forces=lambda w: forces_files(w.dim, "inf", w.scene),
+        series=lambda w: run_files(w.dim, "series.csv", w.scene, "forces"),
+        forces=lambda w: forces_files(w.dim, "inf", w.scene, "forces"),
     output:
         png=fig_report("anisotropy"),
         csv=FIG + "anisotropy_{dim}.csv",
     log:
         FIG_LOG + "anisotropy_{dim}.log",
     params:
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "forces"),
     script:
         "../scripts/figure_anisotropy.py"
 
 
 rule figure_stress_correlation:
     input:
-        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene),
-        networks=lambda w: run_files(w.dim, "network.h5", w.scene),
+        ensembles=lambda w: run_files(w.dim, "ensemble.h5", w.scene, "ensemble"),
+        networks=lambda w: run_files(w.dim, "network.h5", w.scene, "ensemble"),
     output:
         png=fig_report("stress_correlation"),
         csv=FIG + "stress_correlation_{dim}.csv",
@@ -149,14 +152,14 @@ rule figure_stress_correlation:
     benchmark:
         FIG_BENCH + "stress_correlation_{dim}.tsv"
     params:
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "ensemble"),
     script:
         "../scripts/figure_stress_correlation.py"
 
 
 rule figure_methods:
     input:
-        forces=lambda w: [f for m in ("nullspace", "direct") for f in run_files(w.dim, f"methods/forces_{m}.h5", w.scene)],
+        forces=lambda w: [f for m in ("nullspace", "direct") for f in run_files(w.dim, f"methods/forces_{m}.h5", w.scene, "methods")],
     output:
         png=fig_report("methods"),
         csv=FIG + "methods_{dim}.csv",
@@ -165,7 +168,7 @@ rule figure_methods:
     wildcard_constraints:
         dim="3d",
     params:
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "methods"),
         methods=["nullspace", "direct"],
     script:
         "../scripts/figure_methods.py"
@@ -195,7 +198,8 @@ def _overlay_run(w):
     densest density and the first seed."""
     s = SYSTEMS["2d"]
     phi = OVERLAY["phi"] if OVERLAY["phi"] is not None else max(s["phi"])
-    seed = OVERLAY["seed"] if OVERLAY["seed"] is not None else s["seeds"][0]
+    both = [x for x in section_seeds("forces", "2d") if x in section_seeds("rigidity", "2d")]
+    seed = OVERLAY["seed"] if OVERLAY["seed"] is not None else (both or s["seeds"])[0]
     if phi not in s["phi"] or seed not in s["seeds"]:
         raise ValueError(f"scene {SCENE}: overlay phi {phi} / seed {seed} is not a 2D run of the scene "
                          f"(phi {s['phi']}, seeds {s['seeds']})")
@@ -223,10 +227,10 @@ rule figure_overlay:
 
 rule figure_backbone:
     input:
-        backbones=lambda w: [f for mu in backbone_mus() for f in run_files(w.dim, f"backbone_mu{mu}.h5", w.scene)],
-        forces=lambda w: [f for mu in backbone_mus() for f in forces_files(w.dim, mu, w.scene)],
-        series=lambda w: run_files(w.dim, "series.csv", w.scene),
-        rigidity=lambda w: run_files("2d", "rigidity.h5", w.scene) if w.dim == "2d" and RIGIDITY else [],
+        backbones=lambda w: [f for mu in backbone_mus() for f in run_files(w.dim, f"backbone_mu{mu}.h5", w.scene, "backbone")],
+        forces=lambda w: [f for mu in backbone_mus() for f in forces_files(w.dim, mu, w.scene, "backbone")],
+        series=lambda w: run_files(w.dim, "series.csv", w.scene, "backbone"),
+        rigidity=lambda w: run_files("2d", "rigidity.h5", w.scene, "backbone") if w.dim == "2d" and RIGIDITY else [],
     output:
         png=fig_report("backbone"),
         csv=FIG + "backbone_{dim}.csv",
@@ -235,7 +239,7 @@ rule figure_backbone:
         FIG_LOG + "backbone_{dim}.log",
     params:
         z_column=Z_HEADLINE,
-        phis=phis_of,
+        phis=lambda w: phis_of(w, "backbone"),
         mus=lambda w: backbone_mus(),
         gamma_max=AQS["gamma_max"],
     script:

@@ -29,9 +29,9 @@ rule rigidity:
 rule percolation:
     input:
         rigidity=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/rigidity.h5"
-                            for s in SYSTEMS["2d"]["seeds"]],
+                            for s in section_seeds("rigidity", "2d")],
         series=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/series.csv"
-                          for s in SYSTEMS["2d"]["seeds"]],
+                          for s in section_seeds("rigidity", "2d")],
     output:
         strain="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_strain.csv",
         z="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_z.csv",

@@ -129,6 +129,7 @@ properties:
       (results/<scene>/<dim>/N<N>/phi<phi>/seed<seed>/forces_mu<mu>.h5); a scene without
       this section solves no force balance
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       mu:
         type: array
         minItems: 1
@@ -153,6 +154,7 @@ properties:
       (results/<scene>/<dim>/N<N>/phi<phi>/seed<seed>/backbone_mu<mu>.h5); only the
       backbone figure asks for it
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       mu:
         type: array
         minItems: 1
@@ -172,6 +174,7 @@ properties:
       probabilities over the seeds per density (percolation/*.csv, thresholds.json); a
       scene without this section plays no pebble game
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       every: {type: integer, minimum: 1, default: 1, description: "every k-th frame (and the last)"}
       forces_mu:
         anyOf:
@@ -185,6 +188,7 @@ properties:
     additionalProperties: false
     description: DEM settings (variables of lammps_inputs/dem.lmp); used by the dem figure
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       mu: {type: number, exclusiveMinimum: 0, default: 1.0}
       youngs: {type: number, exclusiveMinimum: 0}
       restitution: {type: number, exclusiveMinimum: 0, maximum: 1}
@@ -198,6 +202,7 @@ properties:
     additionalProperties: false
     description: the DEM shear protocol (variables of lammps_inputs/dem_shear.lmp)
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       erate: {type: number, exclusiveMinimum: 0}
       gamma_max: {type: number, exclusiveMinimum: 0}
       dgamma_out: {type: number, exclusiveMinimum: 0}
@@ -209,6 +214,7 @@ properties:
       steady-state force ensembles (mu = inf, random guesses) per run, ensemble.h5: used by
       the ensemble, force_distributions and stress_correlation figures
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       strain_min: {type: number, minimum: 0, default: 0.5, description: "steady state: strain >= this"}
       every: {type: integer, minimum: 1, default: 100, description: "every k-th frame (and the last)"}
       solutions: {type: integer, minimum: 2, default: 8, description: "independent solutions per frame"}
@@ -222,6 +228,7 @@ properties:
     additionalProperties: false
     description: the paper's null-space and direct methods on steady-state frames (methods figure)
     properties:
+      seeds: {$ref: "#/definitions/section_seeds"}
       strain_min: {type: number, minimum: 0, default: 0.5}
       every: {type: integer, minimum: 1, default: 250}
   distributions:
@@ -345,6 +352,23 @@ properties:
         description: MPI launcher used when mpi_ranks > 1 ({ranks} is replaced)
 definitions:
   phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  seed_choice:
+    oneOf:
+      - {type: integer, minimum: 1, description: "the first n seeds of each system (all when it has fewer)"}
+      - {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+  section_seeds:
+    description: >
+      the seeds this analysis runs on: a count n (the first n), a list, or either per
+      system ({2d: 5, 3d: [1, 2]}); default every seed of each system.  The figures of
+      the analysis use the same runs.
+    anyOf:
+      - {$ref: "#/definitions/seed_choice"}
+      - type: object
+        additionalProperties: false
+        minProperties: 1
+        properties:
+          "2d": {$ref: "#/definitions/seed_choice"}
+          "3d": {$ref: "#/definitions/seed_choice"}
   range:
     type: array
     minItems: 2

@@ -18,28 +18,31 @@ from analysis.observables.jamming import (
 from analysis.observables.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
-phis = [float(p) for p in snakemake.params.phis]
+phis = [float(p) for p in snakemake.params.phis]                  # of the series (every run)
+force_phis = [float(p) for p in snakemake.params.force_phis]      # of the force files (forces.seeds)
+dem_phis = [float(p) for p in snakemake.params.dem_phis]          # of the DEM shear runs
 
 
-def summary(transitions):
-    return {phi: summarize_transitions(ts) for phi, ts in group_by_density(phis, transitions).items()}
+def summary(transitions, of=phis):
+    return {phi: summarize_transitions(ts) for phi, ts in group_by_density(of, transitions).items()}
 
 
 series = [read_series_csv(p) for p in snakemake.input.series]
 z_column = snakemake.params.z_column            # the scene's headline Z convention
 summaries = {f"{Z_LABELS[z_column].split(':')[0]} = D + 1 = {dim + 1}":
              summary([isostatic_transition(s["strain"], s[z_column], dim) for s in series])}
-n = len(series)
+n = len(force_phis)
 paths = list(snakemake.input.forces)
 for k, mu in enumerate(snakemake.params.mus):
     fs = [force_series(p) for p in paths[k * n:(k + 1) * n]]
-    summaries[f"BCM jamming, mu = {mu}"] = summary([jamming_transition(f["strain"], f["mean_force"]) for f in fs])
+    summaries[f"BCM jamming, mu = {mu}"] = summary([jamming_transition(f["strain"], f["mean_force"]) for f in fs],
+                                                   force_phis)
 if snakemake.input.dem:
     dem = [read_series_csv(p) for p in snakemake.input.dem]
     # quasistatic (inertial number < 1e-3): rate-made collisional forces are not jamming
     summaries["DEM jamming, mu = 1"] = summary([
         quasistatic_transition(s["strain"], dem_inertial_number(s, dim, snakemake.params.erate))
-        for s in dem])
+        for s in dem], dem_phis)
 # 2D: rigid and rigid+stress percolation ("all" = x and y) at P = 1/2, over the seeds
 for label, key in (("rigid percolation", "percolates_rigid_all"),
                    ("rigid + stress percolation", "percolates_stressed_all")):
