@@ -33,11 +33,14 @@ class StrainSeries:
         return self.columns[name]
 
     def write_csv(self, path):
+        """The table's columns, those of COLUMNS first in that order (a table read back
+        with other columns, e.g. a force series, is written as it is)."""
+        names = [c for c in COLUMNS if c in self.columns] + [c for c in self.columns if c not in COLUMNS]
         with atomic_path(path) as tmp:
             with open(tmp, "w", newline="") as fh:
                 w = csv.writer(fh)
-                w.writerow(COLUMNS)
-                for row in zip(*(self.columns[c] for c in COLUMNS)):
+                w.writerow(names)
+                for row in zip(*(self.columns[c] for c in names)):
                     w.writerow([repr(float(v)) for v in row])
 
 
