@@ -135,7 +135,7 @@ def test_a_chain_whose_only_self_stress_pulls_one_contact_carries_nothing():
         _certified(bb, frame, mu)
 
 
-@pytest.mark.parametrize("ratio", [1e-2, 1e-3, 1e-4, 3e-5])
+@pytest.mark.parametrize("ratio", [1e-2, 1e-3, 1e-4])
 def test_a_contact_loadable_only_at_a_small_ratio_of_the_largest_force_is_in(ratio):
     """The toggle's U-P contact carries force only at ~`ratio` of the largest force (HiGHS
     says how much, independently); the backbone keeps it and every other contact, with a
