@@ -21,6 +21,7 @@ include: "workflow/rules/observables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/protocol.smk"
+include: "workflow/rules/claims.smk"
 
 
 rule all:

@@ -223,6 +223,35 @@ def _run_study(workdir, scene, figure):
         return out, list(csv.DictReader(fh))
 
 
+def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(workdir):
+    """The tiny claims scene: the table has a row for each claim family the paper makes,
+    and every value row's verdict follows from its own columns by the documented rule."""
+    from analysis.observables.claims import UNDECIDED, Estimate, value_verdict
+    r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_claims.yaml")
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = workdir / "results/test_claims/figures"
+    with open(out / "claims.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    families = {row["key"] for row in rows}
+    assert families >= {"z_at_jamming", "gamma_J", "lower_limit_3d_inf", "lower_limit_2d_inf", "lower_limit_2d_1",
+                        "z_curve", "steady_z", "alpha_mean", "d_ns", "table1", "stability", "anisotropy",
+                        "stress_correlation", "rigid_before_z3", "stress_at_jamming", "intermediate_phase",
+                        "z_c_rigid", "z_c_stressed", "mean_z_c", "cluster_exponent", "dem"}
+    # both 3D sizes (the system's N = 64 and its further size N = 32) have their rows
+    assert any("3D N = 32" in row["statement"] for row in rows if row["key"] == "z_at_jamming")
+    recomputed = 0
+    for row in rows:
+        assert row["verdict"] in ("agrees", "differs", UNDECIDED)
+        if row["rule"] == "value" and "not steady" not in row["note"]:
+            est = Estimate(float(row["value"]), float(row["error"]), int(row["n"]), int(row["n_runs"]))
+            assert value_verdict(est, float(row["paper_value"]), float(row["resolution"])) == row["verdict"], row
+            recomputed += 1
+    assert recomputed >= 20
+    assert {row["verdict"] for row in rows} >= {"differs", UNDECIDED}
+    md = (out / "claims.md").read_text()
+    assert md.count("\n| ") == len(rows) + 1           # one line per row, and the header
+
+
 def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):
     out, rows = _run_study(workdir, "test_accuracy", "accuracy")
     out = out / "figures"
@@ -292,6 +321,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         return _check_accuracy_counts(cfg, counts)
     if "protocol" in cfg:
         return _check_protocol_counts(cfg, counts)
+    if "claims" in cfg["figures"]:
+        return _check_claims_counts(cfg, counts)
     n_runs = 0
     for dim, s in cfg["systems"].items():
         seeds = s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"])
@@ -325,6 +356,40 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         assert "rigidity" not in counts and "percolation" not in counts
     for dim in ("2d", "3d"):
         assert (f"/{dim}/" in r.stdout) == (dim in cfg["systems"])
+
+
+def _seed_count(seeds):
+    return seeds if isinstance(seeds, int) else len(seeds)
+
+
+def _section_seeds(cfg, section, dim):
+    """How many seeds of system ``dim`` an analysis section runs on."""
+    have = _seed_count(cfg["systems"][dim]["seeds"])
+    want = (cfg.get(section) or {}).get("seeds")
+    if isinstance(want, dict):
+        want = want.get(dim)
+    return have if want is None else min(have, _seed_count(want))
+
+
+def _check_claims_counts(cfg, counts):
+    """A claims scene: every run of every size is simulated and has a strain series; the
+    force balance runs on forces.seeds at the system's N and on every seed of a further
+    size; the ensemble and DEM on their sections' seeds; the table once."""
+    systems = cfg["systems"]
+    phis = {d: len(s["phi"]) for d, s in systems.items()}
+    main = {d: phis[d] * _seed_count(s["seeds"]) for d, s in systems.items()}
+    sizes = {d: phis[d] * sum(_seed_count(x["seeds"]) for x in s.get("sizes", [])) for d, s in systems.items()}
+    n_runs = sum(main.values()) + sum(sizes.values())
+    assert counts["lammps_init"] == counts["lammps_aqs"] == counts["import_network"] == n_runs
+    assert counts["strain_series"] == n_runs
+    n_mu = len(cfg["forces"]["mu"])
+    assert counts["forces"] == n_mu * sum(phis[d] * _section_seeds(cfg, "forces", d) + sizes[d] for d in systems)
+    assert counts["forces_ensemble"] == sum(phis[d] * _section_seeds(cfg, "ensemble", d) for d in systems)
+    assert counts["lammps_dem"] == sum(phis[d] * _section_seeds(cfg, "dem", d) for d in systems)
+    if "2d" in systems:
+        assert counts["rigidity"] == main["2d"] + sizes["2d"]
+        assert counts["percolation"] == phis["2d"] * (1 + len(systems["2d"].get("sizes", [])))
+    assert counts["claims_table"] == 1
 
 
 def _check_accuracy_counts(cfg, counts):

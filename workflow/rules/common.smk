@@ -73,8 +73,11 @@ def _apply_overrides(cfg):
     if "phi" in cfg:
         systems = {d: {**s, "phi": list(cfg["phi"])} for d, s in systems.items()}
     for s in systems.values():
-        if isinstance(s["seeds"], int):
-            s["seeds"] = list(range(1, s["seeds"] + 1))
+        for size in [s, *s.get("sizes", [])]:
+            if isinstance(size["seeds"], int):
+                size["seeds"] = list(range(1, size["seeds"] + 1))
+        if any(size["N"] == s["N"] for size in s.get("sizes", [])):
+            raise ValueError(f"scene {cfg['scene']}: sizes repeats the system's own N = {s['N']}")
     return systems
 
 
@@ -117,6 +120,7 @@ FIGURES = {
     "dem_shear": (("3d", "2d"), ()),
     "accuracy": (("3d",), ("accuracy", "forces", "rigidity")),
     "protocol": (("3d", "2d"), ("protocol", "forces")),
+    "claims": (("3d", "2d"), ("forces", "claims")),
 }
 
 
@@ -156,10 +160,13 @@ def parse_variant(scene_text):
     return base, items
 
 
-def stage_settings(scene_text, stage):
+def stage_settings(scene_text, stage, dim=None):
     """The scene's section for a stage (init, aqs, contacts, forces) with the variant's
-    keys (the init variant key ``init`` names the protocol)."""
+    keys (the init variant key ``init`` names the protocol); for the aqs stage of system
+    ``dim``, with that system's own aqs keys over the scene's."""
     section = {"init": INIT, "aqs": AQS, "contacts": CONTACTS, "forces": FORCES or {}}[stage]
+    if stage == "aqs" and dim is not None:
+        section = {**section, **SYSTEMS.get(dim, {}).get("aqs", {})}
     _, items = parse_variant(scene_text)
     extra = {("protocol" if k == "init" else k): _value(v) for k, v in items
              if VARIANT_KEYS[k] == stage}
@@ -240,6 +247,21 @@ def runs(dim, section=None):
     return [(s["N"], fmt_phi(p), seed) for p in s["phi"] for seed in seeds]
 
 
+def size_runs(dim):
+    """(N, phi-text, seed) of the runs of a system's further sizes (its ``sizes`` key):
+    every per-run stage runs on them, the figures do not read them."""
+    s = SYSTEMS.get(dim)
+    if s is None:
+        return []
+    return [(size["N"], fmt_phi(p), seed) for size in s.get("sizes", [])
+            for p in s["phi"] for seed in size["seeds"]]
+
+
+def aqs_of(w):
+    """The AQS settings of a figure's system (wildcards with scene and dim)."""
+    return stage_settings(w.scene, "aqs", w.dim)
+
+
 def run_files(dim, name, scene=None, section=None):
     return [RUN.format(scene=scene or SCENE, dim=dim, N=N, phi=p, seed=seed) + "/" + name
             for N, p, seed in runs(dim, section)]
@@ -310,10 +332,15 @@ def scene_targets():
     for mu in scene_mus():
         for dim in SYSTEMS:
             targets += run_files(dim, f"forces_mu{mu}.h5", section="forces")
+            targets += [RUN.format(scene=SCENE, dim=dim, N=N, phi=p, seed=seed) + f"/forces_mu{mu}.h5"
+                        for N, p, seed in size_runs(dim)]
+    for dim in SYSTEMS:
+        targets += [RUN.format(scene=SCENE, dim=dim, N=N, phi=p, seed=seed) + "/series.csv"
+                    for N, p, seed in size_runs(dim)]
     if RIGIDITY and "2d" in SYSTEMS:
         s = SYSTEMS["2d"]
-        targets += [f"results/{SCENE}/2d/N{s['N']}/phi{fmt_phi(p)}/percolation/thresholds.json"
-                    for p in s["phi"]]
+        targets += [f"results/{SCENE}/2d/N{N}/phi{fmt_phi(p)}/percolation/thresholds.json"
+                    for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] for p in s["phi"]]
     for fig in config["figures"]:
         dims, needs = FIGURES[fig]
         missing = [n for n in needs if not config.get(n)]
@@ -328,6 +355,9 @@ def scene_targets():
             if not {"2d", "3d"} <= set(SYSTEMS):
                 raise ValueError(f"scene {SCENE}: the accuracy figure needs both a 3d and a 2d system")
             targets.append(f"results/{SCENE}/figures/accuracy.png")
+            continue
+        if fig == "claims":          # one table for the whole scene (3D and 2D runs)
+            targets += [f"results/{SCENE}/figures/claims.csv", f"results/{SCENE}/figures/claims.md"]
             continue
         if fig == "protocol":        # one figure for the whole study (3D and 2D runs)
             if "inf" not in scene_mus() or "1" not in scene_mus():

@@ -61,7 +61,7 @@ rule figure_phase_diagram:
         mus=lambda w: scene_mus(),
         threshold_phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]] if w.dim == "2d" and RIGIDITY else [],
         erate=DEM_SHEAR.get("erate", 1e-3),
-        gamma_max=AQS["gamma_max"],
+        gamma_max=lambda w: aqs_of(w)["gamma_max"],
     script:
         "../scripts/figure_phase_diagram.py"
 
@@ -103,7 +103,7 @@ rule figure_marginal_stability:
     params:
         phis=lambda w: phis_of(w, "forces"),
         windows=DISTRIBUTIONS["windows"],
-        gamma_max=AQS["gamma_max"],
+        gamma_max=lambda w: aqs_of(w)["gamma_max"],
         ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
                 "gap": DISTRIBUTIONS["gap_range"]},
     script:
@@ -241,6 +241,6 @@ rule figure_backbone:
         z_column=Z_HEADLINE,
         phis=lambda w: phis_of(w, "backbone"),
         mus=lambda w: backbone_mus(),
-        gamma_max=AQS["gamma_max"],
+        gamma_max=lambda w: aqs_of(w)["gamma_max"],
     script:
         "../scripts/figure_backbone.py"

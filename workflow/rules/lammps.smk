@@ -3,7 +3,7 @@
 
 
 def _aqs_vars(wildcards):
-    a = stage_settings(wildcards.scene, "aqs")
+    a = stage_settings(wildcards.scene, "aqs", wildcards.dim)
     return (f"-var dim {wildcards.dim[0]} -var min_style {a['min_style']} "
             f"-var ftol {a['ftol']} -var epp_tol {a['epp_tol']} -var maxiter {a['maxiter']} "
             f"-var allow_unconverged {int(bool(a.get('allow_unconverged', False)))}")
@@ -65,8 +65,8 @@ rule lammps_aqs:
     params:
         vars=_aqs_vars,
         launch=lammps_launch(LAMMPS["mpi_ranks"]),
-        dgamma=lambda w: stage_settings(w.scene, "aqs")["dgamma"],
-        gamma_max=lambda w: stage_settings(w.scene, "aqs")["gamma_max"],
+        dgamma=lambda w: stage_settings(w.scene, "aqs", w.dim)["dgamma"],
+        gamma_max=lambda w: stage_settings(w.scene, "aqs", w.dim)["gamma_max"],
     threads: LAMMPS["mpi_ranks"]
     resources:
         tasks=LAMMPS["mpi_ranks"],

@@ -26,12 +26,22 @@ rule rigidity:
         " {params.forces} > {log} 2>&1"
 
 
+def percolation_seeds(N):
+    """The seeds of the 2D runs of size N that percolation pools: rigidity's seeds at the
+    system's N, all seeds of a further size."""
+    s = SYSTEMS["2d"]
+    for size in s.get("sizes", []):
+        if int(N) == size["N"]:
+            return size["seeds"]
+    return section_seeds("rigidity", "2d")
+
+
 rule percolation:
     input:
         rigidity=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/rigidity.h5"
-                            for s in section_seeds("rigidity", "2d")],
+                            for s in percolation_seeds(w.N)],
         series=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/series.csv"
-                          for s in section_seeds("rigidity", "2d")],
+                          for s in percolation_seeds(w.N)],
     output:
         strain="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_strain.csv",
         z="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_z.csv",

@@ -18,7 +18,7 @@ properties:
     items:
       enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
              ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
-             dem_shear, accuracy, protocol, backbone]
+             dem_shear, accuracy, protocol, backbone, claims]
     description: >
       Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
       numbers; docs/results.md's figure table says what each shows and which paper figure it
@@ -340,6 +340,23 @@ properties:
         type: array
         items: {type: integer, minimum: 16}
         description: 2D system sizes N (the scene's 2D phi and seeds)
+  claims:
+    description: >
+      the claims table (results/<scene>/figures/claims.md, .csv): each quantitative claim
+      of the paper, its value, ours with the spread over seeds, and a verdict by the rules
+      of docs/claims.md
+    type: object
+    additionalProperties: false
+    properties:
+      z_curve_phi:
+        description: the density of the Z(gamma) comparison with SI S5's points (the paper's 0.61)
+        $ref: "#/definitions/phi"
+      cluster_phi:
+        description: >
+          the 2D density of the <Z_c> and n(s) rows (the paper's 0.8; the grid's nearest
+          density is used)
+        $ref: "#/definitions/phi"
+
   lammps:
     type: object
     additionalProperties: false
@@ -386,3 +403,31 @@ definitions:
         oneOf:
           - {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
           - {type: integer, minimum: 1}
+      aqs:
+        description: >
+          this system's own strain step and strain range, over the scene's aqs section
+          (the paper's 3D and 2D runs differ in both; the stopping rule stays one per scene)
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        properties:
+          dgamma: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          gamma_max: {type: number, exclusiveMinimum: 0}
+      sizes:
+        description: >
+          further system sizes at the same densities and settings, each with its own seeds:
+          they run through every per-run stage (AQS, network, series, force balance at
+          each forces.mu, in 2D the pebble game and percolation) on all their seeds, and
+          the claims table compares them with the system's N; the figures draw N only
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [N, seeds]
+          properties:
+            N: {type: integer, minimum: 4}
+            seeds:
+              oneOf:
+                - {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+                - {type: integer, minimum: 1}

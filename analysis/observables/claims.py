@@ -1,0 +1,614 @@
+"""The paper's quantitative claims against our runs: each claim's value in the paper, ours
+with its error and the number of configurations behind it, and a verdict by fixed rules.
+
+The rules (docs/claims.md, written before any number was in) in one place here:
+
+* ``value_verdict``: a measured value agrees with the paper's when they differ by at most
+  two standard errors plus the measurement's resolution (the grid step of the strain or
+  density it was read on); it differs otherwise; it is *not decidable at this size* when
+  it rests on fewer than ``N_MIN`` configurations or was found in fewer than half of them
+  (a mean over the runs that happened to jam would be biased).
+* ``order_verdict``: "A precedes B" agrees when B - A exceeds two standard errors plus the
+  resolution, differs when A - B does, and is not decidable in between.
+* ``limit_verdict``: the lower density limit is bracketed by the densities of the scene's
+  grid: the lowest density from which on at least half of the runs jam at every higher
+  density, and the density below it, which must be steady (Z no longer rising) to count
+  as not jamming; the paper's limit agrees when it lies in that bracket.
+* ``steady_state``: the last third of the strain is steady unless Z still drifts across
+  it: the mean over seeds of each seed's drift (a straight-line fit) exceeds both two of
+  its standard errors and two standard errors of Z there.
+
+Nothing here is tuned to the paper: the paper's numbers enter only as the values the
+verdicts compare with (``PAPER``).
+"""
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from analysis.observables.ensemble_stats import null_space_zero
+from analysis.observables.jamming import isostatic_transition, jamming_transition, percolation_transition
+from analysis.rigidity.percolation_stats import first_crossing
+
+AGREES, DIFFERS, UNDECIDED = "agrees", "differs", "not decidable at this size"
+N_MIN = 3            # configurations below which no verdict is given
+SIGMAS = 2.0         # a difference counts beyond two standard errors
+STEADY_FRACTION = 1.0 / 3.0
+SATURATION = 0.9     # stress anisotropy saturated: 90 % of its plateau (median of the last third)
+
+# The paper's numbers (main text, Methods and SI), with where they are stated.
+PAPER = {
+    "lower_limit_3d_inf": (0.55, "main text, Fig. 4(a), S3"),
+    "lower_limit_2d_inf": (0.79, "S10 / Fig. 5(a): phi_RLP = 0.79"),
+    "lower_limit_2d_1": (0.81, "S10(a): phi = 0.81 at mu = 1"),
+    "gamma_J_061": (0.088, "S5: Z = 4 = D + 1 at gamma = 0.088, phi = 0.61"),
+    "s5_points": ((0.055, 3.0), (0.088, 4.0), (0.101, 4.3), (0.175, 5.0)),  # (gamma, Z) at 0.61
+    "s5_steady_z": 5.175,
+    "alpha_random_baseline": (41.4, "Fig. 3(a): two random vectors in the first quadrant"),
+    "z_c_rigid": (2.89, "main text: system-size analysis, rigid percolation"),
+    "z_c_stressed": (3.0, "main text: system-size analysis, rigid + stress percolation"),
+    "mean_z_c_stressed_one": (2.858, "Methods: <Z_c> of rigid + stress percolation in one direction, phi = 0.8"),
+    "cluster_exponent": (-1.75, "Fig. 5(d): n(s) ~ s^-1.75 at phi = 0.8"),
+    # Table 1 (SI): phi -> (gamma_g, theta, theta_b); None where the paper gives none
+    "table1": {0.55: (0.4212, None, None), 0.56: (0.4232, 0.404, None), 0.57: (0.4288, 0.925, 0.366),
+               0.58: (0.4341, 1.199, 0.435), 0.59: (0.443, 1.3654, 0.571), 0.61: (0.4574, 1.7242, 0.773),
+               0.627: (0.46335, 1.9782, 1.164)},
+}
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A measured value, its standard error (NaN: none), the configurations behind it and
+    how many of those found it at all."""
+
+    value: float
+    error: float
+    n: int
+    n_runs: int = -1          # -1: same as n
+
+    @classmethod
+    def of(cls, samples, n_runs=None):
+        v = np.asarray([x for x in samples if x is not None and np.isfinite(x)], float)
+        n_runs = len(samples) if n_runs is None else n_runs
+        if v.size == 0:
+            return cls(float("nan"), float("nan"), 0, n_runs)
+        err = float(v.std(ddof=1) / math.sqrt(v.size)) if v.size > 1 else float("nan")
+        return cls(float(v.mean()), err, int(v.size), n_runs)
+
+    @property
+    def found_fraction(self):
+        runs = self.n if self.n_runs < 0 else self.n_runs
+        return self.n / runs if runs else 0.0
+
+    def text(self, digits=3):
+        if not np.isfinite(self.value):
+            return f"none (0 of {max(self.n_runs, 0)})"
+        runs = "" if self.n_runs in (-1, self.n) else f" of {self.n_runs}"
+        err = f" +- {self.error:.{digits}g}" if np.isfinite(self.error) else ""
+        return f"{self.value:.{digits}g}{err} (n = {self.n}{runs})"
+
+
+def _difference(a, b):
+    """b - a for two independent estimates."""
+    err = math.sqrt(np.nan_to_num(a.error) ** 2 + np.nan_to_num(b.error) ** 2)
+    return Estimate(b.value - a.value, err, min(a.n, b.n), max(a.n_runs, b.n_runs, min(a.n, b.n)))
+
+
+def _decidable(est, n_min):
+    return np.isfinite(est.value) and est.n >= n_min and est.found_fraction >= 0.5
+
+
+def value_verdict(est, paper, resolution=0.0, n_min=N_MIN):
+    if not _decidable(est, n_min):
+        return UNDECIDED
+    err = est.error if np.isfinite(est.error) else 0.0
+    return AGREES if abs(est.value - paper) <= SIGMAS * err + resolution else DIFFERS
+
+
+def order_verdict(difference, resolution=0.0, n_min=N_MIN):
+    """Verdict on "A precedes B" from the estimate of B - A."""
+    if not _decidable(difference, n_min):
+        return UNDECIDED
+    margin = SIGMAS * np.nan_to_num(difference.error) + resolution
+    if difference.value > margin:
+        return AGREES
+    if difference.value < -margin:
+        return DIFFERS
+    return UNDECIDED
+
+
+@dataclass(frozen=True)
+class Claim:
+    key: str          # claim family (one per paper statement)
+    source: str       # where the paper says it
+    statement: str    # what is compared, at which system
+    paper: str
+    ours: str
+    verdict: str
+    rule: str
+    note: str = ""
+    value: float = float("nan")
+    error: float = float("nan")
+    n: int = 0
+    n_runs: int = -1
+    paper_value: float = float("nan")     # value rows: what the verdict compared with
+    resolution: float = 0.0               # value and order rows: the r of the rule
+
+
+def _claim(key, source, statement, paper, est, verdict, rule, note="", resolution=0.0):
+    number = float(paper) if isinstance(paper, (int, float)) else float("nan")
+    return Claim(key, source, statement, f"{paper}", est.text(), verdict, rule, note,
+                 est.value, est.error, est.n, est.n_runs, number, float(resolution))
+
+
+# ----------------------------------------------------------------------------- runs
+
+@dataclass
+class Run:
+    """One configuration: its strain series and its force series per mu (text: inf, 1)."""
+
+    dim: int
+    N: int
+    phi: float
+    seed: int
+    series: object                  # StrainSeries of series.csv
+    forces: dict = field(default_factory=dict)   # mu text -> force_series StrainSeries
+
+
+def _value_at(strain, values, at):
+    if not np.isfinite(at):
+        return float("nan")
+    return float(np.interp(at, np.asarray(strain, float), np.asarray(values, float)))
+
+
+def _groups(runs, **match):
+    out = {}
+    for r in runs:
+        if all(getattr(r, k) == v for k, v in match.items()):
+            out.setdefault(r.phi, []).append(r)
+    return dict(sorted(out.items()))
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    z: Estimate           # per-seed mean Z over the last third
+    drift: float          # change of the seed-mean Z across the last third (line fit)
+    steady: bool
+
+
+def steady_state(runs, column="z_all", fraction=STEADY_FRACTION):
+    """Is Z flat over the last ``fraction`` of the strain of these runs (one density)?"""
+    n = min(len(r.series["strain"]) for r in runs)
+    strain = np.asarray(runs[0].series["strain"][:n], float)
+    window = strain >= strain[-1] * (1.0 - fraction) - 1e-12
+    z = np.array([np.asarray(r.series[column][:n], float) for r in runs])
+    per_seed = Estimate.of(z[:, window].mean(axis=1))
+    x = strain[window]
+    if x.size < 3:
+        return SteadyState(per_seed, float("nan"), False)
+    # each seed's drift across the window (line fit); Z still moves when the mean drift
+    # is both beyond its own noise and larger than the uncertainty of Z itself
+    drifts = Estimate.of([np.polyfit(x, zk, 1)[0] * (x[-1] - x[0]) for zk in z[:, window]])
+    moving = (abs(drifts.value) > SIGMAS * drifts.error and abs(drifts.value) > SIGMAS * per_seed.error)
+    # one seed: no spread to compare with, so never called steady
+    steady = bool(np.isfinite(drifts.error) and not moving)
+    return SteadyState(per_seed, drifts.value, steady)
+
+
+def jamming_strains(runs, mu):
+    """(Estimate of gamma_J over the runs, Estimate of Z_all at gamma_J, fraction of the
+    runs jammed at all, gamma_J per run)."""
+    per_run = [jamming_transition(r.forces[mu]["strain"], r.forces[mu]["mean_force"]) for r in runs]
+    zs = [_value_at(r.series["strain"], r.series["z_all"], t.strain) for r, t in zip(runs, per_run)]
+    jammed = sum(t.kind in ("found", "from-start") for t in per_run)
+    strains = [t.strain for t in per_run]
+    return Estimate.of(strains), Estimate.of(zs), jammed / len(runs), strains
+
+
+def _force_step(runs, mu):
+    s = np.asarray(runs[0].forces[mu]["strain"], float)
+    return float(np.median(np.diff(s))) if s.size > 1 else 0.0
+
+
+def _grid_step(values):
+    v = np.sort(np.asarray(values, float))
+    return float(np.min(np.diff(v))) if v.size > 1 else 0.0
+
+
+# ----------------------------------------------------------------------------- claims
+
+def jamming_claims(runs, dim, N, mus):
+    """Fig. 1(d), 5(a), S10(a): Z = D + 1 at the shear-jamming strain, per mu and density;
+    gamma_J(0.61) against S5; the lower density limit per mu."""
+    out = []
+    sys = f"{dim}D N = {N}"
+    groups = _groups(runs, dim=dim, N=N)
+    for mu in mus:
+        jammed, steady = {}, {}
+        for phi, rs in groups.items():
+            rs = [r for r in rs if mu in r.forces]
+            if not rs:
+                continue
+            gj, zj, frac, per_run = jamming_strains(rs, mu)
+            jammed[phi] = frac
+            steady[phi] = steady_state(rs).steady
+            # resolution in Z: what Z_all changes over one force-balance step at gamma_J
+            step = _force_step(rs, mu)
+            dz = Estimate.of([_value_at(r.series["strain"], r.series["z_all"], g) -
+                              _value_at(r.series["strain"], r.series["z_all"], g - step)
+                              for r, g in zip(rs, per_run)]).value
+            out.append(_claim("z_at_jamming", "Fig. 1(d), 5(a), S10(a)",
+                              f"Z_all at the BCM jamming strain, {sys}, mu = {mu}, phi = {phi:g}",
+                              dim + 1, zj, value_verdict(zj, dim + 1, np.nan_to_num(abs(dz))),
+                              "value", f"gamma_J = {gj.text()}; resolution: Z change over one BCM step",
+                              np.nan_to_num(abs(dz))))
+            if dim == 3 and mu == "inf" and abs(phi - 0.61) < 1e-9:
+                p, src = PAPER["gamma_J_061"]
+                out.append(_claim("gamma_J", src, f"BCM jamming strain, {sys}, mu = inf, phi = 0.61",
+                                  p, gj, value_verdict(gj, p, step), "value",
+                                  f"resolution {step:g} (the BCM frame spacing)", step))
+        key = f"lower_limit_{dim}d_{mu}"
+        if key in PAPER and jammed:
+            p, src = PAPER[key]
+            out.append(limit_claim(key, src, f"lower density limit of shear jamming, {sys}, mu = {mu}",
+                                   p, jammed, steady))
+    return out
+
+
+def limit_claim(key, source, statement, paper, jammed, steady):
+    """The lower limit bracketed on the density grid (module docstring)."""
+    phis = sorted(jammed)
+    at = None
+    for k in range(len(phis) - 1, -1, -1):       # from the top while at least half jam
+        if jammed[phis[k]] >= 0.5:
+            at = phis[k]
+        else:
+            break
+    if at is None:
+        note = "no density of the grid jams in half of its runs"
+        return Claim(key, source, statement, f"{paper}", f"> {phis[-1]:g}", UNDECIDED, "limit", note)
+    below = [p for p in phis if p < at]
+    if not below:        # the limit lies at or below the grid: only a limit above it differs
+        return Claim(key, source, statement, f"{paper}", f"<= {at:g} (the grid's lowest density jams)",
+                     DIFFERS if paper > at + 1e-9 else UNDECIDED, "limit",
+                     "the grid does not go lower", at, float("nan"), 0)
+    lo = below[-1]
+    ours = f"in ({lo:g}, {at:g}]: {jammed[at]:.0%} of the runs jam at {at:g}, {jammed[lo]:.0%} at {lo:g}"
+    if not steady.get(lo, False):
+        return Claim(key, source, statement, f"{paper}", ours, UNDECIDED, "limit",
+                     f"Z_all at {lo:g} still drifts over the last third of the strain: it may jam later",
+                     at, float("nan"), 0)
+    verdict = AGREES if lo < paper <= at + 1e-9 else DIFFERS
+    return Claim(key, source, statement, f"{paper}", ours, verdict, "limit", "", at, at - lo, 0)
+
+
+def z_curve_claims(runs, dim, N, phi):
+    """S5: Z(gamma) at phi = 0.61 and its steady state (3D)."""
+    rs = _groups(runs, dim=dim, N=N).get(phi, [])
+    if not rs:
+        return []
+    sys = f"{dim}D N = {N}, phi = {phi:g}"
+    out = []
+    for gamma, z in PAPER["s5_points"]:
+        est = Estimate.of([_value_at(r.series["strain"], r.series["z_all"], gamma) for r in rs])
+        other = Estimate.of([_value_at(r.series["strain"], r.series["z"], gamma) for r in rs])
+        out.append(_claim("z_curve", "S5", f"Z_all at strain {gamma:g}, {sys}", z, est,
+                          value_verdict(est, z), "value", f"(D+1)-core Z there: {other.text()}"))
+    ss = steady_state(rs)
+    out.append(_claim("z_curve", "S5", f"steady-state Z_all (last third of the strain), {sys}",
+                      PAPER["s5_steady_z"], ss.z,
+                      value_verdict(ss.z, PAPER["s5_steady_z"]) if ss.steady else UNDECIDED, "value",
+                      f"drift over the last third {ss.drift:+.3f}" + ("" if ss.steady else ": not steady")))
+    return out
+
+
+def steady_z_claims(runs, dim, N, paper_phi):
+    """S3: the steady-state Z(phi) reaches D + 1 at the lower limit: the zero of a line fit
+    of Z_ss - (D + 1) against phi over the steady densities, and Z_ss at the lowest one."""
+    groups = _groups(runs, dim=dim, N=N)
+    states = {phi: steady_state(rs) for phi, rs in groups.items()}
+    steady = {phi: s for phi, s in states.items() if s.steady}
+    sys = f"{dim}D N = {N}"
+    if len(steady) < 2:
+        return [Claim("steady_z", "S3", f"phi where the steady Z_all reaches D + 1, {sys}",
+                      f"{paper_phi}", f"{len(steady)} steady densities", UNDECIDED, "value")]
+    x = np.array(list(steady))
+    fit = null_space_zero(x, [s.z.value - (dim + 1) for s in steady.values()])
+    est = Estimate(fit.zero, fit.zero_error, fit.n_points)
+    not_steady = sorted(set(states) - set(steady))
+    out = [_claim("steady_z", "S3", f"phi where the steady Z_all reaches D + 1 (line fit), {sys}",
+                  paper_phi, est, value_verdict(est, paper_phi, n_min=N_MIN), "value",
+                  f"fit over phi {x.min():g}-{x.max():g}" +
+                  (f"; not steady (left out): {', '.join(f'{p:g}' for p in not_steady)}" if not_steady else ""))]
+    lowest = min(groups)
+    s = states[lowest]
+    out.append(_claim("steady_z", "S3", f"steady Z_all at phi = {lowest:g}, {sys}", dim + 1, s.z,
+                      value_verdict(s.z, dim + 1) if s.steady else UNDECIDED, "value",
+                      f"drift {s.drift:+.3f}" + ("" if s.steady else ": not steady")))
+    return out
+
+
+def ensemble_claims(table, dim, paper_phi):
+    """Fig. 3(a), S3 from the ensemble figure's table: alpha_mean -> 0 at the lower limit,
+    alpha_mean below the random baseline at 0.627, D_ns/6N's line vanishing at 0.55."""
+    rows = sorted(table, key=lambda r: float(r["phi"]))
+    if not rows:
+        return []
+    out = []
+    low = rows[0]
+    n = int(float(low["n_frames"]))
+    est = Estimate(float(low["alpha_mean"]), float(low["alpha_std"]) / math.sqrt(max(n, 1)), n)
+    out.append(_claim("alpha_mean", "Fig. 3(a)", f"alpha_mean (deg) at the lowest phi = {float(low['phi']):g}, {dim}D",
+                      0.0, est, value_verdict(est, 0.0), "value",
+                      "n: steady-state frames (configurations) pooled over seeds"))
+    top = [r for r in rows if abs(float(r["phi"]) - 0.627) < 1e-9]
+    if top:
+        r = top[0]
+        n = int(float(r["n_frames"]))
+        est = Estimate(float(r["alpha_mean"]), float(r["alpha_std"]) / math.sqrt(max(n, 1)), n)
+        base, src = PAPER["alpha_random_baseline"]
+        diff = Estimate(base - est.value, est.error, n)
+        out.append(_claim("alpha_mean", src, f"alpha_mean (deg) at phi = 0.627 below the random baseline, {dim}D",
+                          f"below {base}", est, order_verdict(diff), "order",
+                          f"our baseline for these networks: {float(r['alpha_random_baseline']):.3g}"))
+    if dim == 3:
+        zero, err = float(low["d_ns_zero_phi"]), float(low["d_ns_zero_phi_error"])
+        n = sum(int(float(r["n_null_space"])) for r in rows)
+        est = Estimate(zero, err, n)
+        out.append(_claim("d_ns", "S3", "phi where the line fit of D_ns/6N vanishes, 3D", paper_phi, est,
+                          value_verdict(est, paper_phi), "value", "n: frames with D_ns, all densities"))
+    return out
+
+
+def table1_claims(table, n_configurations):
+    """Table 1: gamma_g, theta, theta_b per density (3D, steady state), the stability
+    margin theta - (1/gamma_g - 2) per density and the density where it vanishes."""
+    out, margins = [], {}
+    for row in table:
+        phi = round(float(row["label"]), 3)
+        n = n_configurations.get(phi, 0)
+        values = {k: Estimate(float(row[k]), float(row[f"{k}_error"]), n)
+                  for k in ("gamma_g", "theta", "theta_b")}
+        g = values["gamma_g"]
+        if np.isfinite(g.value) and np.isfinite(values["theta"].value) and g.value > 0:
+            m_err = math.sqrt(values["theta"].error ** 2 + (g.error / g.value ** 2) ** 2)
+            margins[phi] = Estimate(values["theta"].value - (1 / g.value - 2), m_err, n)
+        paper = PAPER["table1"].get(phi)
+        if paper is None:
+            continue
+        for k, p in zip(("gamma_g", "theta", "theta_b"), paper):
+            if p is not None:
+                out.append(_claim("table1", "Table 1", f"{k} at phi = {phi:g}, 3D", p, values[k],
+                                  value_verdict(values[k], p), "value",
+                                  "error: the maximum-likelihood fit's; n: steady-state configurations"))
+    for phi, m in sorted(margins.items()):
+        out.append(_claim("stability", "Fig. 4(d), Table 1",
+                          f"theta - (1/gamma_g - 2) > 0 (stable to extended modes) at phi = {phi:g}, 3D",
+                          "> 0 above 0.55", m, order_verdict(m), "order"))
+    if len(margins) >= 2:
+        fit = null_space_zero(list(margins), [m.value for m in margins.values()])
+        est = Estimate(fit.zero, fit.zero_error, fit.n_points)
+        out.append(_claim("stability", "Fig. 4(d)", "phi where the stability margin vanishes (line fit), 3D",
+                          PAPER["lower_limit_3d_inf"][0], est,
+                          value_verdict(est, PAPER["lower_limit_3d_inf"][0]), "value"))
+    return out
+
+
+def saturation_strain(strain, values, fraction=SATURATION):
+    """First strain where ``values`` reach ``fraction`` of their plateau (median of the
+    last third of the finite values); NaN if there is no positive plateau."""
+    strain, values = np.asarray(strain, float), np.asarray(values, float)
+    ok = np.isfinite(values)
+    if ok.sum() < 3:
+        return float("nan")
+    v = values[ok]
+    plateau = float(np.median(v[-max(1, v.size // 3):]))
+    if not plateau > 0:
+        return float("nan")
+    hit = np.flatnonzero(ok & (np.nan_to_num(values) >= fraction * plateau))
+    return float(strain[hit[0]]) if hit.size else float("nan")
+
+
+def anisotropy_claims(runs, dim, N):
+    """Fig. 3(b): the stress anisotropy (BCM, mu = inf) saturates where Z = D + 1."""
+    out = []
+    for phi, rs in _groups(runs, dim=dim, N=N).items():
+        rs = [r for r in rs if "inf" in r.forces]
+        if not rs:
+            continue
+        diffs = []
+        for r in rs:
+            sat = saturation_strain(r.forces["inf"]["strain"], r.forces["inf"]["stress_anisotropy"])
+            iso = isostatic_transition(r.series["strain"], r.series["z_all"], dim)
+            diffs.append(sat - iso.strain if iso.kind == "found" else float("nan"))
+        est = Estimate.of(diffs)
+        out.append(_claim("anisotropy", "Fig. 3(b)",
+                          f"strain of stress-anisotropy saturation minus strain of Z_all = D + 1, "
+                          f"{dim}D N = {N}, phi = {phi:g}", 0.0, est,
+                          value_verdict(est, 0.0, _force_step(rs, "inf")), "value",
+                          f"saturation: {SATURATION:.0%} of the plateau; resolution: one BCM step",
+                          _force_step(rs, "inf")))
+    return out
+
+
+def stress_correlation_claims(table, paper_phi=0.61, far=1.0 / 3.0):
+    """S8: the contact-stress correlation stays finite at large distance in the shear
+    plane xz above the lower limit and vanishes in the other planes."""
+    out = []
+    by = {}
+    for r in table:
+        by.setdefault((round(float(r["phi"]), 3), r["plane"]), []).append(
+            (float(r["distance"]), float(r["correlation"])))
+    for (phi, plane), pts in sorted(by.items()):
+        d = np.array([p[0] for p in pts])
+        c = np.array([p[1] for p in pts])
+        ok = np.isfinite(c) & (d >= d.max() * (1 - far))
+        est = Estimate.of(c[ok])          # spread over the far distance bins
+        if plane == "xz":
+            out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in xz > 0, 3D, phi = {phi:g}",
+                              "> 0 above 0.55", est, order_verdict(est), "order",
+                              "mean over the outer third of the distances; error from the spread of those bins"))
+        elif abs(phi - paper_phi) < 1e-9:
+            out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in {plane} = 0, 3D, phi = {phi:g}",
+                              0.0, est, value_verdict(est, 0.0), "value",
+                              "mean over the outer third of the distances"))
+    return out
+
+
+def pooled_threshold(x, p, n_configurations):
+    """Where a probability pooled over configurations first reaches 1/2, with the error
+    from its binomial spread: half the x-range over which P crosses 1/2 -+ 1/(2 sqrt n)."""
+    x, p = np.asarray(x, float), np.asarray(p, float)
+    x, p = x[np.isfinite(p)], p[np.isfinite(p)]          # Z bins without frames
+    if n_configurations < 1 or x.size == 0:
+        return Estimate(float("nan"), float("nan"), 0, max(n_configurations, 0))
+    mid = first_crossing(x, p, 0.5)
+    d = 0.5 / math.sqrt(n_configurations)
+    lo, hi = first_crossing(x, p, 0.5 - d), first_crossing(x, p, min(0.5 + d, 1.0))
+    err = 0.5 * (hi - lo) if np.isfinite(lo) and np.isfinite(hi) else float("nan")
+    return Estimate(mid, err, n_configurations if np.isfinite(mid) else 0, n_configurations)
+
+
+def percolation_claims(percolation, runs, N, rigidity_step):
+    """Fig. 5(a), (b), S11 (2D): rigid percolation before Z = 3, rigid + stress percolation
+    at the BCM jamming strain, the intermediate phase (Z_c rigid < Z_c rigid + stress), and
+    the thresholds in Z against the paper's.  ``percolation``: phi -> (P vs strain table,
+    P vs Z table, configurations)."""
+    out = []
+    groups = _groups(runs, dim=2, N=N)
+    for phi, (by_strain, by_z, n) in sorted(percolation.items()):
+        rs = groups.get(phi, [])
+        g_rigid = pooled_threshold(by_strain["strain"], by_strain["percolates_rigid_all"], n)
+        g_stress = pooled_threshold(by_strain["strain"], by_strain["percolates_stressed_all"], n)
+        z_rigid = pooled_threshold(by_z["z"], by_z["percolates_rigid_all"], n)
+        z_stress = pooled_threshold(by_z["z"], by_z["percolates_stressed_all"], n)
+        iso = Estimate.of([isostatic_transition(r.series["strain"], r.series["z_all"], 2).strain for r in rs],
+                          len(rs))
+        sys = f"2D N = {N}, phi = {phi:g}"
+        out.append(_claim("rigid_before_z3", "Fig. 5(a)", f"rigid percolation strain before the Z_all = 3 strain, {sys}",
+                          "before", g_rigid, order_verdict(_difference(g_rigid, iso), rigidity_step), "order",
+                          f"Z_all = 3 at strain {iso.text()}", rigidity_step))
+        bcm = [r for r in rs if "inf" in r.forces]
+        if bcm:
+            gj = jamming_strains(bcm, "inf")[0]
+            d = _difference(gj, g_stress)
+            out.append(_claim("stress_at_jamming", "Fig. 5(a)",
+                              f"rigid + stress percolation strain minus BCM jamming strain, {sys}", 0.0, d,
+                              value_verdict(d, 0.0, _force_step(bcm, "inf")), "value",
+                              f"rigid + stress {g_stress.text()}, gamma_J {gj.text()}", _force_step(bcm, "inf")))
+        out.append(_claim("intermediate_phase", "Fig. 5(b)", f"Z_c(rigid) < Z_c(rigid + stress), {sys}",
+                          "2.89 < 3.0", _difference(z_rigid, z_stress),
+                          order_verdict(_difference(z_rigid, z_stress)), "order",
+                          f"Z_c rigid {z_rigid.text()}, rigid + stress {z_stress.text()}"))
+        for key, est in (("z_c_rigid", z_rigid), ("z_c_stressed", z_stress)):
+            p, src = PAPER[key]
+            out.append(_claim(key, src, f"percolation threshold Z_c ({key[4:]}), {sys}", p, est,
+                              value_verdict(est, p), "value",
+                              "the paper's value is from its system-size analysis (N up to 1e6); ours at this N"))
+    return out
+
+
+def mean_z_c_claim(configurations, phi, N):
+    """Methods / Fig. 5(d): <Z_c>, the Z_all where each configuration's rigid + stress
+    cluster first spans one direction.  ``configurations``: [(rigidity frames, series)]."""
+    zc = []
+    for frames, series in configurations:
+        strain = [f["strain"] for f in frames]
+        t = percolation_transition(strain, [f["attrs"]["percolates_stressed_one"] for f in frames])
+        zc.append(_value_at(series["strain"], series["z_all"], t.strain) if t.kind == "found" else float("nan"))
+    est = Estimate.of(zc)
+    p, src = PAPER["mean_z_c_stressed_one"]
+    return _claim("mean_z_c", src, f"<Z_c> (rigid + stress, one direction), 2D N = {N}, phi = {phi:g}", p, est,
+                  value_verdict(est, p), "value", "Z_all at each configuration's first spanning frame")
+
+
+def cluster_exponent_claim(sizes, phi, N, n_configurations):
+    """Fig. 5(d): the exponent of n(s) of rigid + stress clusters (near the threshold) by a
+    least-squares line in log-log over the filled bins below the largest tenth of s."""
+    s = np.sqrt(np.asarray(sizes["s_low"], float) * np.asarray(sizes["s_high"], float))
+    n = np.asarray(sizes["n_s_stressed"], float)
+    ok = (n > 0) & (s < 0.1 * s.max()) if s.size else np.zeros(0, bool)
+    p, src = PAPER["cluster_exponent"]
+    if ok.sum() < 3:
+        est = Estimate(float("nan"), float("nan"), 0, n_configurations)
+    else:
+        (a, _), cov = np.polyfit(np.log(s[ok]), np.log(n[ok]), 1, cov=True)
+        est = Estimate(float(a), float(math.sqrt(cov[0, 0])), n_configurations)
+    return _claim("cluster_exponent", src, f"n(s) exponent of rigid + stress clusters, 2D N = {N}, phi = {phi:g}",
+                  p, est, value_verdict(est, p), "value",
+                  "frames within dZ = 0.05 of Z_c(rigid); one pooled histogram, not per dZ")
+
+
+DEM_CORRELATION = 0.9       # S2's "agree very well": correlation of the normal forces >= 0.9
+
+
+def dem_claims(table, dim):
+    """S2: BCM forces = DEM forces on the same contacts (Pearson correlation of the normal
+    forces in each jammed frame compared)."""
+    corr = [float(r["corr_normal"]) for r in table if r["bcm_status"] == "solved"]
+    est = Estimate.of(corr, len(table))
+    worst = min(corr) if corr else float("nan")
+    verdict = (UNDECIDED if not _decidable(est, N_MIN) else
+               AGREES if worst >= DEM_CORRELATION else DIFFERS)
+    return [_claim("dem", "S2", f"correlation of BCM and DEM normal forces, {dim}D",
+                   f">= {DEM_CORRELATION} (\"agree very well\")", est, verdict, "threshold",
+                   f"worst frame {worst:.3g}; median relative difference "
+                   f"{np.nanmedian([float(r['median_rel_normal']) for r in table]) if table else float('nan'):.3g}")]
+
+
+COLUMNS = ("key", "source", "statement", "paper", "ours", "verdict", "rule", "note", "value", "error", "n",
+           "n_runs", "paper_value", "resolution")
+
+
+def as_rows(claims):
+    return [[getattr(c, k) for k in COLUMNS] for c in claims]
+
+
+def markdown(claims, title):
+    """The claims table as Markdown, grouped by the paper's statement, with a tally."""
+    lines = [f"# {title}", ""]
+    tally = {v: sum(c.verdict == v for c in claims) for v in (AGREES, DIFFERS, UNDECIDED)}
+    lines.append(f"{len(claims)} rows: " + ", ".join(f"{n} {v}" for v, n in tally.items()) + ".")
+    lines.append("Rules: docs/claims.md (value: |ours - paper| <= 2 standard errors + resolution; "
+                 "order: the difference beyond that; limit: the paper's limit within our density bracket).")
+    lines += ["", "| source | claim | paper | ours | verdict | note |", "|---|---|---|---|---|---|"]
+    for c in claims:
+        lines.append(f"| {c.source} | {c.statement} | {c.paper} | {c.ours} | **{c.verdict}** | {c.note} |")
+    return "\n".join(lines) + "\n"
+
+
+def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlation, dem,
+               percolation, z_c_configurations, cluster_sizes, z_curve_phi, cluster_phi,
+               rigidity_step):
+    """Every row of the claims table.  ``runs``: Run of every configuration (every N of each
+    system); ``ensemble``, ``dem``: {dim: figure table rows}; ``table1``,
+    ``stress_correlation``: 3D figure table rows; ``percolation``: {N: {phi: (P vs strain,
+    P vs Z, configurations)}} (2D); ``z_c_configurations``, ``cluster_sizes``: at
+    ``cluster_phi`` (2D, the system's N)."""
+    out = []
+    sizes = sorted({(r.dim, r.N) for r in runs}, key=lambda x: (-x[0], -x[1]))
+    for dim, N in sizes:
+        out += jamming_claims(runs, dim, N, mus)
+    for dim, N in sizes:
+        if dim == 3:
+            out += z_curve_claims(runs, dim, N, z_curve_phi)
+            out += steady_z_claims(runs, dim, N, PAPER["lower_limit_3d_inf"][0])
+    for dim, N in sizes:
+        out += anisotropy_claims(runs, dim, N)
+    if 3 in ensemble:
+        out += ensemble_claims(ensemble[3], 3, PAPER["lower_limit_3d_inf"][0])
+    if table1:
+        out += table1_claims(table1, n_configurations)
+    if stress_correlation:
+        out += stress_correlation_claims(stress_correlation, z_curve_phi)
+    for N, by_phi in sorted(percolation.items(), reverse=True):
+        out += percolation_claims(by_phi, runs, N, rigidity_step)
+    two_d = [N for d, N in sizes if d == 2]
+    if z_c_configurations:
+        out.append(mean_z_c_claim(z_c_configurations, cluster_phi, two_d[0]))
+    if cluster_sizes is not None:
+        out.append(cluster_exponent_claim(cluster_sizes, cluster_phi, two_d[0], len(z_c_configurations)))
+    for dim in sorted(dem, reverse=True):
+        out += dem_claims(dem[dim], dim)
+    return out

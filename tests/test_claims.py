@@ -1,0 +1,105 @@
+"""The claims table's verdict rules (analysis.observables.claims) on runs whose answer is
+known by construction: a jamming strain placed where Z crosses D + 1 or away from it, a
+steady or a rising Z, a binomial percolation probability."""
+
+import math
+
+import numpy as np
+import pytest
+
+from analysis.observables.claims import (
+    AGREES,
+    DIFFERS,
+    UNDECIDED,
+    Estimate,
+    Run,
+    jamming_claims,
+    limit_claim,
+    order_verdict,
+    pooled_threshold,
+    saturation_strain,
+    steady_state,
+    value_verdict,
+)
+from analysis.observables.strain_series import StrainSeries
+
+
+def test_value_verdict_two_standard_errors_plus_resolution():
+    est = Estimate.of([1.0, 1.2, 0.8, 1.1, 0.9])            # mean 1, se = 0.0707
+    assert value_verdict(est, 1.1) == AGREES                 # 1.4 se
+    assert value_verdict(est, 1.2) == DIFFERS                # 2.8 se
+    assert value_verdict(est, 1.2, resolution=0.1) == AGREES
+    assert value_verdict(Estimate.of([1.0, 1.1]), 1.05) == UNDECIDED       # n < 3
+    # found in 2 runs of 5: a mean over the runs that happened to find it
+    assert value_verdict(Estimate.of([1.0, 1.0, 1.0, math.nan, math.nan, math.nan, math.nan]), 1.0) == UNDECIDED
+
+
+def test_order_verdict_is_three_way():
+    assert order_verdict(Estimate(0.5, 0.1, 5)) == AGREES
+    assert order_verdict(Estimate(-0.5, 0.1, 5)) == DIFFERS
+    assert order_verdict(Estimate(0.1, 0.1, 5)) == UNDECIDED
+    assert order_verdict(Estimate(0.25, 0.1, 5), resolution=0.1) == UNDECIDED
+
+
+def _runs(z_of_strain, n_seeds=4, noise=0.02, jump_at=None, dim=3, phi=0.6, n=201, seed=0):
+    """Runs whose Z_all follows ``z_of_strain`` (plus noise) and whose <f_c> jumps at
+    ``jump_at`` (per seed, a list)."""
+    rng = np.random.default_rng(seed)
+    strain = np.linspace(0, 1, n)
+    runs = []
+    for k in range(n_seeds):
+        z = z_of_strain(strain) + noise * rng.standard_normal(n)
+        series = StrainSeries({"strain": strain, "z_all": z, "z": z})
+        forces = {}
+        if jump_at is not None:
+            fs = strain[::5]
+            forces["inf"] = StrainSeries({"strain": fs, "mean_force": np.where(fs >= jump_at[k], 1.0, 0.0),
+                                          "stress_anisotropy": np.where(fs >= jump_at[k], 0.5, np.nan)})
+        runs.append(Run(dim, 100, phi, k + 1, series, forces))
+    return runs
+
+
+def test_steady_state_tells_flat_from_rising():
+    assert steady_state(_runs(lambda g: 4.5 + 0 * g)).steady
+    assert not steady_state(_runs(lambda g: 3.0 + 2.0 * g)).steady
+    # one seed has no spread to compare the drift with
+    assert not steady_state(_runs(lambda g: 4.5 + 0 * g, n_seeds=1)).steady
+
+
+def test_z_at_jamming_agrees_where_the_jump_is_at_z_equal_d_plus_1_and_differs_elsewhere():
+    ramp = lambda g: 3.0 + 2.0 * g              # Z = 4 at strain 0.5
+    on = jamming_claims(_runs(ramp, jump_at=[0.5] * 4), 3, 100, ["inf"])
+    off = jamming_claims(_runs(ramp, jump_at=[0.8] * 4), 3, 100, ["inf"])
+    row = lambda rows: next(c for c in rows if c.key == "z_at_jamming")
+    assert row(on).verdict == AGREES and abs(row(on).value - 4.0) < 0.05
+    assert row(off).verdict == DIFFERS and abs(row(off).value - 4.6) < 0.05
+    # jammed in 1 run of 4: not decidable
+    few = jamming_claims(_runs(ramp, jump_at=[0.5, 2, 2, 2]), 3, 100, ["inf"])
+    assert row(few).verdict == UNDECIDED
+
+
+def test_lower_limit_is_bracketed_by_the_grid():
+    jammed = {0.55: 0.0, 0.56: 0.25, 0.57: 0.75, 0.58: 1.0}
+    steady = {p: True for p in jammed}
+    assert limit_claim("k", "s", "t", 0.565, jammed, steady).verdict == AGREES
+    assert limit_claim("k", "s", "t", 0.55, jammed, steady).verdict == DIFFERS
+    assert limit_claim("k", "s", "t", 0.565, jammed, {**steady, 0.56: False}).verdict == UNDECIDED
+    assert limit_claim("k", "s", "t", 0.55, {p: 0.0 for p in jammed}, steady).verdict == UNDECIDED
+    # a density that jams below a non-jamming one does not extend the limit downwards
+    assert limit_claim("k", "s", "t", 0.565, {**jammed, 0.55: 1.0}, steady).verdict == AGREES
+
+
+@pytest.mark.parametrize("n", [30, 300])
+def test_pooled_threshold_error_is_the_binomial_band(n):
+    x = np.linspace(0, 1, 1001)
+    p = np.clip((x - 0.3) / 0.4, 0, 1)          # P = 1/2 at 0.5, slope 2.5
+    est = pooled_threshold(x, p, n)
+    assert est.value == pytest.approx(0.5, abs=1e-3)
+    assert est.error == pytest.approx(0.5 / math.sqrt(n) / 2.5, rel=0.02)
+
+
+def test_saturation_strain_of_a_ramp_to_a_plateau():
+    g = np.linspace(0, 1, 101)
+    a = np.where(g < 0.2, np.nan, np.minimum(g, 0.5))        # rises from 0.2, flat from 0.5
+    assert saturation_strain(g, a) == pytest.approx(0.45, abs=0.011)
+    assert math.isnan(saturation_strain(g, np.full_like(g, np.nan)))

@@ -1,0 +1,83 @@
+# The claims table: every quantitative claim of the paper against this scene's runs
+# (analysis.observables.claims; the verdict rules are in docs/claims.md).
+
+CLAIMS = {"z_curve_phi": 0.61, "cluster_phi": 0.80, **(config.get("claims") or {})}
+
+
+def _claims_runs(w):
+    """[dim, N, phi, seed, series path, {mu: force path}] of every run the table reads:
+    each system's runs (force files on forces.seeds) and its further sizes (all seeds)."""
+    out = []
+    for dim in SYSTEMS:
+        with_forces = set(runs(dim, "forces"))
+        for N, p, seed in runs(dim) + size_runs(dim):
+            run = RUN.format(scene=w.scene, dim=dim, N=N, phi=p, seed=seed)
+            main = N == SYSTEMS[dim]["N"]
+            forces = ({mu: f"{run}/forces_mu{mu}.h5" for mu in scene_mus()}
+                      if (not main or (N, p, seed) in with_forces) else {})
+            out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces])
+    return out
+
+
+def _cluster_phi():
+    """The 2D density of the <Z_c> and n(s) rows: the grid's nearest to claims.cluster_phi."""
+    return min(SYSTEMS["2d"]["phi"], key=lambda p: abs(p - CLAIMS["cluster_phi"]))
+
+
+def _claims_percolation(w):
+    """{N: [(phi, percolation directory, configurations)]} of the 2D sizes."""
+    if not (RIGIDITY and "2d" in SYSTEMS):
+        return {}
+    s = SYSTEMS["2d"]
+    return {N: [(p, f"results/{w.scene}/2d/N{N}/phi{fmt_phi(p)}/percolation/", len(percolation_seeds(N)))
+                for p in s["phi"]]
+            for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])]}
+
+
+def _claims_inputs(w):
+    rs = _claims_runs(w)
+    dims = list(SYSTEMS)
+    perc = _claims_percolation(w)
+    zc_runs = []
+    if perc:
+        s = SYSTEMS["2d"]
+        zc_runs = [RUN.format(scene=w.scene, dim="2d", N=s["N"], phi=fmt_phi(_cluster_phi()), seed=seed)
+                   for seed in section_seeds("rigidity", "2d")]
+    return {
+        "series": [r[4] for r in rs],
+        "forces": [f for r in rs for f in r[5].values()],
+        "ensemble": [FIG.format(scene=w.scene) + f"ensemble_{d}.csv" for d in dims],
+        "dem": [FIG.format(scene=w.scene) + f"dem_{d}.csv" for d in dims],
+        "table1": [FIG.format(scene=w.scene) + "force_distributions_3d.csv"] if "3d" in dims else [],
+        "stress_correlation": [FIG.format(scene=w.scene) + "stress_correlation_3d.csv"] if "3d" in dims else [],
+        "percolation": [d + name for entries in perc.values() for _, d, _ in entries
+                        for name in ("percolation_strain.csv", "percolation_z.csv")],
+        "cluster_sizes": [perc[SYSTEMS["2d"]["N"]][SYSTEMS["2d"]["phi"].index(_cluster_phi())][1]
+                          + "cluster_sizes.csv"] if perc else [],
+        "zc_rigidity": [r + "/rigidity.h5" for r in zc_runs],
+        "zc_series": [r + "/series.csv" for r in zc_runs],
+    }
+
+
+rule claims_table:
+    input:
+        unpack(_claims_inputs),
+    output:
+        csv=report("results/{scene}/figures/claims.csv", caption="../report/claims.rst", category="Claims"),
+        md="results/{scene}/figures/claims.md",
+    log:
+        "results/{scene}/logs/figure_claims.log",
+    wildcard_constraints:
+        scene=r"[A-Za-z0-9_-]+",
+    params:
+        runs=_claims_runs,
+        mus=lambda w: scene_mus(),
+        dims=lambda w: list(SYSTEMS),
+        percolation=lambda w: {N: [(p, n) for p, _, n in entries] for N, entries in _claims_percolation(w).items()},
+        cluster_phi=lambda w: _cluster_phi() if _claims_percolation(w) else None,
+        z_curve_phi=CLAIMS["z_curve_phi"],
+        rigidity_step=lambda w: (stage_settings(w.scene, "aqs", "2d")["dgamma"] * RIGIDITY.get("every", 1)
+                                 if RIGIDITY else 0.0),
+        ensemble_n=lambda w: {d: len(section_seeds("ensemble", d)) for d in SYSTEMS},
+    script:
+        "../scripts/claims_table.py"

@@ -1,0 +1,64 @@
+# The claims scene: the paper's sizes where a claim needs them, enough seeds to put an
+# error bar on each quantitative claim, and the claims table (results/claims/figures/
+# claims.md, .csv: paper value, ours with its spread and seed count, verdict by the rules
+# of docs/claims.md).  Several hours on 2 cores (docs/results.md has the measured time);
+# it may be run in pieces, Snakemake resumes:
+#   snakemake --cores 2 --configfile workflow/scenes/claims.yaml
+scene: claims
+description: The paper's claims decided - 3D N=2000 (4 seeds) and N=256 (8 seeds) at phi 0.55-0.63, 2D N=2000 (30 seeds) at phi 0.79-0.83, and the claims table.
+figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
+          anisotropy, stress_correlation, percolation, dem, claims]
+systems:
+  3d:
+    N: 2000                 # the paper's large 3D size
+    phi: [0.55, 0.56, 0.57, 0.58, 0.59, 0.60, 0.61, 0.62, 0.627, 0.63]
+    seeds: 4
+    sizes:
+      - {N: 256, seeds: 8}  # the paper's small 3D size: finite size of gamma_J and Z
+  2d:
+    N: 2000                 # the paper's 2D size for percolation (300 configurations there)
+    phi: [0.79, 0.80, 0.81, 0.82, 0.83]
+    seeds: 30
+    aqs:                    # 2D thresholds lie below strain 0.3 (default scene, N = 1000);
+      dgamma: 0.001         # Z_all is flat from ~0.3 at 0.79-0.80 (the steadiness check of
+      gamma_max: 0.6        # the claims table says where it is not)
+init:                       # as the default scene: a slowly compressed fluid
+  protocol: fluid
+  phi_start: {3d: 0.25, 2d: 0.40}
+  temperature: 1.0e-5
+  compress_steps: 400000
+  hold_steps: 50000
+aqs:
+  dgamma: 0.0005            # the paper's strain step (3D; 2D above)
+  gamma_max: 1.0            # N = 2000 at phi 0.58 is still rising at strain 0.6
+  min_style: cg
+  ftol: 1.0e-12
+  epp_tol: 1.0e-16
+  maxiter: 1000000
+contacts:
+  gap: 1.0e-5
+z_headline: z_all
+forces:                     # BCM every 10th step: strain 0.005 (3D), 0.01 (2D)
+  mu: [.inf, 1.0]
+  method: dual
+  solutions: 1
+  every: 10
+  seeds: {2d: 10}           # the paper's 2D BCM curves: 5 configurations (15 at 0.80)
+rigidity:                   # every strain step, every 2D seed (the paper: 300 configurations)
+  every: 1
+ensemble:                   # Fig. 3(a), S3, Table 1, S8: 8 solutions at strain 0.5, 0.75, 1.0 (3D)
+  strain_min: 0.5           # and 0.5, 0.6 (2D), 2 seeds (the dense SVD of D_ns is O(C^3))
+  every: 500
+  solutions: 8
+  seeds: 2
+distributions:
+  windows: 4
+dem:                        # S2: BCM = DEM forces, on the last AQS frame of 2 seeds
+  mu: 1.0
+  relax: 20000
+  gamma_dem: 0.01
+  seeds: 2
+claims:
+  z_curve_phi: 0.61         # S5's Z(gamma) points are at phi = 0.61
+lammps:
+  mpi_ranks: 1

@@ -1,0 +1,45 @@
+# Snakemake script: the claims table (analysis.observables.claims): reads the runs' series
+# and force files and the figure tables, calls all_claims, writes CSV and Markdown.
+import csv
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from analysis.figures.common import write_csv
+from analysis.io.atomic import atomic_path
+from analysis.io.rigidity_file import read_rigidity
+from analysis.observables.claims import COLUMNS, Run, all_claims, as_rows, markdown
+from analysis.observables.force_series import force_series
+from analysis.observables.strain_series import read_series_csv
+
+
+def table(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+par, inp = snakemake.params, snakemake.input
+runs = [Run(dim, N, phi, seed, read_series_csv(series), {mu: force_series(p) for mu, p in forces.items()})
+        for dim, N, phi, seed, series, forces in par.runs]
+dims = [int(d[0]) for d in par.dims]
+percolation, files = {}, iter(inp.percolation)
+for N, entries in par.percolation.items():
+    percolation[int(N)] = {float(phi): (read_series_csv(next(files)), read_series_csv(next(files)), n)
+                           for phi, n in entries}
+ensemble = {d: table(p) for d, p in zip(dims, inp.ensemble)}
+# configurations behind each Table 1 density: the ensemble's steady-state frames
+n_conf = {round(float(r["phi"]), 3): int(float(r["n_frames"])) for r in ensemble.get(3, [])}
+claims = all_claims(
+    runs, list(par.mus), ensemble=ensemble,
+    table1=table(inp.table1[0]) if inp.table1 else [], n_configurations=n_conf,
+    stress_correlation=table(inp.stress_correlation[0]) if inp.stress_correlation else [],
+    dem={d: table(p) for d, p in zip(dims, inp.dem)},
+    percolation=percolation,
+    z_c_configurations=[(read_rigidity(r)[1], read_series_csv(s))
+                        for r, s in zip(inp.zc_rigidity, inp.zc_series)],
+    cluster_sizes=read_series_csv(inp.cluster_sizes[0]) if inp.cluster_sizes else None,
+    z_curve_phi=par.z_curve_phi, cluster_phi=par.cluster_phi, rigidity_step=par.rigidity_step)
+write_csv(snakemake.output.csv, COLUMNS, as_rows(claims))
+with atomic_path(snakemake.output.md) as tmp:
+    with open(tmp, "w") as fh:
+        fh.write(markdown(claims, f"Claims of the paper against scene {snakemake.wildcards.scene}"))
