@@ -29,8 +29,13 @@ EXPONENT = {"init": 1.0, "aqs": 1.04, "import": 1.0, "series": 1.0, "forces_muin
             "rigidity": 1.1, "dem": 1.0, "dem_shear": 1.0}
 
 
+def aqs_of(scene, dim):
+    """The scene's aqs section with the system's own keys over it (systems.<dim>.aqs)."""
+    return {**scene["aqs"], **scene["systems"].get(dim, {}).get("aqs", {})}
+
+
 def frames(scene, dim):
-    a = scene["aqs"]
+    a = aqs_of(scene, dim)
     return int(round(a["gamma_max"] / a["dgamma"])) + 1
 
 
@@ -44,7 +49,7 @@ def selected(n, every, strain_min=None, dgamma=None):
 def units(scene, rule, dim):
     """Work units of one job of ``rule`` in ``scene`` (None: the scene has no such job)."""
     n = frames(scene, dim)
-    dg = scene["aqs"]["dgamma"]
+    dg = aqs_of(scene, dim)["dgamma"]
     f = scene.get("forces") or {}
     e = {"strain_min": 0.5, "every": 100, "solutions": 8, "null_space_dims": ["3d"], **scene.get("ensemble", {})}
     m = {"strain_min": 0.5, "every": 250, **scene.get("methods", {})}

@@ -13,7 +13,14 @@ from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
 from analysis.forces.friction import Friction
 from analysis.io.arrays import network_frame
 from analysis.io.lammps_dump import import_lammps
-from tests.networks import fcc_lattice, pair, ring, toggle_in_crystal, triangular_lattice, zigzag_chain
+from tests.networks import (
+    fcc_lattice,
+    pair,
+    ring,
+    toggle_in_crystal,
+    triangular_lattice,
+    zigzag_chain,
+)
 from tests.test_forces import assert_valid
 
 INF = float("inf")

@@ -6,6 +6,7 @@ import csv
 import numpy as np
 
 from analysis.io.atomic import atomic_path
+from analysis.observables.contacts import Z_CONVENTIONS as Z_LABELS  # noqa: F401 (the figures' labels)
 
 
 def pyplot():
@@ -53,11 +54,6 @@ def mean_by_density(series, phis, column):
     return out
 
 
-# the Z conventions of the strain series (analysis.observables.contacts.ContactNumber), as labelled
-Z_LABELS = {"z": "Z, (D+1)-core: < D + 1 contacts removed iteratively",
-            "z_single_pass": "Z, particles with < D + 1 contacts dropped once",
-            "z_core2": "Z, 2-core: < 2 contacts removed iteratively",
-            "z_all": "Z_all = 2C/N, every particle"}
 
 
 def write_table_markdown(path, header, rows, caption):

@@ -27,8 +27,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from analysis.observables.contacts import Z_CONVENTIONS
 from analysis.observables.ensemble_stats import null_space_zero
-from analysis.observables.jamming import isostatic_transition, jamming_transition, percolation_transition
+from analysis.observables.jamming import (
+    isostatic_transition,
+    jamming_transition,
+    percolation_transition,
+)
 from analysis.rigidity.percolation_stats import first_crossing
 
 AGREES, DIFFERS, UNDECIDED = "agrees", "differs", "not decidable at this size"
@@ -501,11 +506,17 @@ def percolation_claims(percolation, runs, N, rigidity_step):
                           "2.89 < 3.0", _difference(z_rigid, z_stress),
                           order_verdict(_difference(z_rigid, z_stress)), "order",
                           f"Z_c rigid {z_rigid.text()}, rigid + stress {z_stress.text()}"))
-        for key, est in (("z_c_rigid", z_rigid), ("z_c_stressed", z_stress)):
+        for key, est, strain in (("z_c_rigid", z_rigid, g_rigid), ("z_c_stressed", z_stress, g_stress)):
             p, src = PAPER[key]
             out.append(_claim(key, src, f"percolation threshold Z_c ({key[4:]}), {sys}", p, est,
                               value_verdict(est, p), "value",
                               "the paper's value is from its system-size analysis (N up to 1e6); ours at this N"))
+            # which Z convention would give the paper's number: each one at the pooled strain
+            for c in Z_CONVENTIONS:
+                zc = Estimate.of([_value_at(r.series["strain"], r.series[c], strain.value) for r in rs])
+                out.append(_claim("z_convention", src, f"{c} at the {key[4:]} percolation strain, {sys}", p, zc,
+                                  value_verdict(zc, p), "value",
+                                  f"strain {strain.text()}; {Z_CONVENTIONS[c]}"))
     return out
 
 

@@ -1,9 +1,17 @@
-"""Which pairs are contacts (the gap rule), contact numbers (rattler conventions, the mean
-contact number Z) and the fabric anisotropy."""
+"""Contact numbers of a contact network (the rattler conventions of the mean contact
+number Z) and the fabric anisotropy; which pairs are contacts is decided in
+``analysis.io`` (the gap rule, ``analysis.io.neighbours.gap_contacts``)."""
 
 from dataclasses import dataclass
 
 import numpy as np
+
+# The Z conventions of a strain series (ContactNumber's fields), with their labels: the
+# same names are the columns of series.csv.
+Z_CONVENTIONS = {"z": "Z, (D+1)-core: < D + 1 contacts removed iteratively",
+                 "z_single_pass": "Z, particles with < D + 1 contacts dropped once",
+                 "z_core2": "Z, 2-core: < 2 contacts removed iteratively",
+                 "z_all": "Z_all = 2C/N, every particle"}
 
 
 def rattlers(n_particles, contacts, dim, min_contacts=None):

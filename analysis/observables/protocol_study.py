@@ -13,6 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.observables.accuracy import benchmark_seconds
+from analysis.observables.contacts import (
+    Z_CONVENTIONS,  # compared with the load-bearing Z of the solution
+)
 from analysis.observables.force_series import force_series
 from analysis.observables.jamming import (
     isostatic_transition,
@@ -20,10 +23,6 @@ from analysis.observables.jamming import (
     summarize_transitions,
 )
 from analysis.observables.strain_series import read_series_csv
-
-# Z conventions of the strain series (analysis.observables.contacts.ContactNumber) compared with the
-# load-bearing Z of the force solution (analysis.observables.force_series)
-Z_CONVENTIONS = ("z", "z_single_pass", "z_core2", "z_all")
 
 # The paper's SI Fig. S5 (3D, phi = 0.61): Z windows against strain windows, drawn for
 # reference only: (strain_lo, strain_hi, z_lo, z_hi); steady-state Z 5.175.
