@@ -17,6 +17,7 @@ import numpy as np
 from analysis.io import checks
 from analysis.io.checks import OptionError
 from analysis.io.network import NetworkFormatError
+from analysis.observables.contacts import Z_CONVENTIONS
 
 
 def _parse_value(text):
@@ -288,7 +289,8 @@ def cmd_backbone(args):
 
 
 PERCOLATION_OUTPUTS = ("percolation_strain.csv", "percolation_z.csv", "cluster_sizes.csv",
-                       "thresholds.json", "periodic_correction.json")
+                       "cluster_sizes_dz.csv", "critical_z.json", "thresholds.json",
+                       "periodic_correction.json")
 
 
 def cmd_percolation(args):
@@ -304,7 +306,7 @@ def cmd_percolation(args):
     check_inputs(*args.rigidity, *args.series)
     out = Path(args.output_dir)
     if out.exists() and not out.is_dir():
-        raise OptionError("-o", str(out), "a directory (the five tables are written into it)")
+        raise OptionError("-o", str(out), "a directory (the seven tables are written into it)")
     check_outputs([out / name for name in PERCOLATION_OUTPUTS], [*args.rigidity, *args.series])
     runs = []
     for rpath, spath in zip(args.rigidity, args.series):
@@ -338,6 +340,16 @@ def cmd_percolation(args):
           np.column_stack([st.z_bins, st.count_z, st.p_z]))
     table(out / "cluster_sizes.csv", ["s_low", "s_high", "n_s_rigid", "n_s_stressed"],
           np.column_stack([st.sizes[:-1], st.sizes[1:], st.n_s_rigid, st.n_s_stressed]))
+    table(out / "cluster_sizes_dz.csv", ["s_low", "s_high"] + [f"n_s_dz{d:g}" for d in st.dz],
+          np.column_stack([st.sizes[:-1], st.sizes[1:], *st.n_s_dz]))
+    found = st.z_c[np.isfinite(st.z_c)]
+    with atomic_path(out / "critical_z.json") as tmp:
+        tmp.write_text(json.dumps({
+            "flag": "percolates_stressed_one", "z_column": args.z_column,
+            "per_configuration": [None if not np.isfinite(x) else float(x) for x in st.z_c],
+            "mean": float(found.mean()) if found.size else None,
+            "std": float(found.std(ddof=1)) if found.size > 1 else None,
+            "n_found": int(found.size), "dz": list(st.dz)}, indent=1))
     with atomic_path(out / "thresholds.json") as tmp:
         tmp.write_text(json.dumps(st.thresholds, indent=1))
     with atomic_path(out / "periodic_correction.json") as tmp:
@@ -447,7 +459,7 @@ def build_parser():
     s.add_argument("rigidity", nargs="+", help="rigidity files, one per configuration")
     s.add_argument("--series", nargs="+", required=True, help="series.csv of the same runs, same order")
     s.add_argument("-o", "--output-dir", required=True)
-    s.add_argument("--z-column", default="z_all", choices=("z_all", "z_single_pass", "z", "z_core2"),
+    s.add_argument("--z-column", default="z_all", choices=tuple(Z_CONVENTIONS),
                    help="which Z of series.csv (default z_all = 2C/N: the (D+1)-core Z removes "
                         "discs with 2 contacts, which rigid triangles are made of)")
     s.set_defaults(func=cmd_percolation)

@@ -207,5 +207,21 @@ def test_percolation_probability_across_configurations(tmp_path):
         assert sum(float(row["n_s_rigid"]) for row in csv.DictReader(fh)) > 0
     changes = json.loads((out / "periodic_correction.json").read_text())
     assert 0.0 <= changes["percolates_rigid_all"] <= 1.0
+    # each configuration's own Z_c: the Z_all of its first frame whose rigid + stress
+    # cluster spans one direction, recomputed here from its rigidity file
+    critical = json.loads((out / "critical_z.json").read_text())
+    for got, rpath, spath in zip(critical["per_configuration"], rig, ser):
+        frames = read_rigidity(rpath)[1]
+        first = next((f for f in frames if f["attrs"]["percolates_stressed_one"]), None)
+        with open(spath) as fh:
+            z_all = [float(row["z_all"]) for row in csv.DictReader(fh)]
+        assert (got is None) == (first is None)
+        if first is not None:
+            assert got == pytest.approx(z_all[first["network_frame"]], abs=1e-9)
+    with open(out / "cluster_sizes_dz.csv") as fh:
+        dz_rows = list(csv.DictReader(fh))
+    assert [f"n_s_dz{d:g}" for d in critical["dz"]] == list(dz_rows[0])[2:]
+    if critical["n_found"]:      # at Z_c itself an over-constrained group exists
+        assert sum(float(row["n_s_dz0"]) for row in dz_rows) > 0
     r = run_cli("percolation", *rig, "--series", ser[0], "-o", out)
     assert r.returncode == 2 and "--series" in r.stderr

@@ -32,7 +32,6 @@ from analysis.observables.ensemble_stats import null_space_zero
 from analysis.observables.jamming import (
     isostatic_transition,
     jamming_transition,
-    percolation_transition,
 )
 from analysis.rigidity.percolation_stats import first_crossing
 
@@ -520,35 +519,36 @@ def percolation_claims(percolation, runs, N, rigidity_step):
     return out
 
 
-def mean_z_c_claim(configurations, phi, N):
-    """Methods / Fig. 5(d): <Z_c>, the Z_all where each configuration's rigid + stress
-    cluster first spans one direction.  ``configurations``: [(rigidity frames, series)]."""
-    zc = []
-    for frames, series in configurations:
-        strain = [f["strain"] for f in frames]
-        t = percolation_transition(strain, [f["attrs"]["percolates_stressed_one"] for f in frames])
-        zc.append(_value_at(series["strain"], series["z_all"], t.strain) if t.kind == "found" else float("nan"))
+def mean_z_c_claim(critical, phi, N):
+    """Methods / Fig. 5(d): <Z_c>, the Z where each configuration's rigid + stress cluster
+    first spans one direction (``critical``: the percolation command's critical_z.json)."""
+    zc = [np.nan if x is None else x for x in critical["per_configuration"]]
     est = Estimate.of(zc)
     p, src = PAPER["mean_z_c_stressed_one"]
     return _claim("mean_z_c", src, f"<Z_c> (rigid + stress, one direction), 2D N = {N}, phi = {phi:g}", p, est,
-                  value_verdict(est, p), "value", "Z_all at each configuration's first spanning frame")
+                  value_verdict(est, p), "value", f"{critical['z_column']} at each configuration's first spanning frame")
 
 
-def cluster_exponent_claim(sizes, phi, N, n_configurations):
-    """Fig. 5(d): the exponent of n(s) of rigid + stress clusters (near the threshold) by a
-    least-squares line in log-log over the filled bins below the largest tenth of s."""
-    s = np.sqrt(np.asarray(sizes["s_low"], float) * np.asarray(sizes["s_high"], float))
-    n = np.asarray(sizes["n_s_stressed"], float)
-    ok = (n > 0) & (s < 0.1 * s.max()) if s.size else np.zeros(0, bool)
+def cluster_exponent_claims(sizes_dz, critical, phi, N):
+    """Fig. 5(d): the exponent of n(s) of rigid + stress clusters at each dZ = Z_c - Z, by
+    a least-squares line in log-log over the filled bins below the largest tenth of s."""
+    s = np.sqrt(np.asarray(sizes_dz["s_low"], float) * np.asarray(sizes_dz["s_high"], float))
     p, src = PAPER["cluster_exponent"]
-    if ok.sum() < 3:
-        est = Estimate(float("nan"), float("nan"), 0, n_configurations)
-    else:
-        (a, _), cov = np.polyfit(np.log(s[ok]), np.log(n[ok]), 1, cov=True)
-        est = Estimate(float(a), float(math.sqrt(cov[0, 0])), n_configurations)
-    return _claim("cluster_exponent", src, f"n(s) exponent of rigid + stress clusters, 2D N = {N}, phi = {phi:g}",
-                  p, est, value_verdict(est, p), "value",
-                  "frames within dZ = 0.05 of Z_c(rigid); one pooled histogram, not per dZ")
+    n_conf = sum(x is not None for x in critical["per_configuration"])
+    out = []
+    for dz in critical["dz"]:
+        n = np.asarray(sizes_dz[f"n_s_dz{dz:g}"], float)
+        ok = (n > 0) & (s < 0.1 * s.max())
+        if ok.sum() < 3:
+            est = Estimate(float("nan"), float("nan"), 0, n_conf)
+        else:
+            (a, _), cov = np.polyfit(np.log(s[ok]), np.log(n[ok]), 1, cov=True)
+            est = Estimate(float(a), float(math.sqrt(cov[0, 0])), n_conf)
+        out.append(_claim("cluster_exponent", src,
+                          f"n(s) exponent of rigid + stress clusters at dZ = {dz:g}, 2D N = {N}, phi = {phi:g}",
+                          p, est, value_verdict(est, p), "value",
+                          "each configuration's frame nearest Z_c - dZ; error: the line fit's"))
+    return out
 
 
 DEM_CORRELATION = 0.9       # S2's "agree very well": correlation of the normal forces >= 0.9
@@ -590,13 +590,14 @@ def markdown(claims, title):
 
 
 def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlation, dem,
-               percolation, z_c_configurations, cluster_sizes, z_curve_phi, cluster_phi,
+               percolation, critical_z, cluster_sizes_dz, z_curve_phi, cluster_phi,
                rigidity_step):
     """Every row of the claims table.  ``runs``: Run of every configuration (every N of each
     system); ``ensemble``, ``dem``: {dim: figure table rows}; ``table1``,
     ``stress_correlation``: 3D figure table rows; ``percolation``: {N: {phi: (P vs strain,
-    P vs Z, configurations)}} (2D); ``z_c_configurations``, ``cluster_sizes``: at
-    ``cluster_phi`` (2D, the system's N)."""
+    P vs Z, configurations)}} (2D); ``critical_z``, ``cluster_sizes_dz``: the percolation
+    command's critical_z.json and cluster_sizes_dz.csv at ``cluster_phi`` (2D, the
+    system's N)."""
     out = []
     sizes = sorted({(r.dim, r.N) for r in runs}, key=lambda x: (-x[0], -x[1]))
     for dim, N in sizes:
@@ -616,10 +617,9 @@ def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlat
     for N, by_phi in sorted(percolation.items(), reverse=True):
         out += percolation_claims(by_phi, runs, N, rigidity_step)
     two_d = [N for d, N in sizes if d == 2]
-    if z_c_configurations:
-        out.append(mean_z_c_claim(z_c_configurations, cluster_phi, two_d[0]))
-    if cluster_sizes is not None:
-        out.append(cluster_exponent_claim(cluster_sizes, cluster_phi, two_d[0], len(z_c_configurations)))
+    if critical_z is not None:
+        out.append(mean_z_c_claim(critical_z, cluster_phi, two_d[0]))
+        out += cluster_exponent_claims(cluster_sizes_dz, critical_z, cluster_phi, two_d[0])
     for dim in sorted(dem, reverse=True):
         out += dem_claims(dem[dim], dim)
     return out

@@ -7,7 +7,9 @@ configurations per strain step, the same pooled in bins of Z, the strain and Z w
 each probability first reaches 1/2 (linear interpolation), and the size distribution
 n(s) of rigid clusters and of connected over-constrained groups (per disc) in frames
 whose Z lies within ``dz`` (or, if none does, the nearest frames) of the Z where the
-largest rigid cluster percolates along all directions.
+largest rigid cluster percolates along all directions; and, as the paper's Fig. 5(d),
+each configuration's own threshold Z_c (its rigid + stress cluster first spanning one
+direction) with n(s) of over-constrained groups at several dZ = Z_c - Z below it.
 """
 
 from dataclasses import dataclass
@@ -30,6 +32,10 @@ class PercolationStats:
     sizes: np.ndarray                  # cluster size bin edges (log)
     n_s_rigid: np.ndarray
     n_s_stressed: np.ndarray
+    z_c: np.ndarray                    # (configurations,) Z where the rigid + stress cluster
+                                       # first spans one direction (NaN: never)
+    dz: tuple                          # the dZ = Z_c - Z of n_s_dz
+    n_s_dz: np.ndarray                 # (len(dz), bins) n(s) of over-constrained groups
 
 
 def first_crossing(x, p, level=0.5):
@@ -60,7 +66,13 @@ def connected_sizes(mask, contacts):
     return np.bincount(label)
 
 
-def percolation_statistics(runs, z_bin=0.02, dz=0.05):
+# Fig. 5(d): n(s) of rigid + stress clusters at these distances dZ = Z_c - Z below each
+# configuration's own threshold Z_c (its rigid + stress cluster spanning one direction)
+DZ_VALUES = (0.0, 0.02, 0.05, 0.1, 0.2)
+CRITICAL_FLAG = "percolates_stressed_one"
+
+
+def percolation_statistics(runs, z_bin=0.02, dz=0.05, dz_values=DZ_VALUES):
     """``runs``: list of (rigidity frames, Z per network frame)."""
     if not runs:
         raise ValueError("no configurations")
@@ -102,20 +114,36 @@ def percolation_statistics(runs, z_bin=0.02, dz=0.05):
                 rigid_sizes.append(np.asarray(f["cluster_sizes"]))
                 n_sites += int(f["attrs"]["n_sites"])
                 stressed_sizes.append(connected_sizes(f["overconstrained"], f["contacts"]))
-    all_sizes = np.concatenate(rigid_sizes + stressed_sizes) if rigid_sizes else np.zeros(0)
+    col = {name: i for i, name in enumerate(flags)}
+    # per configuration: its own Z_c, and the frame nearest Z_c - dZ before it
+    z_c = np.full(len(runs), np.nan)
+    dz_chunks = {d: ([], 0) for d in dz_values}
+    for a, (frames, zs) in enumerate(runs):
+        hit = np.flatnonzero(value[a, :, col[CRITICAL_FLAG]]) if CRITICAL_FLAG in col else []
+        if len(hit) == 0:
+            continue
+        z_c[a] = z[a, hit[0]]
+        for d in dz_values:
+            k = int(np.argmin(np.abs(z[a, :hit[0] + 1] - (z_c[a] - d))))
+            f = frames[k]
+            chunks, sites = dz_chunks[d]
+            dz_chunks[d] = (chunks + [connected_sizes(f["overconstrained"], f["contacts"])],
+                            sites + int(f["attrs"]["n_sites"]))
+    all_sizes = np.concatenate(rigid_sizes + stressed_sizes + [c for ch, _ in dz_chunks.values() for c in ch]
+                               + [np.zeros(0)])
     top = max(float(all_sizes.max()) if all_sizes.size else 2.0, 2.0)
     bins = np.unique(np.round(np.logspace(0, np.log10(top) + 0.01, 30)))
 
-    def density(chunks):
+    def density(chunks, sites=n_sites):
         s = np.concatenate(chunks) if chunks else np.zeros(0)
         h, _ = np.histogram(s, bins=bins)
-        return h / np.diff(bins) / max(n_sites, 1)
-    col = {name: i for i, name in enumerate(flags)}
+        return h / np.diff(bins) / max(sites, 1)
     changes = {name: float(np.mean(value[:, :, col[name]] != value[:, :, col[name + "_periodic"]]))
                for name in flags if name + "_periodic" in col}
     return PercolationStats(flags=flags, strain=strain, z_strain=z.mean(axis=0), p_strain=p_strain,
                             periodic_changes=changes,
                             z_bins=centres, p_z=p_z, count_z=count, thresholds=thresholds,
                             sizes=bins, n_s_rigid=density(rigid_sizes),
-                            n_s_stressed=density(stressed_sizes))
+                            n_s_stressed=density(stressed_sizes), z_c=z_c, dz=tuple(dz_values),
+                            n_s_dz=np.array([density(*dz_chunks[d]) for d in dz_values]).reshape(len(dz_values), -1))
 

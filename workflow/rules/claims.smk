@@ -38,24 +38,19 @@ def _claims_inputs(w):
     rs = _claims_runs(w)
     dims = list(SYSTEMS)
     perc = _claims_percolation(w)
-    zc_runs = []
-    if perc:
-        s = SYSTEMS["2d"]
-        zc_runs = [RUN.format(scene=w.scene, dim="2d", N=s["N"], phi=fmt_phi(_cluster_phi()), seed=seed)
-                   for seed in section_seeds("rigidity", "2d")]
+    fig = FIG.format(scene=w.scene)
+    at = (perc[SYSTEMS["2d"]["N"]][SYSTEMS["2d"]["phi"].index(_cluster_phi())][1] if perc else None)
     return {
         "series": [r[4] for r in rs],
         "forces": [f for r in rs for f in r[5].values()],
-        "ensemble": [FIG.format(scene=w.scene) + f"ensemble_{d}.csv" for d in dims],
-        "dem": [FIG.format(scene=w.scene) + f"dem_{d}.csv" for d in dims],
-        "table1": [FIG.format(scene=w.scene) + "force_distributions_3d.csv"] if "3d" in dims else [],
-        "stress_correlation": [FIG.format(scene=w.scene) + "stress_correlation_3d.csv"] if "3d" in dims else [],
+        "ensemble": [fig + f"ensemble_{d}.csv" for d in dims],
+        "dem": [fig + f"dem_{d}.csv" for d in dims],
+        "table1": [fig + "force_distributions_3d.csv"] if "3d" in dims else [],
+        "stress_correlation": [fig + "stress_correlation_3d.csv"] if "3d" in dims else [],
         "percolation": [d + name for entries in perc.values() for _, d, _ in entries
                         for name in ("percolation_strain.csv", "percolation_z.csv")],
-        "cluster_sizes": [perc[SYSTEMS["2d"]["N"]][SYSTEMS["2d"]["phi"].index(_cluster_phi())][1]
-                          + "cluster_sizes.csv"] if perc else [],
-        "zc_rigidity": [r + "/rigidity.h5" for r in zc_runs],
-        "zc_series": [r + "/series.csv" for r in zc_runs],
+        "cluster_sizes_dz": [at + "cluster_sizes_dz.csv"] if at else [],
+        "critical_z": [at + "critical_z.json"] if at else [],
     }
 
 

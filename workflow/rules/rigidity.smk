@@ -46,6 +46,8 @@ rule percolation:
         strain="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_strain.csv",
         z="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_z.csv",
         sizes="results/{scene}/2d/N{N}/phi{phi}/percolation/cluster_sizes.csv",
+        sizes_dz="results/{scene}/2d/N{N}/phi{phi}/percolation/cluster_sizes_dz.csv",
+        critical="results/{scene}/2d/N{N}/phi{phi}/percolation/critical_z.json",
         thresholds="results/{scene}/2d/N{N}/phi{phi}/percolation/thresholds.json",
         periodic="results/{scene}/2d/N{N}/phi{phi}/percolation/periodic_correction.json",
     log:

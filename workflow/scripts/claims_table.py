@@ -1,13 +1,13 @@
 # Snakemake script: the claims table (analysis.observables.claims): reads the runs' series
 # and force files and the figure tables, calls all_claims, writes CSV and Markdown.
 import csv
+import json
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.figures.common import write_csv
 from analysis.io.atomic import atomic_path
-from analysis.io.rigidity_file import read_rigidity
 from analysis.observables.claims import COLUMNS, Run, all_claims, as_rows, markdown
 from analysis.observables.force_series import force_series
 from analysis.observables.strain_series import read_series_csv
@@ -35,9 +35,8 @@ claims = all_claims(
     stress_correlation=table(inp.stress_correlation[0]) if inp.stress_correlation else [],
     dem={d: table(p) for d, p in zip(dims, inp.dem)},
     percolation=percolation,
-    z_c_configurations=[(read_rigidity(r)[1], read_series_csv(s))
-                        for r, s in zip(inp.zc_rigidity, inp.zc_series)],
-    cluster_sizes=read_series_csv(inp.cluster_sizes[0]) if inp.cluster_sizes else None,
+    critical_z=json.loads(open(inp.critical_z[0]).read()) if inp.critical_z else None,
+    cluster_sizes_dz=read_series_csv(inp.cluster_sizes_dz[0]) if inp.cluster_sizes_dz else None,
     z_curve_phi=par.z_curve_phi, cluster_phi=par.cluster_phi, rigidity_step=par.rigidity_step)
 write_csv(snakemake.output.csv, COLUMNS, as_rows(claims))
 with atomic_path(snakemake.output.md) as tmp:
