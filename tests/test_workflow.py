@@ -234,7 +234,7 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
         rows = list(csv.DictReader(fh))
     families = {row["key"] for row in rows}
     assert families >= {"z_at_jamming", "gamma_J", "lower_limit_3d_inf", "lower_limit_2d_inf", "lower_limit_2d_1",
-                        "z_curve", "steady_z", "alpha_mean", "d_ns", "table1", "stability", "anisotropy",
+                        "z_curve", "steady_z", "alpha_mean", "d_ns", "table1", "stability", "marginal_strain", "z_windows", "anisotropy",
                         "stress_correlation", "rigid_before_z3", "stress_at_jamming", "intermediate_phase",
                         "z_c_rigid", "z_c_stressed", "z_convention", "mean_z_c", "cluster_exponent", "dem"}
     # both 3D sizes (the system's N = 64 and its further size N = 32) have their rows

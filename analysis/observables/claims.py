@@ -33,6 +33,7 @@ from analysis.observables.jamming import (
     isostatic_transition,
     jamming_transition,
 )
+from analysis.observables.stability import marginal_strain
 from analysis.rigidity.percolation_stats import first_crossing
 
 AGREES, DIFFERS, UNDECIDED = "agrees", "differs", "not decidable at this size"
@@ -399,6 +400,50 @@ def table1_claims(table, n_configurations):
     return out
 
 
+def marginal_claims(windows, z_windows, runs, N):
+    """Fig. 4(b): the marginal strain (from which theta > 1/gamma_g - 2 in every later strain
+    window) at the BCM jamming strain, per density; Fig. 4(f) in the paper's Z windows:
+    unstable below Z = D + 1 = 4, stable above (``windows``, ``z_windows``: the
+    marginal-stability figure's tables, 3D)."""
+    out = []
+    groups = _groups(runs, dim=3, N=N)
+    by_phi = {}
+    for r in windows:
+        by_phi.setdefault(round(float(r["phi"]), 3), []).append(r)
+    for phi, rows in sorted(by_phi.items()):
+        rows = sorted(rows, key=lambda r: float(r["strain_lo"]))
+        g = marginal_strain([float(r["strain_lo"]) for r in rows], [float(r["stable"]) for r in rows])
+        rs = [r for r in groups.get(phi, []) if "inf" in r.forces]
+        if not rs:
+            continue
+        gj = jamming_strains(rs, "inf")[0]
+        width = float(np.median([float(r["strain_hi"]) - float(r["strain_lo"]) for r in rows]))
+        d = Estimate(g - gj.value, gj.error, gj.n if np.isfinite(g) else 0, gj.n_runs)
+        out.append(_claim("marginal_strain", "Fig. 4(b)",
+                          f"marginal strain minus BCM jamming strain, 3D N = {N}, phi = {phi:g}", 0.0, d,
+                          value_verdict(d, 0.0, width), "value",
+                          f"marginal strain {g:.3g} (lower end of its strain window), gamma_J {gj.text()}; "
+                          f"resolution: the median window width", width))
+    for r in z_windows:
+        lo, hi = float(r["z_window_lo"]), float(r["z_window_hi"])
+        theta, te = float(r["theta"]), float(r["theta_error"])
+        gg, ge = float(r["gamma_g"]), float(r["gamma_g_error"])
+        n = int(float(r["n_frames"]))
+        margin = theta - (1 / gg - 2) if gg > 0 else float("nan")
+        err = math.sqrt(te ** 2 + (ge / gg ** 2) ** 2) if gg > 0 else float("nan")
+        est = Estimate(margin, err, n if np.isfinite(margin) else 0, n)
+        stable_expected = lo >= 4.0 - 1e-9
+        verdict = order_verdict(est if stable_expected else Estimate(-est.value, est.error, est.n, est.n_runs))
+        window = f"[{lo:g}, {hi:g})" if np.isfinite(hi) else f"[{lo:g}, SS]"
+        out.append(_claim("z_windows", "Fig. 4(e), 4(f), S5",
+                          f"theta - (1/gamma_g - 2) in the Z_all window {window}, 3D N = {N}, "
+                          f"phi = {float(r['phi']):g}", "> 0" if stable_expected else "< 0 (before jamming)",
+                          est, verdict, "order",
+                          f"{int(float(r['n_solved']))} of {n} frames with forces; strain "
+                          f"{float(r['strain_lo']):.3g}-{float(r['strain_hi']):.3g}; gamma_g {gg:.3g}"))
+    return out
+
+
 def saturation_strain(strain, values, fraction=SATURATION):
     """First strain where ``values`` reach ``fraction`` of their plateau (median of the
     last third of the finite values); NaN if there is no positive plateau."""
@@ -589,12 +634,12 @@ def markdown(claims, title):
     return "\n".join(lines) + "\n"
 
 
-def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlation, dem,
+def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlation, dem, windows, z_windows,
                percolation, critical_z, cluster_sizes_dz, z_curve_phi, cluster_phi,
                rigidity_step):
     """Every row of the claims table.  ``runs``: Run of every configuration (every N of each
     system); ``ensemble``, ``dem``: {dim: figure table rows}; ``table1``,
-    ``stress_correlation``: 3D figure table rows; ``percolation``: {N: {phi: (P vs strain,
+    ``stress_correlation``, ``windows``, ``z_windows``: 3D figure table rows; ``percolation``: {N: {phi: (P vs strain,
     P vs Z, configurations)}} (2D); ``critical_z``, ``cluster_sizes_dz``: the percolation
     command's critical_z.json and cluster_sizes_dz.csv at ``cluster_phi`` (2D, the
     system's N)."""
@@ -612,6 +657,8 @@ def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlat
         out += ensemble_claims(ensemble[3], 3, PAPER["lower_limit_3d_inf"][0])
     if table1:
         out += table1_claims(table1, n_configurations)
+    if windows or z_windows:
+        out += marginal_claims(windows, z_windows, runs, max(N for d, N in sizes if d == 3))
     if stress_correlation:
         out += stress_correlation_claims(stress_correlation, z_curve_phi)
     for N, by_phi in sorted(percolation.items(), reverse=True):

@@ -4,12 +4,17 @@ Extended modes: theta > 1/gamma_g - 2.  Buckling (local) modes: theta_b > 1 - 2 
 ``strain_windows`` splits one density's frames, in strain order, into windows of equal
 frame count (each labelled with its strain and Z range, as the paper's Fig. 4(e)); the
 marginal strain is the lower end of the first window from which the extended-mode
-criterion holds in every later window.
+criterion holds in every later window.  ``z_windows`` groups frames by their Z instead,
+as the paper's own windows ([3, 4], [4, 4.3], [4.3, 5], [5, SS] at phi = 0.61, SI S5);
+``window_statistics`` gives one window's force and gap exponents.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
+
+from analysis.observables.force_distribution import force_distribution
+from analysis.observables.pair_correlation import gap_statistics
 
 
 @dataclass(frozen=True)
@@ -72,3 +77,20 @@ def marginal_strain(window_start, stable):
         if ok[k:].all():
             return float(start[k])
     return float("nan")
+
+
+def z_windows(z, edges):
+    """Index arrays of the frames with edges[k] <= Z < edges[k + 1], and last of those with
+    Z >= edges[-1] (the paper's steady-state window "SS")."""
+    z = np.asarray(z, float)
+    bounds = list(edges) + [np.inf]
+    return [np.flatnonzero((z >= lo) & (z < hi)) for lo, hi in zip(bounds[:-1], bounds[1:])]
+
+
+def window_statistics(label, magnitudes, frames, ranges):
+    """(ForceDistribution of the solutions' force magnitudes, GapStatistics of the network
+    frames, their StabilityRow) of one window; ``ranges``: theta, theta_b, gap fit ranges."""
+    fd = force_distribution(magnitudes, ranges["theta"], ranges["theta_b"])
+    gs = gap_statistics(frames, ranges["gap"])
+    return fd, gs, StabilityRow(label, gs.gamma_g, gs.gamma_g_error, fd.theta.exponent, fd.theta.error,
+                                fd.theta_b.exponent, fd.theta_b.error)

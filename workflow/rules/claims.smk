@@ -47,6 +47,8 @@ def _claims_inputs(w):
         "dem": [fig + f"dem_{d}.csv" for d in dims],
         "table1": [fig + "force_distributions_3d.csv"] if "3d" in dims else [],
         "stress_correlation": [fig + "stress_correlation_3d.csv"] if "3d" in dims else [],
+        "windows": [fig + "marginal_stability_3d.csv"] if "3d" in dims else [],
+        "z_windows": [fig + "marginal_stability_z_3d.csv"] if "3d" in dims else [],
         "percolation": [d + name for entries in perc.values() for _, d, _ in entries
                         for name in ("percolation_strain.csv", "percolation_z.csv")],
         "cluster_sizes_dz": [at + "cluster_sizes_dz.csv"] if at else [],

@@ -98,8 +98,10 @@ DEM = {"mu": 1.0, **{k: v for k, v in config.get("dem", {}).items() if k != "see
 DEM_SHEAR = {k: v for k, v in config.get("dem_shear", {}).items() if k != "seeds"}
 ENSEMBLE = {"strain_min": 0.5, "every": 100, "solutions": 8, **config.get("ensemble", {})}
 METHODS = {"strain_min": 0.5, "every": 250, **config.get("methods", {})}
+# z_windows: the paper's Z windows of Fig. 4(e)/(f) (SI S5, 3D phi = 0.61), beside the strain windows
 DISTRIBUTIONS = {"theta_range": [0.05, 0.7], "theta_b_range": [1e-4, 0.02],
-                 "gap_range": [1e-4, 0.05], "windows": 4, **config.get("distributions", {})}
+                 "gap_range": [1e-4, 0.05], "windows": 4,
+                 "z_windows": {"phi": 0.61, "edges": [3.0, 4.0, 4.3, 5.0]}, **config.get("distributions", {})}
 OVERLAY = {"panels": 4, "seed": None, "phi": None, **config.get("overlay", {})}
 
 # figure -> (systems it is drawn for, scene sections it needs besides systems)

@@ -96,6 +96,7 @@ rule figure_marginal_stability:
     output:
         png=fig_report("marginal_stability"),
         csv=FIG + "marginal_stability_{dim}.csv",
+        z_windows=FIG + "marginal_stability_z_{dim}.csv",
     log:
         FIG_LOG + "marginal_stability_{dim}.log",
     benchmark:
@@ -103,6 +104,8 @@ rule figure_marginal_stability:
     params:
         phis=lambda w: phis_of(w, "forces"),
         windows=DISTRIBUTIONS["windows"],
+        z_windows=lambda w: DISTRIBUTIONS["z_windows"] if w.dim == "3d" else None,
+        z_column=Z_HEADLINE,
         gamma_max=lambda w: aqs_of(w)["gamma_max"],
         ranges={"theta": DISTRIBUTIONS["theta_range"], "theta_b": DISTRIBUTIONS["theta_b_range"],
                 "gap": DISTRIBUTIONS["gap_range"]},

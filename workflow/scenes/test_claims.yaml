@@ -24,6 +24,7 @@ aqs:
   maxiter: 100000
 contacts:
   overlap_min: 0.0
+z_headline: z_all
 forces:
   mu: [.inf, 1.0]
   solutions: 1

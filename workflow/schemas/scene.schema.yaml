@@ -240,6 +240,17 @@ properties:
       theta_b_range: {$ref: "#/definitions/range", description: "f / <f_c> range of theta_b (default [1e-4, 0.02])"}
       gap_range: {$ref: "#/definitions/range", description: "gap h range of gamma_g (default [1e-4, 0.05])"}
       windows: {type: integer, minimum: 1, default: 4, description: "strain windows per density (marginal_stability)"}
+      z_windows:
+        description: >
+          3D: the windows of Z (the z_headline convention) at one density whose exponents
+          marginal_stability writes to marginal_stability_z_3d.csv (default the paper's:
+          phi 0.61, edges [3, 4, 4.3, 5], the last window Z >= 5)
+        type: object
+        additionalProperties: false
+        required: [phi, edges]
+        properties:
+          phi: {$ref: "#/definitions/phi"}
+          edges: {type: array, minItems: 1, items: {type: number, minimum: 0}}
   overlay:
     type: object
     additionalProperties: false

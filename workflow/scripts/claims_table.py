@@ -34,6 +34,8 @@ claims = all_claims(
     table1=table(inp.table1[0]) if inp.table1 else [], n_configurations=n_conf,
     stress_correlation=table(inp.stress_correlation[0]) if inp.stress_correlation else [],
     dem={d: table(p) for d, p in zip(dims, inp.dem)},
+    windows=table(inp.windows[0]) if inp.windows else [],
+    z_windows=table(inp.z_windows[0]) if inp.z_windows else [],
     percolation=percolation,
     critical_z=json.loads(open(inp.critical_z[0]).read()) if inp.critical_z else None,
     cluster_sizes_dz=read_series_csv(inp.cluster_sizes_dz[0]) if inp.cluster_sizes_dz else None,

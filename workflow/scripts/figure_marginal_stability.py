@@ -5,14 +5,11 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures.common import group_by_density
+from analysis.figures.common import group_by_density, write_csv
 from analysis.figures.thresholds import marginal_stability_figure
 from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
-from analysis.observables.force_distribution import (
-    force_distribution,
-    solved_magnitudes,
-)
+from analysis.observables.force_distribution import solved_magnitudes
 from analysis.observables.force_series import force_series
 from analysis.observables.jamming import (
     Transition,
@@ -20,20 +17,25 @@ from analysis.observables.jamming import (
     jamming_transition,
     summarize_transitions,
 )
-from analysis.observables.pair_correlation import gap_statistics
-from analysis.observables.stability import StabilityRow, marginal_strain, strain_windows
+from analysis.observables.stability import TABLE_HEADER, marginal_strain, strain_windows, table_row, window_statistics, z_windows
 from analysis.observables.strain_series import read_series_csv
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]
 ranges = snakemake.params.ranges
+z_column = snakemake.params.z_column
+z_edges = list(snakemake.params.z_windows["edges"]) if snakemake.params.z_windows else []
+MAX_GAP_FRAMES = 40
+z_rows = []
 runs = group_by_density(phis, zip(snakemake.input.forces, snakemake.input.networks, snakemake.input.series))
 by_phi, thresholds = {}, {"BCM jamming, mu = inf": {}, f"Z = D + 1 = {dim + 1}": {}, "marginal": {}}
 for phi, files in runs.items():
     solved = []     # (strain, load-bearing Z, magnitudes of the frame's solutions, network path, frame)
     jam, iso = [], []
+    frame_z = []    # (Z, strain, network path, frame) of every network frame: the Z windows
     for forces_path, net_path, series_path in files:
         series = read_series_csv(series_path)
+        frame_z += [(z, g, net_path, k) for k, (z, g) in enumerate(zip(series[z_column], series["strain"]))]
         fs = force_series(forces_path)
         jam.append(jamming_transition(fs["strain"], fs["mean_force"]))
         iso.append(isostatic_transition(series["strain"], series["z"], dim))
@@ -50,15 +52,27 @@ for phi, files in runs.items():
         frames = []
         for path in sorted({r[3] for r in rows}):
             frames += read_network(path, frames=sorted(r[4] for r in rows if r[3] == path)).frames
-        fd = force_distribution([m for r in rows for m in r[2]], ranges["theta"], ranges["theta_b"])
-        gs = gap_statistics(frames, ranges["gap"])
+        fd, gs, row = window_statistics(f"{phi:.3f}", [m for r in rows for m in r[2]], frames, ranges)
         strain = [r[0] for r in rows]
         z = [r[1] for r in rows]
         windows.append(dict(strain_lo=min(strain), strain_hi=max(strain), z_lo=min(z), z_hi=max(z),
-                            forces=fd, gaps=gs,
-                            row=StabilityRow(f"{phi:.3f}", gs.gamma_g, gs.gamma_g_error, fd.theta.exponent,
-                                             fd.theta.error, fd.theta_b.exponent, fd.theta_b.error)))
+                            forces=fd, gaps=gs, row=row))
     by_phi[phi] = windows
+    if z_edges and abs(phi - snakemake.params.z_windows["phi"]) < 1e-9:
+        # the paper's own windows: every frame whose Z lies in the window (g(r)), the
+        # solved ones among them (P(f)); at most MAX_GAP_FRAMES frames each for g(r)
+        mags = {(r[3], r[4]): r[2] for r in solved}
+        for lo, hi, idx in zip(z_edges, z_edges[1:] + [float("inf")], z_windows([f[0] for f in frame_z], z_edges)):
+            chosen = [frame_z[i] for i in idx]
+            sample = [chosen[i] for i in np.unique(np.linspace(0, len(chosen) - 1, MAX_GAP_FRAMES).astype(int))] if chosen else []
+            frames = []
+            for path in sorted({c[2] for c in sample}):
+                frames += read_network(path, frames=sorted(c[3] for c in sample if c[2] == path)).frames
+            solved_here = [mags[(c[2], c[3])] for c in chosen if (c[2], c[3]) in mags]
+            _, _, row = window_statistics(f"{phi:.3f}", [m for ms in solved_here for m in ms], frames, ranges)
+            strain = [c[1] for c in chosen]
+            z_rows.append([phi, lo, hi, min(strain, default=np.nan), max(strain, default=np.nan), len(chosen),
+                           len(solved_here), *table_row(row)[1:]])
     g = marginal_strain([w["strain_lo"] for w in windows], [w["row"].stable for w in windows])
     thresholds["marginal"][phi] = summarize_transitions(
         [Transition(g, "found") if np.isfinite(g) else Transition(g, "never")])
@@ -66,3 +80,5 @@ for phi, files in runs.items():
 candidates = [phi for phi, ws in by_phi.items() if len(ws) >= 2] or list(by_phi)
 marginal_stability_figure(by_phi, min(candidates), thresholds, dim, snakemake.params.gamma_max,
                           png=snakemake.output.png, table=snakemake.output.csv)
+write_csv(snakemake.output.z_windows, ["phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames",
+                                       "n_solved", *TABLE_HEADER[1:]], z_rows)
