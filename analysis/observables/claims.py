@@ -216,11 +216,6 @@ def _force_step(runs, mu):
     return float(np.median(np.diff(s))) if s.size > 1 else 0.0
 
 
-def _grid_step(values):
-    v = np.sort(np.asarray(values, float))
-    return float(np.min(np.diff(v))) if v.size > 1 else 0.0
-
-
 # ----------------------------------------------------------------------------- claims
 
 def jamming_claims(runs, dim, N, mus):
