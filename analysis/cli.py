@@ -100,6 +100,35 @@ def cmd_import_lammps(args):
     print(f"{args.output}: dim {dim}, N {net.frames[0].n_particles}, {len(net.frames)} frames")
 
 
+def cmd_import(args):
+    from analysis.io.foreign import parse_radius, read_configurations
+    from analysis.io.network import write_network
+
+    meta = _meta(args.meta)
+    check_inputs(args.file)
+    check_outputs([args.output], [args.file])
+    frames = None
+    if args.frames not in (None, "all"):
+        frames = _frame_list(args.frames)
+    net = read_configurations(args.file, fmt=args.format, frames=frames, dim=args.dim,
+                              radius=parse_radius(args.radius), gap=args.gap,
+                              strain_step=args.strain_step, atom_style=args.atom_style)
+    net.attrs.update(meta)
+    write_network(args.output, net)
+    print(f"{args.output}: dim {net.dim}, N {net.frames[0].n_particles}, {len(net.frames)} frames "
+          f"from {net.attrs['source']} {args.file}")
+
+
+def _frame_list(text):
+    """--frames of ``import``: last, or K,K,... (negative counts from the end)."""
+    if text == "last":
+        return [-1]
+    try:
+        return [int(x) for x in text.split(",")]
+    except ValueError:
+        raise OptionError("--frames", text, "all, last or K,K,... (frame indices; -1: the last)") from None
+
+
 def cmd_info(args):
     from analysis.io.network import read_network
     from analysis.observables.contacts import contact_number
@@ -399,6 +428,27 @@ def build_parser():
     s.add_argument("--meta", action="append", metavar="KEY=VALUE",
                    help="metadata stored as root attributes (repeatable)")
     s.set_defaults(func=cmd_import_lammps)
+
+    s = sub.add_parser("import", help="configurations of other codes (GSD, LAMMPS data / dump, XYZ, ...) "
+                                      "-> contact-network HDF5 (gap rule)")
+    s.add_argument("file", help="a file MDAnalysis reads (GSD via the gsd package)")
+    s.add_argument("-o", "--output", required=True, help="network file to write (.h5)")
+    s.add_argument("--format", help="MDAnalysis format (GSD, DATA, LAMMPSDUMP, XYZ, ...; default: "
+                                    "from the extension)")
+    s.add_argument("--frames", default="all", help="all (default), last, or K,K,... (-1: the last)")
+    s.add_argument("--dim", type=int, choices=(2, 3),
+                   help="default: the GSD file's; else 2 if every z is equal")
+    s.add_argument("--radius", help="R for every particle, or TYPE:R,TYPE:R,... (default: the "
+                                    "file's radii, e.g. GSD diameter / 2)")
+    s.add_argument("--gap", type=_option(checks.gap), default=1e-5, metavar="H_C",
+                   help="contact when |r_ij| < (r_i + r_j)(1 + H_C) (default 1e-5, the workflow's)")
+    s.add_argument("--strain-step", type=_option(checks.finite),
+                   help="strain between frames (default: each cell's shear tilt / height)")
+    s.add_argument("--atom-style", help="LAMMPS data files: the atom_style columns, e.g. "
+                                        "'id type x y z' (MDAnalysis's default is 'full')")
+    s.add_argument("--meta", action="append", metavar="KEY=VALUE",
+                   help="metadata stored as root attributes (repeatable)")
+    s.set_defaults(func=cmd_import)
 
     s = sub.add_parser("info", help="validate a file and summarise what it holds")
     s.add_argument("file")

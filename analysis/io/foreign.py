@@ -1,0 +1,228 @@
+"""Configurations from other codes into contact networks: HOOMD-blue GSD files, LAMMPS
+data and dump files, XYZ and whatever else MDAnalysis reads, with contacts by the gap
+rule (``python -m analysis import``).
+
+The cells accepted are the sheared cells of this package (Lees-Edwards, docs/file_format.md):
+the lattice vectors a = (Lx, 0, 0), b = (0, Ly, 0), c = (t, 0, Lz) in 3D (t: the xz tilt)
+and a = (Lx, 0), b = (t, Ly) in 2D (t: the xy tilt).  Any other tilt is refused.
+
+* GSD: the box is read from the file with the ``gsd`` library. HOOMD's tilt factors are
+  fractions of the box lengths, so t = xz Lz (3D) or xy Ly (2D). MDAnalysis's own GSD
+  box takes the arc-cosines of the tilt factors as angles, which is exact only for an
+  unsheared box, so it is not used. The dimension comes from ``configuration.dimensions``.
+* LAMMPS data files: the atom style is read from the "Atoms # STYLE" line write_data
+  writes (or given as columns, ``--atom-style``); with a diameter column (atom_style
+  sphere) the radii are read from it.
+* Every other format: the box is MDAnalysis's triclinic matrix. Entries that must vanish
+  may be nonzero by rounding (MDAnalysis keeps the box in single precision); they are
+  accepted up to 1e-5 of the box lengths.
+
+MDAnalysis holds positions in single precision: positions are exact to ~1e-7 of the box
+(the gap rule at h_c = 1e-5 is unaffected). The package's own LAMMPS dumps are imported
+in double precision by ``import-lammps``.
+"""
+
+from pathlib import Path
+
+import numpy as np
+
+from analysis.io import checks
+from analysis.io.arrays import make_network, network_frame
+from analysis.io.network import NetworkFormatError
+
+# file extension -> MDAnalysis format name
+FORMATS = {".gsd": "GSD", ".data": "DATA", ".lmp": "DATA", ".dump": "LAMMPSDUMP",
+           ".lammpstrj": "LAMMPSDUMP", ".xyz": "XYZ", ".pdb": "PDB", ".gro": "GRO"}
+ZERO_TILT = 1e-5          # |entry| / box length below which a tilt entry counts as 0
+
+
+def _fail(path, message):
+    raise NetworkFormatError(f"{path}: {message}")
+
+
+def file_format(path, fmt=None):
+    """The MDAnalysis format name of ``path``: ``fmt`` if given, else from the extension."""
+    if fmt:
+        return fmt.upper()
+    ext = Path(path).suffix.lower()
+    if ext not in FORMATS:
+        _fail(path, f"format unknown from the extension {ext!r}: give --format (one of "
+                    f"{sorted(set(FORMATS.values()))} or any MDAnalysis format)")
+    return FORMATS[ext]
+
+
+# the Atoms columns of the LAMMPS atom styles a granular data file is written in (LAMMPS
+# read_data docs); "Atoms # sphere" in a file written by write_data names its style
+DATA_STYLES = {"sphere": "id type diameter density x y z", "atomic": "id type x y z",
+               "bond": "id resid type x y z", "molecular": "id resid type x y z",
+               "charge": "id type charge x y z", "full": "id resid type charge x y z"}
+
+
+def data_style(path):
+    """The atom style named by the "Atoms # STYLE" line of a LAMMPS data file (or None)."""
+    with open(path, errors="replace") as fh:
+        for line in fh:
+            if line.strip().startswith("Atoms"):
+                _, _, comment = line.partition("#")
+                return comment.strip().split()[0] if comment.strip() else None
+    return None
+
+
+def data_diameters(path, columns):
+    """Per-atom diameters of a LAMMPS data file whose Atoms columns include 'diameter',
+    in atom-ID order (the order MDAnalysis keeps)."""
+    names = columns.split()
+    rows, inside = [], False
+    with open(path, errors="replace") as fh:
+        for line in fh:
+            text = line.split("#")[0].strip()
+            if line.strip().startswith("Atoms"):
+                inside = True
+                continue
+            if inside and text and text[0].isalpha():        # the next section
+                break
+            if inside and text:
+                rows.append(text.split())
+    try:
+        ids = np.array([int(r[names.index("id")]) for r in rows])
+        diameter = np.array([float(r[names.index("diameter")]) for r in rows])
+    except (ValueError, IndexError):
+        _fail(path, f"its Atoms section does not have the columns {columns!r}")
+    return diameter[np.argsort(ids, kind="stable")]
+
+
+def _universe(path, fmt, atom_style):
+    import MDAnalysis as mda
+    kwargs = {"atom_style": atom_style} if fmt == "DATA" and atom_style else {}
+    try:
+        return mda.Universe(str(path), format=fmt, topology_format=fmt, **kwargs)
+    except Exception as err:   # MDAnalysis raises many types for an unreadable file
+        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        _fail(path, f"not a {fmt} file MDAnalysis can read ({first[:200]})")
+
+
+def gsd_box(path, index):
+    """(box_lengths (3,), tilts xy, xz, yz as displacements, dimensions) of one GSD frame."""
+    import gsd.hoomd
+    with gsd.hoomd.open(str(path), "r") as traj:
+        c = traj[index].configuration
+        lx, ly, lz, xy, xz, yz = (float(v) for v in c.box)
+        return np.array([lx, ly, lz]), (xy * ly, xz * lz, yz * lz), int(c.dimensions)
+
+
+def matrix_box(matrix):
+    """(box_lengths (3,), tilts xy, xz, yz) of a triclinic matrix (rows a, b, c); refuses a
+    cell whose a is not along x or whose b is not in the xy plane."""
+    m = np.asarray(matrix, float)
+    lengths = np.array([m[0, 0], m[1, 1], m[2, 2]])
+    scale = float(np.max(np.abs(lengths)))
+    if abs(m[0, 1]) > ZERO_TILT * scale or abs(m[0, 2]) > ZERO_TILT * scale or abs(m[1, 2]) > ZERO_TILT * scale:
+        raise ValueError("its first vector is not along x or its second not in the xy plane")
+    return lengths, (m[1, 0], m[2, 0], m[2, 1])
+
+
+def sheared_cell(lengths, tilts, dim, where):
+    """(box_lengths (dim,), box_tilt) of this package's convention, or a one-line refusal."""
+    xy, xz, yz = tilts
+    if dim == 3:
+        bad = [(name, t, L) for name, t, L in (("xy", xy, lengths[1]), ("yz", yz, lengths[2]))
+               if abs(t) > ZERO_TILT * L]
+        shear = xz
+    else:
+        bad = []
+        shear = xy
+    if bad:
+        name, t, L = bad[0]
+        raise NetworkFormatError(f"{where}: the cell has an {name} tilt of {t:.6g} (box length {L:.6g}); "
+                                 f"only the {'xz' if dim == 3 else 'xy'} tilt of simple shear is supported "
+                                 f"(Lees-Edwards, docs/file_format.md)")
+    if not np.all(np.asarray(lengths[:dim]) > 0):
+        raise NetworkFormatError(f"{where}: box lengths {list(lengths[:dim])}: expected > 0 (a periodic box)")
+    return np.asarray(lengths[:dim], float), float(shear)
+
+
+def parse_radius(text):
+    """--radius: one number (every particle), or TYPE:R,TYPE:R,... (per particle type)."""
+    if text is None:
+        return None
+    if ":" not in text:
+        return checks.finite(text, "--radius")
+    table = {}
+    for item in text.split(","):
+        name, sep, value = item.partition(":")
+        if not sep or not name.strip():
+            raise checks.OptionError("--radius", text, "R, or TYPE:R,TYPE:R,... (e.g. 1:0.5,2:0.7)")
+        table[name.strip()] = checks.finite(value, "--radius")
+    return table
+
+
+def _radii(u, radius, path, atom_style=None):
+    if radius is None and atom_style and "diameter" in atom_style.split():
+        r = 0.5 * data_diameters(path, atom_style)
+        if r.size != u.atoms.n_atoms:
+            _fail(path, f"{r.size} diameters in the Atoms section, {u.atoms.n_atoms} atoms")
+    elif radius is None:
+        if not hasattr(u.atoms, "radii"):
+            _fail(path, "the file has no particle radii (GSD diameter, a LAMMPS sphere data file): "
+                        "give --radius R or --radius TYPE:R,...")
+        r = np.asarray(u.atoms.radii, float)
+    elif isinstance(radius, dict):
+        types = np.asarray(u.atoms.types).astype(str)
+        missing = sorted(set(types) - set(radius))
+        if missing:
+            _fail(path, f"particle types {missing[:5]} have no radius in --radius (it has {sorted(radius)})")
+        r = np.array([radius[t] for t in types], float)
+    else:
+        r = np.full(u.atoms.n_atoms, float(radius))
+    if not np.all(np.isfinite(r) & (r > 0)):
+        k = int(np.flatnonzero(~(np.isfinite(r) & (r > 0)))[0])
+        _fail(path, f"particle {k} has radius {r[k]}: expected a positive number")
+    return r
+
+
+def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=1e-5,
+                        strain_step=None, atom_style=None):
+    """A validated Network of the configurations in ``path`` (frames: indices, default all;
+    radius: None (the file's), a number or {type: R}; strain of frame k: k * strain_step,
+    or, without it, the cell's shear tilt over its height)."""
+    fmt = file_format(path, fmt)
+    gap = checks.gap(gap, "gap")
+    if fmt == "DATA" and atom_style is None:
+        style = data_style(path)
+        atom_style = DATA_STYLES.get(style)
+        if style and atom_style is None:
+            _fail(path, f"atom style {style!r}: give its Atoms columns with --atom-style")
+    u = _universe(path, fmt, atom_style)
+    n_frames = len(u.trajectory)
+    indices = list(range(n_frames)) if frames is None else [k + n_frames if k < 0 else k for k in frames]
+    bad = [k for k in indices if not 0 <= k < n_frames]
+    if bad:
+        _fail(path, f"frame {bad[0]} requested; the file has frames 0..{n_frames - 1}")
+    r = _radii(u, radius, path, atom_style if fmt == "DATA" else None)
+    out = []
+    for k in indices:
+        ts = u.trajectory[k]
+        where = f"{path}: frame {k}"
+        if fmt == "GSD":
+            lengths, tilts, file_dim = gsd_box(path, k)
+        else:
+            if ts.dimensions is None:
+                _fail(path, f"frame {k} has no periodic box")
+            try:
+                lengths, tilts = matrix_box(ts.triclinic_dimensions)
+            except ValueError as err:
+                raise NetworkFormatError(f"{where}: {err}: not a sheared cell of this package "
+                                         f"(docs/file_format.md)") from None
+            file_dim = None
+        position = np.asarray(ts.positions, float)
+        d = dim or file_dim or (2 if np.ptp(position[:, 2]) == 0 else 3)
+        box_lengths, tilt = sheared_cell(lengths, tilts, d, where)
+        height = box_lengths[-1]
+        strain = k * strain_step if strain_step is not None else tilt / height
+        out.append(network_frame(position[:, :d], r, box_lengths, tilt, gap=gap, strain=strain, where=where))
+    strains = [f.strain for f in out]
+    if strain_step is None and np.any(np.diff(strains) < 0):
+        _fail(path, "the cells' shear (tilt / height) does not grow from frame to frame (a Lees-Edwards "
+                    "cell flips its tilt): give --strain-step, the strain between frames")
+    return make_network(out, gap=gap, source=f"{fmt} file", source_file=str(path),
+                        source_frames=np.asarray(indices, np.int64))
