@@ -129,21 +129,87 @@ def _frame_list(text):
         raise OptionError("--frames", text, "all, last or K,K,... (frame indices; -1: the last)") from None
 
 
+def _file_format(path):
+    """The root attribute 'format' of an HDF5 file of this package (None if it has none)."""
+    import h5py
+    try:
+        with h5py.File(path, "r") as h5:
+            fmt = h5.attrs.get("format")
+    except (OSError, ValueError, TypeError) as err:
+        raise NetworkFormatError(f"{path}: cannot open as HDF5 ({err})") from None
+    return fmt.decode() if isinstance(fmt, bytes) else fmt
+
+
 def cmd_info(args):
+    """Validate any file the package writes and summarise it: a network (per frame: contacts,
+    Z_all = 2C/N and the (D+1)-core Z with its rattlers), a force file (status, <f_c>,
+    residual), a rigidity file (clusters, over-constrained discs, percolation) or a
+    backbone file (status, size, rounds)."""
+    import h5py
+
+    from analysis.io.backbone_file import read_backbone
+    from analysis.io.force_file import read_forces
+    from analysis.io.rigidity_file import read_rigidity
+
+    check_inputs(args.file)
+    if Path(args.file).suffix.lower() == ".csv" and not h5py.is_hdf5(args.file):   # series, percolation tables
+        from analysis.observables.strain_series import read_series_csv
+        table = read_series_csv(args.file)
+        names = list(table.columns)
+        rows = len(table[names[0]]) if names else 0
+        print(f"{args.file}: a table of {rows} rows, columns {', '.join(names)}")
+        return
+    fmt = _file_format(args.file)
+    if fmt in (None, "shearjam-network"):
+        return _info_network(args.file)
+    readers = {"shearjam-forces": read_forces, "shearjam-rigidity": read_rigidity,
+               "shearjam-backbone": read_backbone}
+    if fmt not in readers:
+        raise NetworkFormatError(f"{args.file}: root attribute 'format' = {fmt!r}, expected one of "
+                                 f"{['shearjam-network', *readers]}")
+    attrs, frames = readers[fmt](args.file)
+    shown = {k: v for k, v in attrs.items() if k not in ("format", "version")}
+    print(f"{args.file}: {fmt} v{attrs.get('version')}, {len(frames)} frames")
+    print("  " + ", ".join(f"{k}={v}" for k, v in sorted(shown.items())))
+    if fmt == "shearjam-forces":
+        print(f"  {'frame':>5} {'network':>7} {'strain':>10} {'status':>18} {'<f_c>':>10} {'rel.resid':>10}")
+        for k, f in enumerate(frames):
+            mean = float(np.mean(f["mean_force"])) if len(f["mean_force"]) else float("nan")
+            print(f"  {k:>5} {f['network_frame']:>7} {f['strain']:>10.5g} {f['attrs']['status']:>18} "
+                  f"{mean:>10.4g} {f['attrs']['rel_residual']:>10.2g}")
+    elif fmt == "shearjam-rigidity":
+        print(f"  {'frame':>5} {'network':>7} {'strain':>10} {'clusters':>8} {'largest':>8} "
+              f"{'overconstr.':>11} {'rigid all':>9} {'stressed all':>12}")
+        for k, f in enumerate(frames):
+            a = f["attrs"]
+            print(f"  {k:>5} {f['network_frame']:>7} {f['strain']:>10.5g} {a['n_clusters']:>8} "
+                  f"{a['largest_cluster']:>8} {a['n_overconstrained']:>11} {bool(a['percolates_rigid_all'])!s:>9} "
+                  f"{bool(a['percolates_stressed_all'])!s:>12}")
+    else:
+        print(f"  {'frame':>5} {'network':>7} {'strain':>10} {'status':>18} {'particles':>9} "
+              f"{'contacts':>8} {'rounds':>6}")
+        for k, f in enumerate(frames):
+            a = f["attrs"]
+            print(f"  {k:>5} {f['network_frame']:>7} {f['strain']:>10.5g} {a['status']:>18} "
+                  f"{a['n_particles']:>9} {a['n_contacts']:>8} {a.get('rounds', 0):>6}")
+
+
+def _info_network(path):
     from analysis.io.network import read_network
     from analysis.observables.contacts import contact_number
 
-    check_inputs(args.file)
-    net = read_network(args.file)
-    print(f"{args.file}: shearjam-network v{net.attrs.get('version')}, dim {net.dim}, "
+    net = read_network(path)
+    print(f"{path}: shearjam-network v{net.attrs.get('version')}, dim {net.dim}, "
           f"{len(net.frames)} frames, N {net.frames[0].n_particles}")
     meta = {k: v for k, v in net.attrs.items() if k not in ("format", "version", "dim")}
     if meta:
         print("  " + ", ".join(f"{k}={v}" for k, v in sorted(meta.items())))
-    print(f"  {'frame':>5} {'strain':>10} {'contacts':>9} {'Z':>8} {'rattlers':>8}")
+    print("  Z_all = 2C/N; Z and rattlers: the (D+1)-core (particles with < D + 1 contacts "
+          "removed iteratively)")
+    print(f"  {'frame':>5} {'strain':>10} {'contacts':>9} {'Z_all':>8} {'Z':>8} {'rattlers':>8}")
     for k, f in enumerate(net.frames):
         zc = contact_number(f.n_particles, f.contacts, net.dim)
-        print(f"  {k:>5} {f.strain:>10.5g} {f.n_contacts:>9} {zc.z:>8.4f} {zc.n_rattlers:>8}")
+        print(f"  {k:>5} {f.strain:>10.5g} {f.n_contacts:>9} {zc.z_all:>8.4f} {zc.z:>8.4f} {zc.n_rattlers:>8}")
 
 
 def cmd_series(args):
@@ -450,7 +516,8 @@ def build_parser():
                    help="metadata stored as root attributes (repeatable)")
     s.set_defaults(func=cmd_import)
 
-    s = sub.add_parser("info", help="validate a file and summarise what it holds")
+    s = sub.add_parser("info", help="validate any file the package writes (network, forces, rigidity, "
+                                    "backbone, CSV tables) and summarise it")
     s.add_argument("file")
     s.set_defaults(func=cmd_info)
 

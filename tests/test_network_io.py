@@ -127,3 +127,26 @@ def test_import_of_bad_dump_leaves_no_output(tmp_path):
     r = run_cli("import-lammps", atoms, contacts, "-o", out, "--dim", 2)
     assert r.returncode == 2 and "truncated" in r.stderr and str(atoms) in r.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["atoms.dump", "contacts.dump", "steps.txt"]
+
+
+def test_info_describes_every_file_kind_the_package_writes(tmp_path):
+    """info validates and summarises a network, the force, rigidity and backbone files made
+    from it and a series table; an HDF5 file of another kind is refused."""
+    from tests.networks import triangular_lattice
+    net = tmp_path / "lattice.h5"
+    write_network(net, Network(dim=2, frames=[triangular_lattice()]))
+    made = {"forces": tmp_path / "f.h5", "rigidity": tmp_path / "r.h5", "backbone": tmp_path / "b.h5",
+            "series": tmp_path / "s.csv"}
+    for command, out in made.items():
+        assert run_cli(command, net, "-o", out).returncode == 0
+    expected = {net: "shearjam-network", made["forces"]: "shearjam-forces", made["rigidity"]: "shearjam-rigidity",
+                made["backbone"]: "shearjam-backbone", made["series"]: "a table of 1 rows"}
+    for path, name in expected.items():
+        r = run_cli("info", path)
+        assert r.returncode == 0 and name in r.stdout, r.stderr
+    # the triangular lattice is jammed at mu = inf: the force file's frame is solved
+    assert "solved" in run_cli("info", made["forces"]).stdout
+    with h5py.File(tmp_path / "other.h5", "w") as h5:
+        h5.attrs["format"] = "someone-else"
+    r = run_cli("info", tmp_path / "other.h5")
+    assert r.returncode == 2 and "someone-else" in r.stderr
