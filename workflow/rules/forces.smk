@@ -11,11 +11,11 @@ rule forces:
     benchmark:
         RUN + "/benchmarks/forces_mu{mu}.tsv"
     params:
-        method=lambda w: stage_settings(w.scene, "forces").get("method", "dual"),
-        coulomb=lambda w: stage_settings(w.scene, "forces").get("coulomb", "exact"),
-        tol=lambda w: stage_settings(w.scene, "forces").get("tol", 1e-10),
-        solutions=lambda w: stage_settings(w.scene, "forces").get("solutions", 1),
-        every=lambda w: stage_settings(w.scene, "forces").get("every", 1),
+        method=lambda w: stage_settings(w.scene, "forces", w.dim).get("method", "dual"),
+        coulomb=lambda w: stage_settings(w.scene, "forces", w.dim).get("coulomb", "exact"),
+        tol=lambda w: stage_settings(w.scene, "forces", w.dim).get("tol", 1e-10),
+        solutions=lambda w: stage_settings(w.scene, "forces", w.dim).get("solutions", 1),
+        every=lambda w: stage_settings(w.scene, "forces", w.dim).get("every", 1),
     shell:
         "python -m analysis forces {input} -o {output} --mu {wildcards.mu}"
         " --method {params.method} --coulomb {params.coulomb} --tol {params.tol}"

@@ -15,6 +15,8 @@ systems:
     seeds: 4
     sizes:
       - {N: 256, seeds: 8}  # the paper's small 3D size: finite size of gamma_J and Z
+    forces: {every: 20}     # BCM every 0.01 of strain: near gamma_J one N = 2000 solution
+                            # takes up to a minute (measured: 13-53 s at phi 0.61)
   2d:
     N: 2000                 # the paper's 2D size for percolation (300 configurations there)
     phi: [0.79, 0.80, 0.81, 0.82, 0.83]
@@ -38,7 +40,7 @@ aqs:
 contacts:
   gap: 1.0e-5
 z_headline: z_all
-forces:                     # BCM every 10th step: strain 0.005 (3D), 0.01 (2D)
+forces:                     # BCM every 10th step (2D: strain 0.01; 3D above: every 20th, 0.01)
   mu: [.inf, 1.0]
   method: dual
   solutions: 1

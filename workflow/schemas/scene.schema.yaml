@@ -424,6 +424,16 @@ definitions:
         properties:
           dgamma: {type: number, exclusiveMinimum: 0, maximum: 0.1}
           gamma_max: {type: number, exclusiveMinimum: 0}
+      forces:
+        description: >
+          this system's own force-balance frame spacing, over the scene's forces.every (the
+          claims scene: every 20th step in 3D N = 2000, where a solution near the jamming
+          strain takes up to a minute, every 10th in 2D)
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        properties:
+          every: {type: integer, minimum: 1}
       sizes:
         description: >
           further system sizes at the same densities and settings, each with its own seeds:
