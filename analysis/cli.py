@@ -119,6 +119,47 @@ def cmd_import(args):
           f"from {net.attrs['source']} {args.file}")
 
 
+def cmd_export(args):
+    from analysis.io.backbone_file import read_backbone
+    from analysis.io.export import write_gsd, write_vtk
+    from analysis.io.force_file import read_forces
+    from analysis.io.network import read_network, read_strains
+    from analysis.io.rigidity_file import read_rigidity
+    from analysis.observables.force_network import frame_record
+
+    given = {"forces": args.forces, "backbone": args.backbone, "rigidity": args.rigidity}
+    given = {k: v for k, v in given.items() if v}
+    check_inputs(args.network, *given.values())
+    out = Path(args.output)
+    if args.format == "vtk" and out.exists() and not out.is_dir():
+        raise OptionError("-o", str(out), "a directory (--format vtk writes one .vtu per frame and kind)")
+    if args.format == "ovito":
+        check_outputs([out], [args.network, *given.values()])
+    readers = {"forces": read_forces, "backbone": read_backbone, "rigidity": read_rigidity}
+    results = {kind: {f["network_frame"]: f for f in readers[kind](path)[1]} for kind, path in given.items()}
+    _, _, strains = read_strains(args.network)
+    indices = _parse_frames(args.frames, len(strains), args.network)
+    for kind, frames in results.items():       # each exported frame must be in every result file
+        missing = [k for k in indices if k not in frames]
+        if missing and args.frames == "all":
+            indices = [k for k in indices if k in frames]
+        elif missing:
+            raise NetworkFormatError(f"{given[kind]}: has no frame for network frame {missing[0]} "
+                                     f"(it has {sorted(frames)[:8]}...)")
+    if not indices:
+        raise NetworkFormatError(f"{args.network}: no frame is in every result file given")
+    net = read_network(args.network, frames=indices)
+    records = [frame_record(frame, *(results[kind][k] if kind in results else None
+                                     for kind in ("forces", "backbone", "rigidity")),
+                            solution=args.solution, where=(given, k))
+               for k, frame in zip(indices, net.frames)]
+    if args.format == "ovito":
+        write_gsd(out, records)
+    else:
+        write_vtk(out, records)
+    print(f"{out}: {len(records)} frames, {args.format} ({', '.join(given) or 'the network only'})")
+
+
 def _frame_list(text):
     """--frames of ``import``: last, or K,K,... (negative counts from the end)."""
     if text == "last":
@@ -515,6 +556,22 @@ def build_parser():
     s.add_argument("--meta", action="append", metavar="KEY=VALUE",
                    help="metadata stored as root attributes (repeatable)")
     s.set_defaults(func=cmd_import)
+
+    s = sub.add_parser("export", help="a network and its forces, backbone, rigidity -> OVITO (GSD) or "
+                                      "ParaView (VTK .vtu + .pvd)")
+    s.add_argument("network")
+    s.add_argument("--forces", help="force file of this network (per contact f_n, |f_t|, |F_c|, load_bearing)")
+    s.add_argument("--backbone", help="backbone file of this network (per contact and particle: backbone)")
+    s.add_argument("--rigidity", help="rigidity file of this network (2D; per disc: rigidity class, cluster)")
+    s.add_argument("--frames", default="all",
+                   help="all (the frames every given file has), last, every:K or K,K,... (default all)")
+    s.add_argument("--solution", type=_option(lambda v, name: checks.count(v, name, minimum=0)), default=0,
+                   help="which stored solution of the force file (default 0)")
+    s.add_argument("--format", required=True, choices=("ovito", "vtk"),
+                   help="ovito: one GSD file (bond properties under log/bonds/); vtk: a directory of "
+                        ".vtu files with particles.pvd and contacts.pvd")
+    s.add_argument("-o", "--output", required=True, help="the .gsd file (ovito) or a directory (vtk)")
+    s.set_defaults(func=cmd_export)
 
     s = sub.add_parser("info", help="validate any file the package writes (network, forces, rigidity, "
                                     "backbone, CSV tables) and summarise it")

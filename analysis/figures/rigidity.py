@@ -5,6 +5,7 @@ S11-S13), and pictures of the force network on the rigid clusters (Fig. 5(c), S1
 import numpy as np
 
 from analysis.figures.common import pyplot, save_figure
+from analysis.rigidity.clusters import disc_classes, in_large_cluster
 
 FLAGS = (("rigid", "all", "-"), ("rigid", "one", ":"), ("stressed", "all", "--"), ("stressed", "one", "-."))
 
@@ -83,11 +84,9 @@ def overlay_figure(panels, png, table):
     rows = []
     for ax, p in zip(axes[0], panels):
         f, rig, force = p["frame"], p["rigidity"], p["force"]
-        cluster = rig["site_cluster"]
-        sizes = np.bincount(cluster[cluster >= 0]) if (cluster >= 0).any() else np.zeros(1, int)
-        big = cluster >= 0
-        big[big] = sizes[cluster[big]] >= 5
-        color = np.where(rig["overconstrained"], "tab:blue", np.where(big, "tab:green", "orange"))
+        classes = disc_classes(rig["site_cluster"], rig["overconstrained"])
+        big = in_large_cluster(rig["site_cluster"])
+        color = np.array(["orange", "tab:green", "tab:blue"])[classes]     # floppy, rigid, over-constrained
         ax.add_collection(PatchCollection([Circle(x, r) for x, r in zip(f.position, f.radius)],
                                           facecolor=color, edgecolor="none", alpha=0.9))
         strong = np.zeros(f.n_contacts, bool)

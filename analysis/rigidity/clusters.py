@@ -171,3 +171,25 @@ def sliding_contacts(force_normal, force_tangential, mu, rtol=1e-9):
     fn = np.asarray(force_normal, float)
     ft = np.linalg.norm(np.asarray(force_tangential, float), axis=-1)
     return (fn > 0) & (ft >= mu * fn * (1 - rtol))
+
+
+# The paper's Fig. 5(c): discs of rigid clusters smaller than 5 count as floppy.
+SMALL_CLUSTER = 5
+FLOPPY, RIGID, OVERCONSTRAINED = 0, 1, 2
+
+
+def in_large_cluster(site_cluster, min_size=SMALL_CLUSTER):
+    """Per disc: is it in a rigid cluster of at least ``min_size`` discs?"""
+    cluster = np.asarray(site_cluster)
+    big = cluster >= 0
+    if big.any():
+        sizes = np.bincount(cluster[big])
+        big[big] = sizes[cluster[big]] >= min_size
+    return big
+
+
+def disc_classes(site_cluster, overconstrained, min_size=SMALL_CLUSTER):
+    """Per disc: OVERCONSTRAINED (2), RIGID (1, in a rigid cluster of >= ``min_size``
+    discs) or FLOPPY (0), from a rigidity frame's ``site_cluster`` and ``overconstrained``."""
+    big = in_large_cluster(site_cluster, min_size)
+    return np.where(np.asarray(overconstrained, bool), OVERCONSTRAINED, np.where(big, RIGID, FLOPPY))

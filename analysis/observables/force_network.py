@@ -1,0 +1,66 @@
+"""A network frame with its results, as the per-particle and per-contact arrays a viewer
+shows (the records of ``analysis.io.export``).
+
+Per contact, from a force file (one stored solution, ``solution``): ``force_normal``
+f_n, ``force_tangential`` |f_t|, ``force`` |F_c| and ``load_bearing`` (1 where |F_c| >
+LOAD_BEARING x the solution's scale, as the statistics count it). An unjammed frame has
+F = 0; a frame whose balance failed has NaN forces. From a backbone file: ``backbone``
+(1 where the contact is in the load-bearing backbone). Per particle: ``contacts`` (its
+contact count); from a rigidity file (2D): ``rigidity`` (0 floppy or in a rigid cluster
+of fewer than 5 discs, 1 rigid, 2 over-constrained, as the paper's Fig. 5(c)) and
+``rigid_cluster`` (its cluster's index, -1 none); from a backbone file ``backbone``.
+"""
+
+import numpy as np
+
+from analysis.forces.ensemble import LOAD_BEARING
+from analysis.io.network import NetworkFormatError
+from analysis.rigidity.clusters import disc_classes
+
+
+def _matching(result, frame, path, index):
+    contacts = np.asarray(result["contacts"]).reshape(-1, 2)
+    if contacts.shape != frame.contacts.shape or not np.array_equal(contacts, frame.contacts):
+        raise NetworkFormatError(f"{path}: frame for network frame {index} has {len(contacts)} contacts that "
+                                 f"are not the network's {frame.n_contacts}: not made from this network")
+
+
+def force_arrays(result, frame, solution=0):
+    """Per-contact force arrays of one force-file frame."""
+    C = frame.n_contacts
+    normal = np.asarray(result["normal"]).reshape(-1, C)
+    status = result["attrs"]["status"]
+    if normal.shape[0] == 0:
+        value = 0.0 if status == "unjammed" else np.nan
+        zero = np.full(C, value)
+        return {"force_normal": zero, "force_tangential": zero, "force": zero,
+                "load_bearing": np.zeros(C, np.int64)}
+    k = min(int(solution), normal.shape[0] - 1)
+    fn = normal[k]
+    ft = np.linalg.norm(np.asarray(result["tangential"]).reshape(normal.shape[0], C, -1)[k], axis=1)
+    mag = np.hypot(fn, ft)
+    scale = float(np.asarray(result["scale"]).reshape(-1)[k])
+    return {"force_normal": fn, "force_tangential": ft, "force": mag,
+            "load_bearing": (mag > LOAD_BEARING * scale).astype(np.int64)}
+
+
+def frame_record(frame, forces=None, backbone=None, rigidity=None, solution=0, where=("", 0)):
+    """One export record: the network frame and, where given, its result frames (dicts of
+    read_forces / read_backbone / read_rigidity) for the same network frame."""
+    path, index = where
+    particle = {"contacts": np.bincount(frame.contacts.ravel(), minlength=frame.n_particles).astype(np.int64)}
+    contact = {}
+    if forces is not None:
+        _matching(forces, frame, path.get("forces", ""), index)
+        contact.update(force_arrays(forces, frame, solution))
+    if backbone is not None:
+        _matching(backbone, frame, path.get("backbone", ""), index)
+        contact["backbone"] = np.asarray(backbone["contact"]).astype(np.int64)
+        particle["backbone"] = np.asarray(backbone["particle"]).astype(np.int64)
+    if rigidity is not None:
+        _matching(rigidity, frame, path.get("rigidity", ""), index)
+        particle["rigidity"] = disc_classes(rigidity["site_cluster"], rigidity["overconstrained"]).astype(np.int64)
+        particle["rigid_cluster"] = np.asarray(rigidity["site_cluster"]).astype(np.int64)
+    return {"position": frame.position, "radius": frame.radius, "box_lengths": frame.box_lengths,
+            "box_tilt": frame.box_tilt, "strain": frame.strain, "contacts": frame.contacts,
+            "branch": frame.branch, "particle": particle, "contact": contact}
