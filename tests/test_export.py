@@ -84,3 +84,11 @@ def test_results_of_another_network_and_bad_outputs_are_refused(tmp_path, lattic
     (tmp_path / "afile").write_text("")
     r = run_cli("export", lattice_files["network"], "--format", "vtk", "-o", tmp_path / "afile")
     assert r.returncode == 2 and "directory" in r.stderr
+
+
+def test_showcase_frames_are_before_at_and_after_the_jump():
+    from analysis.observables.force_network import showcase_frames
+    strain = np.linspace(0, 1, 11)
+    force = np.where(strain >= 0.4, 1.0, 0.0)
+    assert showcase_frames(strain, force) == [3, 4, 10]
+    assert showcase_frames(strain, np.zeros(11)) == [10]          # never jams: the last frame only

@@ -25,7 +25,7 @@ pytestmark = pytest.mark.slow
 SCENES = sorted(p.stem for p in (ROOT / "workflow/scenes").glob("*.yaml"))
 FIGURE_NAMES = ("z_stress", "force_strain", "phase_diagram", "force_distributions", "marginal_stability",
                 "ensemble", "anisotropy", "stress_correlation", "methods", "percolation", "overlay",
-                "dem", "dem_shear", "backbone")
+                "dem", "dem_shear", "backbone", "force_network")
 
 
 def snakemake(cwd, *args):
@@ -102,7 +102,8 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
 
 
 def test_test_scene_builds_every_figure_and_table_1(test_scene_run):
-    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d"}
+    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d",
+            "force_network": "3d"}
     for fig in FIGURE_NAMES:
         for dim in ("2d", "3d"):
             if only.get(fig, dim) != dim:
@@ -330,7 +331,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     assert counts["lammps_init"] == counts["lammps_aqs"] == n_runs
     needs_network = "z_stress" in cfg["figures"] or "forces" in cfg or "rigidity" in cfg
     assert counts.get("import_network", 0) == (n_runs if needs_network else 0)
-    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d"}
+    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d",
+            "force_network": "3d"}
     for fig in FIGURE_NAMES:
         drawn = [d for d in cfg["systems"] if only.get(fig, d) == d] if fig in cfg["figures"] else []
         assert counts.get(f"figure_{fig}", 0) == len(drawn), fig

@@ -191,3 +191,52 @@ def methods_figure(by_method, dim, png, table):
     fig.suptitle(f"{dim}D the paper's null-space method vs direct minimisation (steady state, mu = inf)")
     save_figure(plt, fig, png, table, ["method", "phi", "mean_force", "rel_residual_unpolished",
                                  "rel_residual_polished", "statuses"], rows)
+
+
+def force_network_figure(records, labels, png, table):
+    """3D force networks of one run (a panel per record): contacts with |F_c| > <|F_c|> as
+    lines of width ~ f_n / <f_n> (red), the other backbone contacts thin (grey), contacts
+    outside the backbone faint (blue), drawn from x_i to x_i + branch; the box outline."""
+    plt = pyplot()
+    n = len(records)
+    fig = plt.figure(figsize=(5.0 * n, 5.2), constrained_layout=True)
+    rows = []
+    for k, (rec, label) in enumerate(zip(records, labels)):
+        ax = fig.add_subplot(1, n, k + 1, projection="3d")
+        c = rec["contact"]
+        force = np.asarray(c.get("force", np.zeros(len(rec["contacts"]))), float)
+        backbone = np.asarray(c.get("backbone", np.zeros(len(rec["contacts"]))), bool)
+        start = np.asarray(rec["position"])[rec["contacts"][:, 0]]
+        seg = np.stack([start, start + np.asarray(rec["branch"])], axis=1)
+        loaded = np.nan_to_num(force) > 0
+        mean = float(force[loaded].mean()) if loaded.any() else 0.0
+        strong = loaded & (force > mean)
+        weak = backbone & ~strong
+        idle = ~backbone & ~strong             # contacts no admissible solution loads
+        from mpl_toolkits.mplot3d.art3d import Line3DCollection
+        if idle.any():
+            ax.add_collection3d(Line3DCollection(seg[idle], colors="tab:blue", linewidths=0.3, alpha=0.3))
+        if weak.any():
+            ax.add_collection3d(Line3DCollection(seg[weak], colors="0.6", linewidths=0.4, alpha=0.5))
+        if strong.any():
+            fn = np.asarray(c["force_normal"], float)[strong]
+            ax.add_collection3d(Line3DCollection(seg[strong], colors="tab:red",
+                                                 linewidths=0.6 + 1.6 * fn / fn.mean(), alpha=0.9))
+        L, t = rec["box_lengths"], rec["box_tilt"]
+        corners = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], float)
+        corners = corners * L + np.outer(corners[:, 2], [t, 0, 0])
+        for a, b in ((0, 1), (0, 2), (1, 3), (2, 3), (4, 5), (4, 6), (5, 7), (6, 7), (0, 4), (1, 5), (2, 6), (3, 7)):
+            ax.plot(*corners[[a, b]].T, color="k", lw=0.5)
+        ax.set_xlim(min(0, t), L[0] + max(0, t))
+        ax.set_ylim(0, L[1])
+        ax.set_zlim(0, L[2])
+        ax.set_box_aspect((L[0] + abs(t), L[1], L[2]))
+        ax.set_axis_off()
+        ax.set_title(f"{label}: strain {rec['strain']:.3f}\n{int(strong.sum())} strong of "
+                     f"{int(loaded.sum())} loaded contacts; backbone {int(backbone.sum())}", fontsize=8)
+        rows.append([label, rec["strain"], len(rec["contacts"]), int(loaded.sum()), int(strong.sum()),
+                     int(backbone.sum()), mean])
+    fig.suptitle("3D force network (BCM mu = inf): red |F_c| > <|F_c|> (width ~ f_n), grey the rest of "
+                 "the load-bearing backbone, faint blue contacts no solution loads", fontsize=9)
+    save_figure(plt, fig, png, table, ["frame", "strain", "contacts", "load_bearing", "strong", "backbone",
+                                       "mean_force"], rows)

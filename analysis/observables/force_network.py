@@ -44,10 +44,10 @@ def force_arrays(result, frame, solution=0):
             "load_bearing": (mag > LOAD_BEARING * scale).astype(np.int64)}
 
 
-def frame_record(frame, forces=None, backbone=None, rigidity=None, solution=0, where=("", 0)):
+def frame_record(frame, forces=None, backbone=None, rigidity=None, solution=0, where=None):
     """One export record: the network frame and, where given, its result frames (dicts of
     read_forces / read_backbone / read_rigidity) for the same network frame."""
-    path, index = where
+    path, index = where or ({}, 0)      # (result file paths by kind, network frame): for messages
     particle = {"contacts": np.bincount(frame.contacts.ravel(), minlength=frame.n_particles).astype(np.int64)}
     contact = {}
     if forces is not None:
@@ -64,3 +64,17 @@ def frame_record(frame, forces=None, backbone=None, rigidity=None, solution=0, w
     return {"position": frame.position, "radius": frame.radius, "box_lengths": frame.box_lengths,
             "box_tilt": frame.box_tilt, "strain": frame.strain, "contacts": frame.contacts,
             "branch": frame.branch, "particle": particle, "contact": contact}
+
+
+def showcase_frames(strain, mean_force):
+    """Indices (into a force series) of the frame just before the BCM jamming strain, the
+    jamming strain itself and the last frame (the steady state); fewer when the run never
+    jams or is jammed from the first frame."""
+    from analysis.observables.jamming import jamming_transition
+    strain = np.asarray(strain, float)
+    t = jamming_transition(strain, mean_force)
+    last = len(strain) - 1
+    if t.kind != "found":
+        return [last]
+    at = int(np.flatnonzero(strain == t.strain)[0])
+    return sorted({max(at - 1, 0), at, last})

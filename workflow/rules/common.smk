@@ -103,6 +103,7 @@ DISTRIBUTIONS = {"theta_range": [0.05, 0.7], "theta_b_range": [1e-4, 0.02],
                  "gap_range": [1e-4, 0.05], "windows": 4,
                  "z_windows": {"phi": 0.61, "edges": [3.0, 4.0, 4.3, 5.0]}, **config.get("distributions", {})}
 OVERLAY = {"panels": 4, "seed": None, "phi": None, **config.get("overlay", {})}
+FORCE_NETWORK = {"seed": None, "phi": None, **config.get("force_network", {})}
 
 # figure -> (systems it is drawn for, scene sections it needs besides systems)
 FIGURES = {
@@ -118,6 +119,7 @@ FIGURES = {
     "percolation": (("2d",), ("rigidity",)),
     "backbone": (("3d", "2d"), ("backbone", "forces")),
     "overlay": (("2d",), ("rigidity", "forces")),
+    "force_network": (("3d",), ("forces", "backbone")),
     "dem": (("3d", "2d"), ()),
     "dem_shear": (("3d", "2d"), ()),
     "accuracy": (("3d",), ("accuracy", "forces", "rigidity")),
@@ -351,6 +353,8 @@ def scene_targets():
         if fig == "backbone" and not set(backbone_mus()) <= set(scene_mus()):
             raise ValueError(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
                              f"{backbone_mus()}: each must be in forces.mu {scene_mus()}")
+        if fig == "force_network" and ("inf" not in scene_mus() or "inf" not in backbone_mus()):
+            raise ValueError(f"scene {SCENE}: the force_network figure needs mu = inf in forces.mu and backbone.mu")
         if fig == "overlay" and "inf" not in scene_mus():
             raise ValueError(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
         if fig == "accuracy":        # one figure for the whole sweep (3D and 2D runs)

@@ -247,3 +247,32 @@ rule figure_backbone:
         gamma_max=lambda w: aqs_of(w)["gamma_max"],
     script:
         "../scripts/figure_backbone.py"
+
+
+def _force_network_run(w):
+    """The 3D run of the force-network figure: force_network.phi / seed, or phi 0.61 (the
+    nearest density) and the first seed with both force and backbone files."""
+    s = SYSTEMS["3d"]
+    phi = FORCE_NETWORK["phi"] if FORCE_NETWORK["phi"] is not None else min(s["phi"], key=lambda p: abs(p - 0.61))
+    both = [x for x in section_seeds("forces", "3d") if x in section_seeds("backbone", "3d")]
+    seed = FORCE_NETWORK["seed"] if FORCE_NETWORK["seed"] is not None else (both or s["seeds"])[0]
+    if phi not in s["phi"] or seed not in both:
+        raise ValueError(f"scene {SCENE}: force_network phi {phi} / seed {seed} is not a 3D run with force "
+                         f"and backbone files (phi {s['phi']}, seeds {both})")
+    return RUN.format(scene=w.scene, dim="3d", N=s["N"], phi=fmt_phi(phi), seed=seed)
+
+
+rule figure_force_network:
+    input:
+        network=lambda w: _force_network_run(w) + "/network.h5",
+        forces=lambda w: _force_network_run(w) + "/forces_muinf.h5",
+        backbone=lambda w: _force_network_run(w) + "/backbone_muinf.h5",
+    output:
+        png=fig_report("force_network"),
+        csv=FIG + "force_network_{dim}.csv",
+    log:
+        FIG_LOG + "force_network_{dim}.log",
+    wildcard_constraints:
+        dim="3d",
+    script:
+        "../scripts/figure_force_network.py"

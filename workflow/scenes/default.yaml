@@ -4,7 +4,7 @@ scene: default
 description: Every figure of the paper at reduced size, 3D (N=256) and 2D (N=1000), AQS + BCM + rigidity + DEM.
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
           anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear,
-          backbone]
+          backbone, force_network]
 systems:
   3d:
     N: 256

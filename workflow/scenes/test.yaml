@@ -3,7 +3,7 @@ scene: test
 description: Tiny end-to-end check (N=64 3D, N=64 2D, 2 seeds, 12 strain steps).
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
           anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear,
-          backbone]
+          backbone, force_network]
 systems:
   3d:
     N: 64

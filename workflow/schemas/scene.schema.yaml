@@ -18,7 +18,7 @@ properties:
     items:
       enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
              ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
-             dem_shear, accuracy, protocol, backbone, claims]
+             dem_shear, accuracy, protocol, backbone, claims, force_network]
     description: >
       Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
       numbers; docs/results.md's figure table says what each shows and which paper figure it
@@ -259,6 +259,13 @@ properties:
       phi: {$ref: "#/definitions/phi"}
       seed: {type: integer, minimum: 1}
       panels: {type: integer, minimum: 1, maximum: 8, default: 4}
+  force_network:
+    type: object
+    additionalProperties: false
+    description: which 3D run the force_network figure draws (default phi nearest 0.61, the first seed with forces and backbone)
+    properties:
+      phi: {$ref: "#/definitions/phi"}
+      seed: {type: integer, minimum: 1}
   protocol:
     type: object
     additionalProperties: false
