@@ -241,7 +241,7 @@ def test_command_line_writes_the_backbone_file_and_refuses_bad_input(tmp_path):
     assert f["attrs"]["status"] == "solved" and f["attrs"]["n_contacts"] == 8 and f["attrs"]["n_particles"] == 8
     # the chain wraps the box along x (flow), not along y
     assert f["attrs"]["percolates_x_wrapping"] and not f["attrs"]["percolates_y_wrapping"]
-    bad = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bad.h5", "--mu", "0")
+    bad = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bad.h5", "--mu", "-1")
     assert bad.returncode == 2 and "--mu" in bad.stderr and not (tmp_path / "bad.h5").exists()
 
 

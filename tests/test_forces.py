@@ -421,7 +421,14 @@ def test_friction_sets_and_projection():
         ok = fr.distance(q) == 0
         assert np.all(np.linalg.norm(q[ok] - f[k], axis=1) >= np.linalg.norm(p[k] - f[k]) - 1e-12)
     with pytest.raises(ValueError):
-        Friction(2, 0.0)
+        Friction(2, -0.5)
+    # mu = 0: the projection onto the ray f_t = 0, f_n >= 0, and its distance
+    for dim in (2, 3):
+        g = rng.normal(size=(500, dim))
+        p0 = project_cone(g, 0.0)
+        np.testing.assert_array_equal(p0[:, 0], np.maximum(g[:, 0], 0.0))
+        assert np.all(p0[:, 1:] == 0.0)
+        np.testing.assert_allclose(Friction(dim, 0.0).distance(g), np.linalg.norm(g - p0, axis=1), atol=1e-12)
     # lab-frame round trip of the network format's force datasets
     basis = contact_basis(fcc_lattice(2))
     F = rng.normal(size=3 * basis.n_contacts)
@@ -567,3 +574,58 @@ def test_auto_preconditions_large_2d_networks_only():
     assert sol.iterations < 200
     with pytest.raises(ValueError, match="precondition"):
         ForceBalance(big, mu=1.0, precondition="ilu")
+
+
+# ----------------------------------------------------------------------------- mu = 0
+
+@pytest.mark.parametrize("make", [triangular_lattice, fcc_lattice])
+@pytest.mark.parametrize("method", ["dual", "cone", "cvxpy", "nullspace", "direct"])
+def test_frictionless_crystal_balances_with_normal_forces_only(make, method):
+    """mu = 0: a compressed crystal balances with f_n >= 0 and no tangential force, by
+    every method, to machine precision."""
+    r = frame_forces(make(), mu=0.0, method=method)
+    assert r.status == "solved"
+    assert np.abs(r.tangential).max() == 0.0 and r.normal.min() >= 0.0 and r.normal.mean() > 0
+    assert r.per_solution["rel_residual"].max() < 1e-9
+
+
+def test_frictionless_balance_agrees_with_the_frictionless_minimiser(tmp_path):
+    """The AQS packings are frictionless soft spheres, so LAMMPS's own minimiser is an
+    independent judge of frictionless jamming. At 3D phi = 0.63 (below phi_J ~ 0.64,
+    N = 80), the frames it leaves at a finite energy are jammed and the others have zero
+    energy (~1e-15). BCM at mu = 0 must find a solution exactly in the first kind, and the
+    backbone must be non-empty exactly there. At mu = inf, every frame has a solution."""
+    from analysis.forces.backbone import backbone
+    from tests.conftest import aqs_run
+    d = aqs_run(tmp_path, 3, 80, 0.63, 1)
+    net = import_lammps(d / "atoms.dump", d / "contacts.dump", d / "steps.txt", 3)
+    jammed, unjammed = [], []
+    for f in net.frames:
+        frictionless = frame_forces(f, mu=0.0)
+        (jammed if f.energy > 1e-10 else unjammed).append(f)
+        assert (frictionless.status == "solved") == (f.energy > 1e-10), (f.strain, f.energy, frictionless.status)
+        assert (backbone(f, mu=0.0).contact.sum() > 0) == (f.energy > 1e-10)
+    assert jammed and unjammed
+    assert all(frame_forces(f, mu=float("inf")).status == "solved" for f in unjammed)
+
+
+def test_frictionless_packing_compressed_above_phi_j_is_jammed_at_mu_0(tmp_path):
+    """3D phi = 0.70 > phi_J: the quenched packing is jammed without friction, and its
+    load-bearing contacts are at least isostatic for frictionless spheres (Z >= 2D)."""
+    from tests.conftest import aqs_run
+    d = aqs_run(tmp_path, 3, 64, 0.70, 1, dgamma=0.05, gamma_max=0.05)
+    frame = import_lammps(d / "atoms.dump", d / "contacts.dump", d / "steps.txt", 3).frames[0]
+    for method in ("dual", "cone"):
+        r = frame_forces(frame, mu=0.0, method=method)
+        assert r.status == "solved" and np.abs(r.tangential).max() == 0.0
+        assert r.per_solution["z_load_bearing"].min() >= 6.0
+
+
+def test_mu_0_on_the_command_line(tmp_path):
+    net = tmp_path / "lattice.h5"
+    write_network(net, Network(dim=2, frames=[triangular_lattice()]))
+    r = run_cli("forces", net, "-o", tmp_path / "f.h5", "--mu", "0")
+    assert r.returncode == 0, r.stderr
+    assert read_forces(tmp_path / "f.h5")[1][0]["attrs"]["status"] == "solved"
+    r = run_cli("forces", net, "-o", tmp_path / "g.h5", "--mu", "-0.1")
+    assert r.returncode == 2 and ">= 0" in r.stderr

@@ -163,7 +163,7 @@ def test_a_mutated_network_file_is_refused_in_one_line_or_read(tmp_path_factory,
 
 
 BAD_OPTIONS = {
-    "--mu": ["-1", "0", "nan", "-inf", "abc", "", "1e400x"],
+    "--mu": ["-1", "-0.5", "nan", "-inf", "abc", "", "1e400x"],
     "--tol": ["-1", "nan", "0", "2", "inf", "x"],
     "--seed": ["-1", "1.5", "x", "nan"],
     "--solutions": ["0", "-3", "2.5", "x"],

@@ -113,8 +113,8 @@ def _program(M, friction, C):
             sp.hstack([none, tee]),                                # t <= CAP
             sp.hstack([none, -tee])]                               # -t <= 0
     b = [b_F, np.zeros(C), np.full(C, CAP), np.zeros(C)]
-    if np.isfinite(friction.mu) and not friction.is_cone:
-        rows.append(sp.hstack([-pick_fn, sp.csr_matrix((C, C))]))  # -f_n <= 0
+    if np.isfinite(friction.mu) and not friction.is_cone and not friction.frictionless:
+        rows.append(sp.hstack([-pick_fn, sp.csr_matrix((C, C))]))  # -f_n <= 0 (mu = 0's rows have it)
         b.append(np.zeros(C))
     A = sp.vstack(rows).tocsc()
     return A, np.concatenate(b), cones + [clarabel.NonnegativeConeT(A.shape[0] - A_F.shape[0])]

@@ -229,7 +229,7 @@ def contact_norm_mean(F, D, C):
 def _project(F, friction, D, C):
     """Every contact force projected onto its admissible set (component-major)."""
     f = _contacts_view(F, D, C)
-    if friction.is_cone or (D == 2 and np.isfinite(friction.mu)):
+    if friction.is_cone or friction.frictionless or (D == 2 and np.isfinite(friction.mu)):
         from analysis.forces.friction import project_cone
         return project_cone(f, friction.mu).T.ravel()
     if not np.isfinite(friction.mu):
@@ -552,7 +552,7 @@ class ForceBalance:
         checks.choice(precondition, "precondition", ("auto", "amg", "none"))
         tol = checks.tolerance(tol, "tol")
         mu = checks.friction(mu, "mu")
-        if method == "dual" and coulomb == "linear" and basis.dim == 3 and np.isfinite(mu):
+        if method == "dual" and coulomb == "linear" and basis.dim == 3 and np.isfinite(mu) and mu > 0:
             raise checks.OptionError("coulomb", coulomb, "exact with method dual",
                                      "coulomb linear: method dual projects onto the exact cone; the "
                                      "linearised 3D Coulomb set needs method cone (or nullspace, direct)")

@@ -3,6 +3,8 @@
 A contact force in its local basis is ``(f_n, f_t1[, f_t2])``.  The set is a convex cone:
 
 * ``mu = inf``: ``f_n >= 0`` only (the paper's infinite-friction limit; f_t is free);
+* ``mu = 0``: frictionless, ``f_n >= 0`` and ``f_t = 0`` (the interaction of the AQS
+  packings themselves; a polyhedral set, so never the second-order cone);
 * 2D, finite mu: ``|f_t| <= mu f_n``, exactly the two linear inequalities of the paper;
 * 3D, finite mu, ``coulomb="exact"``: the second-order cone ``|f_t| <= mu f_n``;
 * 3D, finite mu, ``coulomb="linear"``: the paper's linearisation
@@ -32,8 +34,12 @@ class Friction:
 
     @property
     def is_cone(self):
-        """True when the set is the exact second-order cone (3D, finite mu)."""
-        return self.dim == 3 and np.isfinite(self.mu) and self.coulomb == "exact"
+        """True when the set is the exact second-order cone (3D, finite mu > 0)."""
+        return self.dim == 3 and np.isfinite(self.mu) and self.mu > 0 and self.coulomb == "exact"
+
+    @property
+    def frictionless(self):
+        return self.mu == 0
 
     @property
     def rows(self):
@@ -41,6 +47,9 @@ class Friction:
         mu = self.mu
         if not np.isfinite(mu):
             return np.eye(self.dim)[:1]
+        if mu == 0:       # f_n >= 0 and each tangential component >= 0 and <= 0
+            e = np.eye(self.dim)
+            return np.vstack([e[:1]] + [row for d in range(1, self.dim) for row in (e[d:d + 1], -e[d:d + 1])])
         if self.dim == 2:
             return np.array([[mu, -1.0], [mu, 1.0]])
         if self.is_cone:
@@ -52,7 +61,7 @@ class Friction:
         """Euclidean distance of each contact force (C, D) to the set (a lower bound
         for the polyhedral 3D set: the largest distance to one of its half-spaces)."""
         f = np.asarray(f, float)
-        if self.is_cone or (self.dim == 2 and np.isfinite(self.mu)):
+        if self.is_cone or self.mu == 0 or (self.dim == 2 and np.isfinite(self.mu)):
             return _cone_distance(f[:, 0], np.linalg.norm(f[:, 1:], axis=1), self.mu)
         A = self.rows
         g = f @ A.T / np.linalg.norm(A, axis=1)
@@ -75,7 +84,7 @@ def _cone_distance(x, r, mu):
     """Distance of (x, r) (r >= 0) to {r <= mu x}: 0 inside, |p| in the polar cone."""
     if not np.isfinite(mu):
         return np.maximum(0.0, -x)
-    inside = r <= mu * x
+    inside = (r <= mu * x) & (x >= 0)      # x >= 0: at mu = 0 the set is the ray f_t = 0
     polar = x + mu * r <= 0
     d = (r - mu * x) / np.sqrt(1.0 + mu * mu)
     return np.where(inside, 0.0, np.where(polar, np.hypot(x, r), d))
@@ -91,7 +100,7 @@ def project_cone(f, mu):
     s = mu * c
     along = x * c + r * s                 # p . e with e = (cos a, sin a), tan a = mu
     out = np.zeros_like(f)
-    inside = r <= mu * x
+    inside = (r <= mu * x) & (x >= 0)      # x >= 0: at mu = 0 the set is the ray f_t = 0
     between = ~inside & (along > 0)
     out[inside] = f[inside]
     unit = np.divide(ft, r[:, None], out=np.zeros_like(ft), where=r[:, None] > 0)

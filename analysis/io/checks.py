@@ -40,10 +40,11 @@ def _int(value, name, expected):
 
 
 def friction(value, name="mu"):
-    """A friction coefficient: a number > 0, or inf (f_n >= 0 only)."""
-    expected = "a friction coefficient > 0 or inf"
+    """A friction coefficient: a number >= 0 (0: frictionless, normal forces only), or inf
+    (f_n >= 0 only)."""
+    expected = "a friction coefficient >= 0 or inf"
     mu = _float(value, name, expected)
-    if not mu > 0:                    # also NaN
+    if not mu >= 0:                   # also NaN
         raise OptionError(name, value, expected)
     return mu
 

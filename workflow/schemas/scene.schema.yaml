@@ -136,9 +136,9 @@ properties:
         uniqueItems: true
         items:
           anyOf:
-            - {type: number, exclusiveMinimum: 0}
+            - {type: number, minimum: 0}
             - {enum: [inf, .inf]}
-        description: friction coefficients; inf imposes f_n >= 0 only (no Coulomb constraint)
+        description: friction coefficients; inf imposes f_n >= 0 only (no Coulomb constraint), 0 normal forces only
       method: {enum: [dual, cone, cvxpy, nullspace, direct], default: dual}
       coulomb: {enum: [exact, linear], default: exact}
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
@@ -161,7 +161,7 @@ properties:
         uniqueItems: true
         items:
           anyOf:
-            - {type: number, exclusiveMinimum: 0}
+            - {type: number, minimum: 0}
             - {enum: [inf, .inf]}
         description: friction coefficients (each must be in forces.mu, for the comparison with BCM)
       every: {type: integer, minimum: 1, default: 1, description: "every k-th frame (and the last)"}
