@@ -96,6 +96,33 @@ def test_lammps_data_file_imports_to_the_network_import_lammps_gives(lammps_runs
     np.testing.assert_allclose(a.branch, b.branch, atol=1e-5)
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_sheared_lammps_frame_written_as_gsd_imports_to_the_network_import_lammps_gives(lammps_runs, tmp_path,
+                                                                                        dim):
+    """The last AQS frame (sheared, past a Lees-Edwards flip) written by the gsd library in
+    HOOMD's convention (tilt factor, box centred on the origin) imports to the contacts and
+    branches import-lammps finds with the same gap rule."""
+    folder = lammps_runs[(dim, 1)]
+    theirs = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim,
+                           gap=1e-5).frames[-1]
+    L, t = theirs.box_lengths, theirs.box_tilt
+    pos = theirs.position - 0.5 * (L if dim == 3 else np.append(L, 0)[:2])    # any periodic image
+    if dim == 2:
+        pos = np.column_stack([pos, np.zeros(len(pos))])
+        box = [L[0], L[1], 1.0, t / L[1], 0.0, 0.0]
+    else:
+        box = [L[0], L[1], L[2], 0.0, t / L[2], 0.0]
+    _write_gsd(tmp_path / "last.gsd", pos, 2 * theirs.radius, box, dimensions=dim)
+    r = run_cli("import", tmp_path / "last.gsd", "-o", tmp_path / "last.h5")
+    assert r.returncode == 0, r.stderr
+    ours = read_network(tmp_path / "last.h5").frames[0]
+    assert abs(t) > 0.01 * L[-1]                     # a sheared cell
+    assert ours.box_tilt == pytest.approx(t, rel=1e-6)
+    assert ours.contacts.tolist() == theirs.contacts.tolist()
+    np.testing.assert_allclose(ours.branch, theirs.branch, atol=1e-5)
+
+
 def test_bad_files_get_one_line_and_no_output(tmp_path):
     (tmp_path / "x.gsd").write_text("not a gsd file\n")
     r = run_cli("import", tmp_path / "x.gsd", "-o", tmp_path / "x.h5")
