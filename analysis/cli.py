@@ -516,6 +516,11 @@ def _option(check):
     return parse
 
 
+def _add_meta(s):
+    s.add_argument("--meta", action="append", metavar="KEY=VALUE",
+                   help="metadata stored as root attributes (repeatable)")
+
+
 def build_parser():
     p = _Parser(prog="python -m analysis", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -532,8 +537,7 @@ def build_parser():
     s.add_argument("--gap", type=_option(checks.gap), metavar="H_C",
                    help="gap rule instead: contact when |r_ij| < (r_i + r_j)(1 + H_C), "
                         "found from the positions over Lees-Edwards images")
-    s.add_argument("--meta", action="append", metavar="KEY=VALUE",
-                   help="metadata stored as root attributes (repeatable)")
+    _add_meta(s)
     s.set_defaults(func=cmd_import_lammps)
 
     s = sub.add_parser("import", help="configurations of other codes (GSD, LAMMPS data / dump, XYZ, ...) "
@@ -553,8 +557,7 @@ def build_parser():
                    help="strain between frames (default: each cell's shear tilt / height)")
     s.add_argument("--atom-style", help="LAMMPS data files: the atom_style columns, e.g. "
                                         "'id type x y z' (MDAnalysis's default is 'full')")
-    s.add_argument("--meta", action="append", metavar="KEY=VALUE",
-                   help="metadata stored as root attributes (repeatable)")
+    _add_meta(s)
     s.set_defaults(func=cmd_import)
 
     s = sub.add_parser("export", help="a network and its forces, backbone, rigidity -> OVITO (GSD) or "
