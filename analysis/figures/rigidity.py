@@ -12,7 +12,8 @@ FLAGS = (("rigid", "all", "-"), ("rigid", "one", ":"), ("stressed", "all", "--")
 
 def percolation_figure(by_phi, showcase, png, table):
     """``by_phi``: {phi: dict(strain=StrainSeries-like columns of percolation_strain.csv,
-    z=..., sizes=...)}; ``showcase``: the density whose P(Z) gets the phase shading."""
+    z=..., sizes=..., sizes_dz=... (optional: cluster_sizes_dz.csv))}; ``showcase``: the
+    density whose P(Z) gets the phase shading and whose n(s) is drawn per dZ."""
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
     (ax_r, ax_s), (ax_z, ax_n) = axes
@@ -57,9 +58,26 @@ def percolation_figure(by_phi, showcase, png, table):
     ax_z.set_xlabel("Z = 2C/N")
     ax_z.set_ylabel("percolation probability (solid rigid, dashed rigid+stress)")
     ax_z.legend(fontsize=6)
+    # Fig. 5(d): n(s) of rigid + stress clusters at dZ = Z_c - Z below each configuration's
+    # own Z_c (its cluster first spanning one direction), for the showcase density
+    dz = by_phi[showcase].get("sizes_dz")
+    if dz is not None:
+        s = np.sqrt(dz["s_low"] * dz["s_high"])
+        cols = [c for c in dz.columns if c.startswith("n_s_dz")]
+        for color, col in zip(plt.cm.plasma(np.linspace(0, 0.8, len(cols))), cols):
+            keep = dz[col] > 0
+            ax_n.loglog(s[keep], dz[col][keep], "s-", ms=3, lw=1.5, color=color,
+                        label=f"$\phi$ = {showcase:.3f} rigid+stress, dZ = {col[6:]}")
+        top = [dz[c][dz[c] > 0] for c in cols if (dz[c] > 0).any()]
+        if top:
+            ref = s[1:max(3, len(s) // 3)]
+            ax_n.loglog(ref, float(np.max(top[0])) * (ref / ref[0]) ** -1.75, color="maroon", lw=1.0,
+                        label="slope -1.75 (the paper)")
     ax_n.set_xlabel("cluster size s (discs)")
-    ax_n.set_ylabel("n(s) per disc (frames near the threshold)")
-    ax_n.legend(fontsize=6)
+    ax_n.set_ylabel("n(s) per disc")
+    ax_n.set_title("circles: near the rigid threshold, per density\nsquares (Fig. 5(d)): rigid+stress "
+                   "clusters at dZ = Z_c - Z below each configuration's Z_c", fontsize=7)
+    ax_n.legend(fontsize=5)
     fig.suptitle("2D rigidity percolation over seeds, extended (3 x 3 Lees-Edwards copies) definition;"
                  " 'all' = x and y, 'one' = x or y")
     save_figure(plt, fig, png, table, ["phi", "axis", "flag", "x", "probability"], rows)

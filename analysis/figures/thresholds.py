@@ -63,7 +63,7 @@ def _loglog_fit(ax, fit, scale, color):
     ax.plot(x, scale * (x / fit.hi) ** fit.exponent, color=color, lw=2.5, alpha=0.5)
 
 
-def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png, table):
+def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png, table, z_windows=()):
     """``by_phi``: {phi: [window dicts: strain_lo, strain_hi, z_lo, z_hi (load-bearing Z),
     forces (ForceDistribution), gaps (GapStatistics), row (StabilityRow)]};
     ``thresholds``: {label: {phi: TransitionSummary}} including the marginal strain."""
@@ -102,6 +102,17 @@ def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png,
         ax_t.plot(lo, bound, "s--", mfc="none", color=color)
         rows += [[phi, w["strain_lo"], w["strain_hi"], w["z_lo"], w["z_hi"], *table_row(w["row"])[1:]]
                  for w in ws]
+    # the paper's own windows (Fig. 4(f), S5): Z (the scene's headline convention) windows
+    zw = [w for w in z_windows if np.isfinite(w["theta"]) and np.isfinite(w["gamma_g"])]
+    if zw:
+        lo = [w["strain_lo"] for w in zw]
+        ax_t.errorbar(lo, [w["theta"] for w in zw], yerr=[w["theta_error"] for w in zw], fmt="*", ms=9,
+                      color="k", capsize=2, label=f"$\\theta$ in Z windows, $\\phi$ = {zw[0]['phi']:.3f}")
+        ax_t.plot(lo, [1 / w["gamma_g"] - 2 for w in zw], "*", ms=9, mfc="none", color="k")
+        for w in zw:
+            top = "SS" if not np.isfinite(w["z_hi"]) else f"{w['z_hi']:g}"
+            ax_t.annotate(f"Z {w['z_lo']:g}-{top}", (w["strain_lo"], w["theta"]), fontsize=6,
+                          xytext=(3, 3), textcoords="offset points")
     ax_t.set_xlabel(r"strain at the window's lower end")
     ax_t.set_ylabel(r"$\theta$ (filled), $1/\gamma_g - 2$ (open, dashed)")
     ax_t.set_title("extended-mode stability: theta > 1/gamma_g - 2", fontsize=9)

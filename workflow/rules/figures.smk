@@ -182,6 +182,7 @@ rule figure_percolation:
         strain=lambda w: [d + "percolation_strain.csv" for d in _percolation_dir(w)],
         z=lambda w: [d + "percolation_z.csv" for d in _percolation_dir(w)],
         sizes=lambda w: [d + "cluster_sizes.csv" for d in _percolation_dir(w)],
+        sizes_dz=lambda w: [d + "cluster_sizes_dz.csv" for d in _percolation_dir(w)],
     output:
         png=fig_report("percolation"),
         csv=FIG + "percolation_{dim}.csv",

@@ -78,7 +78,8 @@ for phi, files in runs.items():
         [Transition(g, "found") if np.isfinite(g) else Transition(g, "never")])
 # the showcase: the lowest density with at least two windows (closest to the transition)
 candidates = [phi for phi, ws in by_phi.items() if len(ws) >= 2] or list(by_phi)
+z_header = ["phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames", "n_solved", *TABLE_HEADER[1:]]
+z_drawn = [dict(zip(z_header, row), z_lo=row[1], z_hi=row[2]) for row in z_rows]
 marginal_stability_figure(by_phi, min(candidates), thresholds, dim, snakemake.params.gamma_max,
-                          png=snakemake.output.png, table=snakemake.output.csv)
-write_csv(snakemake.output.z_windows, ["phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames",
-                                       "n_solved", *TABLE_HEADER[1:]], z_rows)
+                          png=snakemake.output.png, table=snakemake.output.csv, z_windows=z_drawn)
+write_csv(snakemake.output.z_windows, z_header, z_rows)
