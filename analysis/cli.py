@@ -112,7 +112,8 @@ def cmd_import(args):
         frames = _frame_list(args.frames)
     net = read_configurations(args.file, fmt=args.format, frames=frames, dim=args.dim,
                               radius=parse_radius(args.radius), gap=args.gap,
-                              strain_step=args.strain_step, atom_style=args.atom_style)
+                              strain_step=args.strain_step, atom_style=args.atom_style,
+                              radius_column=args.radius_column)
     net.attrs.update(meta)
     write_network(args.output, net)
     print(f"{args.output}: dim {net.dim}, N {net.frames[0].n_particles}, {len(net.frames)} frames "
@@ -551,6 +552,8 @@ def build_parser():
                    help="default: the GSD file's; else 2 if every z is equal")
     s.add_argument("--radius", help="R for every particle, or TYPE:R,TYPE:R,... (default: the "
                                     "file's radii, e.g. GSD diameter / 2)")
+    s.add_argument("--radius-column", help="LAMMPS dump files: the column with the radius (a column "
+                                           "named diameter is halved; default radius or diameter)")
     s.add_argument("--gap", type=_option(checks.gap), default=1e-5, metavar="H_C",
                    help="contact when |r_ij| < (r_i + r_j)(1 + H_C) (default 1e-5, the workflow's)")
     s.add_argument("--strain-step", type=_option(checks.finite),

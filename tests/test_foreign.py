@@ -123,6 +123,23 @@ def test_a_sheared_lammps_frame_written_as_gsd_imports_to_the_network_import_lam
     np.testing.assert_allclose(ours.branch, theirs.branch, atol=1e-5)
 
 
+@pytest.mark.slow
+def test_a_lammps_dump_with_its_own_radius_column_imports_to_the_network_import_lammps_gives(lammps_runs,
+                                                                                           tmp_path):
+    """A dump custom file (id type radius x y z) through MDAnalysis's reader: the radius from
+    its column, the last (sheared) frame, the same contacts as import-lammps."""
+    folder = lammps_runs[(2, 1)]
+    r = run_cli("import", folder / "atoms.dump", "-o", tmp_path / "d.h5", "--frames", "-1")
+    assert r.returncode == 0 and not r.stderr, r.stderr
+    ours = read_network(tmp_path / "d.h5").frames[0]
+    theirs = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", 2,
+                           gap=1e-5).frames[-1]
+    np.testing.assert_allclose(ours.radius, theirs.radius)
+    assert ours.contacts.tolist() == theirs.contacts.tolist()
+    r = run_cli("import", folder / "atoms.dump", "-o", tmp_path / "e.h5", "--radius-column", "sigma")
+    assert r.returncode == 2 and "sigma" in r.stderr and not (tmp_path / "e.h5").exists()
+
+
 def test_bad_files_get_one_line_and_no_output(tmp_path):
     (tmp_path / "x.gsd").write_text("not a gsd file\n")
     r = run_cli("import", tmp_path / "x.gsd", "-o", tmp_path / "x.h5")

@@ -10,6 +10,8 @@ and a = (Lx, 0), b = (t, Ly) in 2D (t: the xy tilt).  Any other tilt is refused.
   fractions of the box lengths, so t = xz Lz (3D) or xy Ly (2D). MDAnalysis's own GSD
   box takes the arc-cosines of the tilt factors as angles, which is exact only for an
   unsheared box, so it is not used. The dimension comes from ``configuration.dimensions``.
+* LAMMPS dump files: the radius comes from the dump's ``radius`` or ``diameter`` column
+  (or the one named by ``--radius-column``), frame by frame.
 * LAMMPS data files: the atom style is read from the "Atoms # STYLE" line write_data
   writes (or given as columns, ``--atom-style``); with a diameter column (atom_style
   sphere) the radii are read from it.
@@ -91,11 +93,34 @@ def data_diameters(path, columns):
     return diameter[np.argsort(ids, kind="stable")]
 
 
+def dump_radii(path, column=None):
+    """Per-frame radii of a LAMMPS dump custom file from its ``radius`` or ``diameter``
+    column (or ``column``), in atom-ID order (the order MDAnalysis keeps); None when the
+    dump has neither."""
+    from analysis.io.lammps_dump import read_dump
+    out = []
+    for frame in read_dump(path):
+        names = frame["columns"]
+        name = column or next((c for c in ("radius", "diameter") if c in names), None)
+        if name is None:
+            return None
+        if name not in names or "id" not in names:
+            _fail(path, f"the dump has no column {name!r} (its columns: {' '.join(names)})")
+        order = np.argsort(frame["data"][:, names.index("id")], kind="stable")
+        r = frame["data"][order, names.index(name)]
+        out.append(0.5 * r if name == "diameter" else r)
+    return out
+
+
 def _universe(path, fmt, atom_style):
+    import warnings
+
     import MDAnalysis as mda
     kwargs = {"atom_style": atom_style} if fmt == "DATA" and atom_style else {}
     try:
-        return mda.Universe(str(path), format=fmt, topology_format=fmt, **kwargs)
+        with warnings.catch_warnings():      # guessed masses, no time step: not ours to fix
+            warnings.simplefilter("ignore")
+            return mda.Universe(str(path), format=fmt, topology_format=fmt, **kwargs)
     except Exception as err:   # MDAnalysis raises many types for an unreadable file
         first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
         _fail(path, f"not a {fmt} file MDAnalysis can read ({first[:200]})")
@@ -181,10 +206,11 @@ def _radii(u, radius, path, atom_style=None):
 
 
 def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=1e-5,
-                        strain_step=None, atom_style=None):
+                        strain_step=None, atom_style=None, radius_column=None):
     """A validated Network of the configurations in ``path`` (frames: indices, default all;
-    radius: None (the file's), a number or {type: R}; strain of frame k: k * strain_step,
-    or, without it, the cell's shear tilt over its height)."""
+    radius: None (the file's), a number or {type: R}; ``radius_column``: a LAMMPS dump's
+    column to read it from (default its ``radius`` or ``diameter``); strain of frame k:
+    k * strain_step, or, without it, the cell's shear tilt over its height)."""
     fmt = file_format(path, fmt)
     gap = checks.gap(gap, "gap")
     if fmt == "DATA" and atom_style is None:
@@ -198,10 +224,16 @@ def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=
     bad = [k for k in indices if not 0 <= k < n_frames]
     if bad:
         _fail(path, f"frame {bad[0]} requested; the file has frames 0..{n_frames - 1}")
-    r = _radii(u, radius, path, atom_style if fmt == "DATA" else None)
+    per_frame = dump_radii(path, radius_column) if fmt == "LAMMPSDUMP" and radius is None else None
+    if radius_column and fmt != "LAMMPSDUMP":
+        _fail(path, f"--radius-column reads a LAMMPS dump's column; this is a {fmt} file")
+    r = _radii(u, radius, path, atom_style if fmt == "DATA" else None) if per_frame is None else None
     out = []
+    import warnings
     for k in indices:
-        ts = u.trajectory[k]
+        with warnings.catch_warnings():      # "no dt information": strains are set below
+            warnings.simplefilter("ignore")
+            ts = u.trajectory[k]
         where = f"{path}: frame {k}"
         if fmt == "GSD":
             lengths, tilts, file_dim = gsd_box(path, k)
@@ -219,7 +251,8 @@ def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=
         box_lengths, tilt = sheared_cell(lengths, tilts, d, where)
         height = box_lengths[-1]
         strain = k * strain_step if strain_step is not None else tilt / height
-        out.append(network_frame(position[:, :d], r, box_lengths, tilt, gap=gap, strain=strain, where=where))
+        radii = per_frame[k] if per_frame is not None else r
+        out.append(network_frame(position[:, :d], radii, box_lengths, tilt, gap=gap, strain=strain, where=where))
     strains = [f.strain for f in out]
     if strain_step is None and np.any(np.diff(strains) < 0):
         _fail(path, "the cells' shear (tilt / height) does not grow from frame to frame (a Lees-Edwards "
