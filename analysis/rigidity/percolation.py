@@ -33,7 +33,6 @@ import scipy.sparse as sp
 from numba import njit
 from scipy.sparse.csgraph import connected_components
 
-DEFINITIONS = ("box", "extended", "wrapping")
 DIAGONAL_SLACK = 0.25   # diagonals: reach within a quarter of the span of each corner
 # directions in the box's lattice coordinates; the diagonals lie in the shear plane (flow x
 # and gradient: y in 2D, z in 3D)
@@ -41,7 +40,6 @@ DIRECTION_VECTORS = {
     2: {"x": (1, 0), "y": (0, 1), "dilative": (1, 1), "compressive": (1, -1)},
     3: {"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1), "dilative": (1, 0, 1), "compressive": (1, 0, -1)},
 }
-DIRECTIONS = tuple(DIRECTION_VECTORS[2])          # the 2D ones (the rigidity analysis)
 
 
 def _spanning(n_nodes, edges, s, tol, scale):
