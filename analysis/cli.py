@@ -149,6 +149,9 @@ def cmd_export(args):
                                      f"(it has {sorted(frames)[:8]}...)")
     if not indices:
         raise NetworkFormatError(f"{args.network}: no frame is in every result file given")
+    if args.format == "vtk":     # every file it will write, checked against the inputs first
+        check_outputs([out / f"{kind}_{k}.vtu" for kind in ("particles", "contacts") for k in range(len(indices))]
+                      + [out / "particles.pvd", out / "contacts.pvd"], [args.network, *given.values()])
     net = read_network(args.network, frames=indices)
     records = [frame_record(frame, *(results[kind][k] if kind in results else None
                                      for kind in ("forces", "backbone", "rigidity")),

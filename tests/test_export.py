@@ -81,6 +81,14 @@ def test_results_of_another_network_and_bad_outputs_are_refused(tmp_path, lattic
     r = run_cli("export", other, "--forces", lattice_files["forces"], "--format", "ovito", "-o", tmp_path / "x.gsd")
     assert r.returncode == 2 and "not made from this network" in r.stderr
     assert not (tmp_path / "x.gsd").exists()
+    # an input inside the output directory under an output's name is not overwritten
+    vdir = tmp_path / "v"
+    vdir.mkdir()
+    inside = vdir / "contacts_0.vtu"
+    inside.write_bytes(lattice_files["network"].read_bytes())
+    r = run_cli("export", inside, "--format", "vtk", "-o", vdir)
+    assert r.returncode == 2 and inside.read_bytes() == lattice_files["network"].read_bytes()
+    assert not (vdir / "particles_0.vtu").exists()
     (tmp_path / "afile").write_text("")
     r = run_cli("export", lattice_files["network"], "--format", "vtk", "-o", tmp_path / "afile")
     assert r.returncode == 2 and "directory" in r.stderr
