@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.forces import methods as force_methods
 from analysis.io import checks
 from analysis.io.checks import OptionError
 from analysis.io.network import NetworkFormatError
@@ -596,10 +597,8 @@ def build_parser():
     s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")
     s.add_argument("--mu", type=_option(checks.friction), default=float("inf"),
                    help="friction coefficient > 0; inf (default) imposes f_n >= 0 only")
-    s.add_argument("--method", choices=("dual", "cone", "cvxpy", "nullspace", "direct"), default="dual",
-                   help="dual (default) and cone: the projection of the guess, by L-BFGS on its "
-                        "dual / by Clarabel; cvxpy: the same projection as a readable cvxpy model; "
-                        "nullspace, direct: the paper's methods")
+    s.add_argument("--method", choices=force_methods.names(), default="dual",
+                   help="; ".join(f"{m}: {force_methods.method_class(m).summary}" for m in force_methods.names()))
     s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
     s.add_argument("--solutions", type=_option(checks.count), default=1, help="independent solutions per frame")

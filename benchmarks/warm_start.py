@@ -34,8 +34,10 @@ sys.path.insert(0, str(ROOT))
 from threadpoolctl import threadpool_limits  # noqa: E402
 
 from analysis.forces import balance  # noqa: E402
+from analysis.forces.methods import dual  # noqa: E402
 from analysis.forces.equilibrium import contact_basis, equilibrium_matrix, max_residual  # noqa: E402
-from analysis.forces.friction import Friction  # noqa: E402
+from analysis.forces.friction import Friction, contact_norm_mean  # noqa: E402
+from analysis.forces.polish import polish  # noqa: E402
 from analysis.io.network import read_network  # noqa: E402
 
 
@@ -77,15 +79,15 @@ def run(path, frames, mu, seed=1):
             M = equilibrium_matrix(basis)
             C = basis.n_contacts
             F0 = balance.random_guess(basis, mu, rng) if mode == "cold-random" else pair_guess(basis, N, mu, seed)
-            F0 = F0 / balance.contact_norm_mean(F0, D, C)
+            F0 = F0 / contact_norm_mean(F0, D, C)
             lam0 = prev[2] if (mode == "warm-pair" and prev is not None) else None
             t0 = time.perf_counter()
             with threadpool_limits(limits=1, user_api="blas"):
-                F, _, nit, state, lam = balance._solve_dual(M, F0, friction, C, lam0=lam0)
+                F, _, nit, state, lam = dual.solve_dual(M, F0, friction, C, lam0=lam0)
                 t1 = time.perf_counter()
-                Fp, res, _, ok, _ = balance.polish(F, M, basis, friction, 1.0)
+                Fp, res, _, ok, _ = polish(F, M, basis, friction, 1.0)
             t2 = time.perf_counter()
-            mean = balance.contact_norm_mean(Fp, D, C)
+            mean = contact_norm_mean(Fp, D, C)
             rows.append({"iterations": nit, "state": state, "solve_s": t1 - t0, "polish_s": t2 - t1,
                          "rel_residual": max_residual(Fp, basis) / mean if mean > 0 else 0.0, "polished": ok})
             pairs = {tuple(p): k for k, p in enumerate(basis.contacts.tolist())}
@@ -93,8 +95,8 @@ def run(path, frames, mu, seed=1):
                 common = [(k, prev[0][p]) for p, k in pairs.items() if p in prev[0]]
                 a = F.reshape(D, C)[:, [k for k, _ in common]]
                 b = prev[1].reshape(D, -1)[:, [k for _, k in common]]
-                cold_g = np.abs(M @ balance._project(F0, friction, D, C)).max()
-                warm_g = np.abs(M @ balance._project(F0 - M.T @ prev[2], friction, D, C)).max()
+                cold_g = np.abs(M @ dual.project_admissible(F0, friction, D, C)).max()
+                warm_g = np.abs(M @ dual.project_admissible(F0 - M.T @ prev[2], friction, D, C)).max()
                 changes.append({"lost": len(prev[0]) - len(common), "gained": C - len(common), "contacts": C,
                                 "rel_change": float(np.linalg.norm(a - b) / np.linalg.norm(b)),
                                 "start_gradient_warm_over_cold": float(warm_g / cold_g)})

@@ -6,6 +6,7 @@ from types import SimpleNamespace
 import h5py
 import numpy as np
 import pytest
+import yaml
 
 from analysis.forces.balance import ForceBalance, null_space_dimension, random_guess
 from analysis.forces.ensemble import frame_forces, mean_pairwise_angle
@@ -21,6 +22,7 @@ from analysis.forces.equilibrium import (
     split,
 )
 from analysis.forces.friction import Friction
+from analysis.io.checks import OptionError
 from analysis.io.force_file import read_forces
 from analysis.io.lammps_dump import import_lammps
 from analysis.io.network import Network, NetworkFormatError, read_network, write_network
@@ -493,7 +495,9 @@ def test_dual_warm_started_from_the_previous_frame_finds_the_same_projection(lam
     """Consecutive AQS frames, both jammed, the second with contacts lost and gained: the
     dual started from the first frame's multipliers converges to the same F as from zero
     (the projection is unique), and both polish to an admissible balanced solution."""
-    from analysis.forces.balance import _solve_dual, contact_norm_mean, polish
+    from analysis.forces.friction import contact_norm_mean
+    from analysis.forces.methods.dual import solve_dual
+    from analysis.forces.polish import polish
 
     folder = lammps_runs[(dim, 1)]
     net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
@@ -508,7 +512,7 @@ def test_dual_warm_started_from_the_previous_frame_finds_the_same_projection(lam
         ba, bb = contact_basis(a), contact_basis(b)
         Ma, Mb = equilibrium_matrix(ba), equilibrium_matrix(bb)
         F0a = random_guess(ba, mu, rng)
-        Fa, _, _, state, lam = _solve_dual(Ma, F0a, friction, ba.n_contacts)
+        Fa, _, _, state, lam = solve_dual(Ma, F0a, friction, ba.n_contacts)
         if state != "converged" or contact_norm_mean(Fa, dim, ba.n_contacts) < 1e-3:
             continue                                   # the first frame must carry force
         # the second frame's guess: the first's on the contacts both have, fresh on the new
@@ -518,8 +522,8 @@ def test_dual_warm_started_from_the_previous_frame_finds_the_same_projection(lam
             if tuple(p) in index:
                 F0b[:, k] = F0a.reshape(dim, -1)[:, index[tuple(p)]]
         F0b = F0b.ravel()
-        cold = _solve_dual(Mb, F0b, friction, bb.n_contacts)
-        warm = _solve_dual(Mb, F0b, friction, bb.n_contacts, lam0=lam)
+        cold = solve_dual(Mb, F0b, friction, bb.n_contacts)
+        warm = solve_dual(Mb, F0b, friction, bb.n_contacts, lam0=lam)
         assert cold[3] == warm[3] == "converged"
         scale = contact_norm_mean(F0b, dim, bb.n_contacts)
         if contact_norm_mean(cold[0], dim, bb.n_contacts) < 1e-3 * scale:
@@ -629,3 +633,57 @@ def test_mu_0_on_the_command_line(tmp_path):
     assert read_forces(tmp_path / "f.h5")[1][0]["attrs"]["status"] == "solved"
     r = run_cli("forces", net, "-o", tmp_path / "g.h5", "--mu", "-0.1")
     assert r.returncode == 2 and ">= 0" in r.stderr
+
+
+# ------------------------------------------------------------------ the method registry
+
+class ConeTwice:
+    """A method added as docs/architecture.md says (a class and a registry line): Clarabel's
+    projection applied to its own answer.  A Euclidean projection is idempotent, so it
+    must return the cone method's answer."""
+
+    summary = "cone, then cone again from its answer"
+    linear_coulomb = True
+
+    def __init__(self, problem):
+        from analysis.forces.methods.cone import Cone
+        self.cone = Cone(problem)
+
+    def solve(self, guess):
+        first = self.cone.solve(guess)
+        if first.failure:
+            return first
+        second = self.cone.solve(first.F)
+        second.iterations += first.iterations
+        return second
+
+
+def test_a_method_is_one_class_and_one_registry_line(monkeypatch):
+    """ForceBalance dispatches through the registry and the CLI's --method lists it; the
+    scene schema names no method (workflow/rules/common.smk checks against the registry)."""
+    from analysis.cli import build_parser
+    from analysis.forces import methods
+
+    monkeypatch.setitem(methods.REGISTRY, "cone-twice", (__name__, "ConeTwice"))
+    basis = contact_basis(zigzag_chain())
+    guess = random_guess(basis, 0.8, np.random.default_rng(5))
+    twice = ForceBalance(basis, mu=0.8, method="cone-twice").solve(guess)
+    once = ForceBalance(basis, mu=0.8, method="cone").solve(guess)
+    assert_valid(twice, basis, 0.8)
+    np.testing.assert_allclose(twice.F, once.F, atol=1e-7 * once.mean_force)
+
+    forces = build_parser()._subparsers._group_actions[0].choices["forces"]
+    action = next(a for a in forces._actions if "--method" in a.option_strings)
+    assert tuple(action.choices) == methods.names() and "cone-twice" in action.choices
+    assert "cone, then cone again" in action.help
+
+    schema = yaml.safe_load((ROOT / "workflow/schemas/scene.schema.yaml").read_text())["properties"]
+    for method in (schema["forces"]["properties"]["method"],
+                   schema["accuracy"]["properties"]["forces"]["items"]["properties"]["method"]):
+        assert "enum" not in method
+
+
+def test_linear_coulomb_is_refused_by_a_method_that_cannot_take_it_naming_those_that_can():
+    basis = contact_basis(fcc_lattice())
+    with pytest.raises(OptionError, match="needs method cone, cvxpy, nullspace, direct"):
+        ForceBalance(basis, mu=1.0, method="dual", coulomb="linear")

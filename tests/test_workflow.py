@@ -577,3 +577,14 @@ def test_per_analysis_seeds_run_end_to_end_and_each_figure_counts_its_own_runs(w
 def test_per_analysis_seeds_that_a_system_lacks_are_refused(workdir, seeds, named):
     r = snakemake(workdir, "-n", "--configfile", _subset_scene(workdir, "badseeds", **seeds))
     assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]
+
+
+def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(workdir):
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene["scene"] = "badmethod"
+    scene["forces"]["method"] = "simplex"
+    path = workdir / "badmethod.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "--configfile", path)
+    out = r.stderr + r.stdout
+    assert r.returncode != 0 and "forces.method = 'simplex'" in out and "dual, cone, cvxpy" in out, out[-2000:]

@@ -47,9 +47,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from analysis.forces.balance import clarabel_settings, cone_problem, polish
 from analysis.forces.equilibrium import contact_basis, equilibrium_matrix, max_residual
 from analysis.forces.friction import Friction
+from analysis.forces.methods.cone import clarabel_settings, cone_problem
+from analysis.forces.polish import polish
 from analysis.io import checks
 
 IN = 1e-8          # f_n,c > IN x (largest component) in a certified solution: in the backbone

@@ -107,3 +107,13 @@ def project_cone(f, mu):
     out[between, 0] = along[between] * c
     out[between, 1:] = (along[between] * s)[:, None] * unit[between]
     return out
+
+
+def contacts_view(F, D, C):
+    """A component-major force vector (D*C,) as per-contact rows (C, D) (a view)."""
+    return F.reshape(D, C).T
+
+
+def contact_norm_mean(F, D, C):
+    """Mean |F_c| of a component-major force vector."""
+    return float(np.sqrt(np.sum(F.reshape(D, C) ** 2, axis=0)).mean())

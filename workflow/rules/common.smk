@@ -7,6 +7,7 @@ import yaml
 from snakemake.utils import validate
 
 from analysis.cli import _parse_value as _value     # KEY=VALUE text -> int, float or str
+from analysis.forces import methods as force_methods
 
 SCENE_DIR = Path("workflow/scenes")
 
@@ -57,6 +58,12 @@ _bad = _non_finite(dict(config))
 if _bad:
     raise ValueError(f"scene {config.get('scene')}: {_bad[0]} = {_bad[1]}: expected a finite number")
 validate(config, "../schemas/scene.schema.yaml")
+# force methods: the registry, not the schema, lists them (one place to add a method)
+for _where, _section in [("forces", config.get("forces") or {})] + [
+        (f"accuracy.forces[{k}]", v) for k, v in enumerate((config.get("accuracy") or {}).get("forces", []))]:
+    if "method" in _section and _section["method"] not in force_methods.names():
+        raise ValueError(f"scene {config['scene']}: {_where}.method = {_section['method']!r}: expected one of "
+                         f"{', '.join(force_methods.names())} (the registry analysis.forces.methods)")
 if {"gap", "overlap_min"} <= set(config.get("contacts", {})):
     raise ValueError(f"scene {config['scene']}: contacts has both gap and overlap_min: they are two "
                      f"contact rules (the gap rule from positions, the overlap rule from LAMMPS's "

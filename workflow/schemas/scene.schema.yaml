@@ -139,7 +139,7 @@ properties:
             - {type: number, minimum: 0}
             - {enum: [inf, .inf]}
         description: friction coefficients; inf imposes f_n >= 0 only (no Coulomb constraint), 0 normal forces only
-      method: {enum: [dual, cone, cvxpy, nullspace, direct], default: dual}
+      method: {type: string, default: dual, description: "a name in the registry analysis.forces.methods (checked by workflow/rules/common.smk)"}
       coulomb: {enum: [exact, linear], default: exact}
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
@@ -348,7 +348,7 @@ properties:
           minProperties: 1
           additionalProperties: false
           properties:
-            method: {enum: [dual, cone, cvxpy, nullspace, direct]}
+            method: {type: string, description: "a name in the registry analysis.forces.methods"}
             coulomb: {enum: [exact, linear]}
             tol: {type: number, exclusiveMinimum: 0}
       solutions:

@@ -25,6 +25,8 @@ canonicalisation, see docs/performance.md) and gives the same answer.
 
 import numpy as np
 
+from analysis.forces.methods.base import Attempt
+
 _STATUS = {"infeasible": "infeasible", "infeasible_inaccurate": "infeasible",
            "unbounded": "numerical-failure", "unbounded_inaccurate": "numerical-failure"}
 
@@ -47,27 +49,31 @@ def contact_constraints(cp, f, friction, C):
 class CvxpyProjection:
     """The projection of a guess onto the admissible balanced forces of one frame."""
 
-    def __init__(self, M, friction, C, tol=1e-10):
-        import cvxpy as cp
+    summary = "the same projection as a readable cvxpy model, solved by Clarabel"
+    linear_coulomb = True
 
-        self.cp, self.tol = cp, tol
+    def __init__(self, problem):
+        import cvxpy as cp  # ~1 s to import: only when this method is chosen
+
+        M, friction, C = problem.M, problem.friction, problem.n_contacts
+        self.cp, self.tol = cp, problem.tol
         self.f = cp.Variable(friction.dim * C)
         self.guess = cp.Parameter(friction.dim * C)
         balance = M[np.diff(M.indptr) > 0]                 # rows of particles without contacts are empty
         self.problem = cp.Problem(cp.Minimize(cp.sum_squares(self.f - self.guess)),
                                   [balance @ self.f == 0] + contact_constraints(cp, self.f, friction, C))
 
-    def solve(self, F0):
-        """(F, message, iterations); F is None when the solver gave no answer."""
+    def solve(self, guess):
         cp = self.cp
-        self.guess.value = np.asarray(F0, float)
+        self.guess.value = np.asarray(guess, float)
         try:
             self.problem.solve(solver=cp.CLARABEL, tol_gap_abs=self.tol, tol_gap_rel=self.tol,
                                tol_feas=self.tol, tol_ktratio=max(self.tol, 1e-8), max_iter=200)
         except cp.error.SolverError as err:
-            return None, "numerical-failure", f"cvxpy: {err}", 0
+            return Attempt(None, "numerical-failure", f"cvxpy: {err}")
         status = self.problem.status
         iterations = int(self.problem.solver_stats.num_iters or 0)
         if status in _STATUS or self.f.value is None:
-            return None, _STATUS.get(status, "numerical-failure"), f"cvxpy + Clarabel: {status}", iterations
-        return np.asarray(self.f.value, float), None, f"cvxpy + Clarabel: {status}", iterations
+            return Attempt(None, _STATUS.get(status, "numerical-failure"), f"cvxpy + Clarabel: {status}",
+                           iterations)
+        return Attempt(np.asarray(self.f.value, float), None, f"cvxpy + Clarabel: {status}", iterations)
