@@ -199,8 +199,8 @@ def cmd_info(args):
 
     check_inputs(args.file)
     if Path(args.file).suffix.lower() == ".csv" and not h5py.is_hdf5(args.file):   # series, percolation tables
-        from analysis.observables.strain_series import read_series_csv
-        table = read_series_csv(args.file)
+        from analysis.io.table import read_table
+        table = read_table(args.file)
         names = list(table.columns)
         rows = len(table[names[0]]) if names else 0
         print(f"{args.file}: a table of {rows} rows, columns {', '.join(names)}")
@@ -438,7 +438,7 @@ def cmd_percolation(args):
     import json
 
     from analysis.io.rigidity_file import read_rigidity
-    from analysis.observables.strain_series import read_series_csv
+    from analysis.io.table import read_table
     from analysis.rigidity.percolation_stats import percolation_statistics
 
     if len(args.rigidity) != len(args.series):
@@ -452,7 +452,7 @@ def cmd_percolation(args):
     runs = []
     for rpath, spath in zip(args.rigidity, args.series):
         _, frames = read_rigidity(rpath)
-        series = read_series_csv(spath)
+        series = read_table(spath)
         if args.z_column not in series.columns:
             raise NetworkFormatError(f"{spath}: no column {args.z_column!r}")
         z = series[args.z_column]

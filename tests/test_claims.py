@@ -21,7 +21,7 @@ from analysis.observables.claims import (
     steady_state,
     value_verdict,
 )
-from analysis.observables.strain_series import StrainSeries
+from analysis.io.table import Table
 
 
 def test_value_verdict_two_standard_errors_plus_resolution():
@@ -49,11 +49,11 @@ def _runs(z_of_strain, n_seeds=4, noise=0.02, jump_at=None, dim=3, phi=0.6, n=20
     runs = []
     for k in range(n_seeds):
         z = z_of_strain(strain) + noise * rng.standard_normal(n)
-        series = StrainSeries({"strain": strain, "z_all": z, "z": z})
+        series = Table({"strain": strain, "z_all": z, "z": z})
         forces = {}
         if jump_at is not None:
             fs = strain[::5]
-            forces["inf"] = StrainSeries({"strain": fs, "mean_force": np.where(fs >= jump_at[k], 1.0, 0.0),
+            forces["inf"] = Table({"strain": fs, "mean_force": np.where(fs >= jump_at[k], 1.0, 0.0),
                                           "stress_anisotropy": np.where(fs >= jump_at[k], 0.5, np.nan)})
         runs.append(Run(dim, 100, phi, k + 1, series, forces))
     return runs

@@ -364,6 +364,14 @@ def test_cli_writes_solutions_and_statuses(lammps_runs, tmp_path):
             assert fs["mean_force"][k] == pytest.approx(f["mean_force"].mean()) and fs["solved"][k] == 1
         else:                                   # unjammed: only F = 0 balances
             assert fs["mean_force"][k] == 0 and fs["shear_stress"][k] == 0
+    # a force-series table written and read back keeps its own columns, values exactly
+    # (write_csv raised KeyError 'z' on a table without the strain-series columns)
+    from analysis.io.table import read_table
+    fs.write_csv(tmp_path / "force_series.csv")
+    back = read_table(tmp_path / "force_series.csv")
+    assert back.names == fs.names and "z" not in back
+    for name in fs.names:
+        np.testing.assert_array_equal(back[name], fs[name])
 
 
 def _write(tmp_path, frame, dim):

@@ -433,13 +433,13 @@ def test_import_options_are_checked_before_the_dumps_are_read(tmp_path, argv, na
 
 
 def test_a_table_read_back_is_written_with_its_own_columns(tmp_path):
-    """read_series_csv reads any of the package's tables; write_csv writes what it holds
+    """read_table reads any of the package's tables; write_csv writes what it holds
     (it raised KeyError 'z' on a table without the strain-series columns)."""
-    from analysis.observables.strain_series import read_series_csv
+    from analysis.io.table import read_table
 
     (tmp_path / "t.csv").write_text("strain,mean_force,solved\n0.0,1.5,1\n0.1,2.5,0\n")
-    table = read_series_csv(tmp_path / "t.csv")
+    table = read_table(tmp_path / "t.csv")
     table.write_csv(tmp_path / "u.csv")
-    back = read_series_csv(tmp_path / "u.csv")
+    back = read_table(tmp_path / "u.csv")
     assert list(back.columns) == ["strain", "mean_force", "solved"]
     np.testing.assert_array_equal(back["mean_force"], [1.5, 2.5])

@@ -17,7 +17,7 @@ from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
 from analysis.io.rigidity_file import read_rigidity
 from analysis.observables.contacts import contact_number
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 from tests.conftest import ROOT
 
 pytestmark = pytest.mark.slow
@@ -210,7 +210,7 @@ def test_a_scene_killed_mid_run_recovers_after_unlock_with_the_same_command(work
         else:
             raise AssertionError(f"{path}: a result file this test does not validate")
     for path in test_scene_run.rglob("series.csv"):
-        read_series_csv(path)
+        read_table(path)
     assert _tables_without_timings(test_scene_run / "figures") == uninterrupted
 
 

@@ -10,18 +10,18 @@ from analysis.figures.common import (
     mean_by_density,
     pyplot,
     save_figure,
-    write_csv,
 )
 from analysis.figures.thresholds import MARKERS, threshold_points
+from analysis.io.table import write_rows
 
 LINES = ("-", "--", ":", "-.")
 
 
 def backbone_figure(backbones, z_series, overlaps, thresholds, agreement, phis, dim, gamma_max,
                     png, table, thresholds_table, z_column="z"):
-    """``backbones``: {mu text: [backbone StrainSeries per run]}; ``z_series``: [network
-    StrainSeries per run] (for Z at the backbone's frames); ``overlaps``: {mu text: [overlap
-    StrainSeries per run]} (2D; empty in 3D); ``thresholds``: {label: {phi: TransitionSummary}};
+    """``backbones``: {mu text: [backbone Table per run]}; ``z_series``: [network
+    Table per run] (for Z at the backbone's frames); ``overlaps``: {mu text: [overlap
+    Table per run]} (2D; empty in 3D); ``thresholds``: {label: {phi: TransitionSummary}};
     ``agreement``: {(threshold label, phi): (frames compared, frames where the backbone is
     empty exactly when BCM is unjammed)};
     ``phis``: per run.  ``table`` gets the per-strain means, ``thresholds_table`` the
@@ -89,5 +89,5 @@ def backbone_figure(backbones, z_series, overlaps, thresholds, agreement, phis, 
                 ["mu", "phi", "n_seeds", "strain", "particle_fraction_mean", "particle_fraction_std",
                  "contact_fraction_mean", "z_backbone_mean", "p_percolates_all", "p_percolates_one",
                  "jaccard_overconstrained_mean", "overconstrained_fraction_mean"], rows)
-    write_csv(thresholds_table, ["threshold", "phi", "strain_mean", "strain_std", "n_found", "n_from_start",
+    write_rows(thresholds_table, ["threshold", "phi", "strain_mean", "strain_std", "n_found", "n_from_start",
                                  "n_never", "frames_compared_with_bcm", "frames_agreeing_with_bcm"], trows)

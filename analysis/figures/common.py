@@ -1,11 +1,10 @@
 """What every figure module shares: pyplot without a display, atomic saving of a figure
 and its table, grouping runs by density, the labels of the Z conventions."""
 
-import csv
-
 import numpy as np
 
 from analysis.io.atomic import atomic_path
+from analysis.io.table import write_rows
 from analysis.observables.contacts import Z_CONVENTIONS as Z_LABELS  # noqa: F401 (the figures' labels)
 
 
@@ -23,15 +22,7 @@ def save_figure(plt, fig, png, table, header, rows):
     with atomic_path(png) as tmp:
         fig.savefig(tmp, dpi=120, format="png")
     plt.close(fig)
-    write_csv(table, header, rows)
-
-
-def write_csv(path, header, rows):
-    with atomic_path(path) as tmp:
-        with open(tmp, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(header)
-            w.writerows(rows)
+    write_rows(table, header, rows)
 
 
 def group_by_density(phis, items):

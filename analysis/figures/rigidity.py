@@ -11,7 +11,7 @@ FLAGS = (("rigid", "all", "-"), ("rigid", "one", ":"), ("stressed", "all", "--")
 
 
 def percolation_figure(by_phi, showcase, png, table):
-    """``by_phi``: {phi: dict(strain=StrainSeries-like columns of percolation_strain.csv,
+    """``by_phi``: {phi: dict(strain=Table-like columns of percolation_strain.csv,
     z=..., sizes=..., sizes_dz=... (optional: cluster_sizes_dz.csv))}; ``showcase``: the
     density whose P(Z) gets the phase shading and whose n(s) is drawn per dZ."""
     plt = pyplot()

@@ -1,5 +1,5 @@
 """Files and the periodic box: the contact-network file, LAMMPS dumps, the force and
-rigidity result files, networks from arrays, Lees-Edwards geometry, neighbour search.
+rigidity result files, the CSV tables, networks from arrays, Lees-Edwards geometry, neighbour search.
 
 Imports nothing of ``analysis`` beyond itself: every other stage reads and writes
 through it.
@@ -19,4 +19,5 @@ __getattr__, __dir__, __all__ = lazy_api(__name__, {
     "neighbours": ["gap_contacts", "pair_vectors"],
     "atomic": ["atomic_path"],
     "checks": ["OptionError"],
+    "table": ["Table", "read_table"],
 })

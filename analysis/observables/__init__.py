@@ -11,7 +11,7 @@ from analysis._api import lazy_api
 
 __getattr__, __dir__, __all__ = lazy_api(__name__, {
     "contacts": ["contact_number", "ContactNumber", "rattlers", "fabric_anisotropy"],
-    "strain_series": ["strain_series", "read_series_csv", "StrainSeries"],
+    "strain_series": ["strain_series"],
     "force_series": ["force_series"],
     "backbone_series": ["backbone_series", "overconstrained_overlap", "jaccard"],
     "force_distribution": ["force_distribution", "ForceDistribution"],

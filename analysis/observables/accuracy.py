@@ -17,7 +17,7 @@ from analysis.io.rigidity_file import read_rigidity
 from analysis.observables.force_distribution import force_distribution, force_magnitudes
 from analysis.observables.force_series import force_series
 from analysis.observables.jamming import jamming_transition
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 
 def benchmark_seconds(path):
@@ -34,7 +34,7 @@ def steady(series, column, strain_min):
 def aqs_record(series_path, aqs_benchmark, forces_path, gamma_max, strain_min):
     """Cost and outcome of one AQS run: seconds per unit strain, steady-state Z, the
     minimiser's residual |F|, unconverged steps, and the jamming strain found downstream."""
-    s = read_series_csv(series_path)
+    s = read_table(series_path)
     fs = force_series(forces_path)
     t = jamming_transition(fs["strain"], fs["mean_force"])
     retry = np.asarray(s["min_retry"], float)
@@ -56,7 +56,7 @@ def _force_status_counts(forces_path):
 
 def contacts_record(series_path, forces_path, strain_min):
     """Z of a contact definition and how many of its contacts carry load in the solutions."""
-    s = read_series_csv(series_path)
+    s = read_table(series_path)
     _, frames = read_forces(forces_path)
     bearing = [float(np.mean(f["n_load_bearing"])) / len(f["contacts"])
                for f in frames if f["attrs"]["status"] == "solved" and len(f["contacts"])]

@@ -15,7 +15,7 @@ import numpy as np
 
 from analysis.io.backbone_file import read_backbone
 from analysis.io.rigidity_file import read_rigidity
-from analysis.observables.strain_series import StrainSeries
+from analysis.io.table import table_of
 
 BACKBONE_COLUMNS = ("strain", "network_frame", "solved", "particle_fraction", "contact_fraction",
                     "z_backbone", "percolates_all", "percolates_one")
@@ -37,7 +37,7 @@ def backbone_series(path):
         rows["z_backbone"].append(float(a["z"]) if ok else nan)
         for which in ("all", "one"):
             rows[f"percolates_{which}"].append(float(bool(a[f"percolates_{which}"])) if ok else nan)
-    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
+    return table_of(rows)
 
 
 def jaccard(a, b):
@@ -67,7 +67,7 @@ def overconstrained_overlap(backbone_path, rigidity_path):
         rows["jaccard"].append(np.nan if failed else jaccard(bb, over))
         rows["backbone_fraction"].append(np.nan if failed else float(np.mean(bb)))
         rows["overconstrained_fraction"].append(float(np.mean(over)))
-    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
+    return table_of(rows)
 
 
 def agreement_with_forces(backbone, forces):

@@ -157,8 +157,8 @@ class Run:
     N: int
     phi: float
     seed: int
-    series: object                  # StrainSeries of series.csv
-    forces: dict = field(default_factory=dict)   # mu text -> force_series StrainSeries
+    series: object                  # Table of series.csv
+    forces: dict = field(default_factory=dict)   # mu text -> force_series Table
 
 
 def _value_at(strain, values, at):

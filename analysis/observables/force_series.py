@@ -9,7 +9,7 @@ anisotropy, alpha_mean, and the Z of load-bearing contacts; an ``unjammed`` fram
 import numpy as np
 
 from analysis.io.force_file import read_forces
-from analysis.observables.strain_series import StrainSeries
+from analysis.io.table import table_of
 
 FORCE_COLUMNS = ("strain", "network_frame", "solved", "mean_force", "shear_stress",
                  "stress_anisotropy", "alpha_mean", "z_load_bearing")
@@ -31,4 +31,4 @@ def force_series(path):
             else:
                 rows[name].append(np.nan)
         rows["alpha_mean"].append(float(f["attrs"]["alpha_mean"]))
-    return StrainSeries({c: np.asarray(v, float) for c, v in rows.items()})
+    return table_of(rows)

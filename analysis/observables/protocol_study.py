@@ -22,7 +22,7 @@ from analysis.observables.jamming import (
     jamming_transition,
     summarize_transitions,
 )
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 # The paper's SI Fig. S5 (3D, phi = 0.61): Z windows against strain windows, drawn for
 # reference only: (strain_lo, strain_hi, z_lo, z_hi); steady-state Z 5.175.
@@ -60,7 +60,7 @@ def _value_at(strain, values, where):
 
 def run_record(setting, dim, phi, seed, series_path, forces_path, benchmarks, steady_min):
     """Everything the study reports about one run of one setting."""
-    s = read_series_csv(series_path)
+    s = read_table(series_path)
     f = force_series(forces_path)
     strain = np.asarray(s["strain"], float)
     jam = jamming_transition(f["strain"], f["mean_force"])

@@ -6,11 +6,11 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures.common import write_csv
+from analysis.io.table import write_rows
 from analysis.io.atomic import atomic_path
 from analysis.observables.claims import COLUMNS, Run, all_claims, as_rows, markdown
 from analysis.observables.force_series import force_series
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 
 def table(path):
@@ -19,12 +19,12 @@ def table(path):
 
 
 par, inp = snakemake.params, snakemake.input
-runs = [Run(dim, N, phi, seed, read_series_csv(series), {mu: force_series(p) for mu, p in forces.items()})
+runs = [Run(dim, N, phi, seed, read_table(series), {mu: force_series(p) for mu, p in forces.items()})
         for dim, N, phi, seed, series, forces in par.runs]
 dims = [int(d[0]) for d in par.dims]
 percolation, files = {}, iter(inp.percolation)
 for N, entries in par.percolation.items():
-    percolation[int(N)] = {float(phi): (read_series_csv(next(files)), read_series_csv(next(files)), n)
+    percolation[int(N)] = {float(phi): (read_table(next(files)), read_table(next(files)), n)
                            for phi, n in entries}
 ensemble = {d: table(p) for d, p in zip(dims, inp.ensemble)}
 # configurations behind each Table 1 density: the ensemble's steady-state frames
@@ -38,9 +38,9 @@ claims = all_claims(
     z_windows=table(inp.z_windows[0]) if inp.z_windows else [],
     percolation=percolation,
     critical_z=json.loads(open(inp.critical_z[0]).read()) if inp.critical_z else None,
-    cluster_sizes_dz=read_series_csv(inp.cluster_sizes_dz[0]) if inp.cluster_sizes_dz else None,
+    cluster_sizes_dz=read_table(inp.cluster_sizes_dz[0]) if inp.cluster_sizes_dz else None,
     z_curve_phi=par.z_curve_phi, cluster_phi=par.cluster_phi, rigidity_step=par.rigidity_step)
-write_csv(snakemake.output.csv, COLUMNS, as_rows(claims))
+write_rows(snakemake.output.csv, COLUMNS, as_rows(claims))
 with atomic_path(snakemake.output.md) as tmp:
     with open(tmp, "w") as fh:
         fh.write(markdown(claims, f"Claims of the paper against scene {snakemake.wildcards.scene}"))

@@ -17,12 +17,12 @@ from analysis.observables.jamming import (
     percolation_transition,
     summarize_transitions,
 )
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]
 n = len(phis)
-z_series = [read_series_csv(p) for p in snakemake.input.series]
+z_series = [read_table(p) for p in snakemake.input.series]
 paths, force_paths = list(snakemake.input.backbones), list(snakemake.input.forces)
 backbones, overlaps, thresholds, agreement = {}, {}, {}, {}
 for k, mu in enumerate(snakemake.params.mus):

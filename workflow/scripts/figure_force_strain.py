@@ -5,9 +5,9 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.figures.strain import force_strain_figure
 from analysis.observables.force_series import force_series
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
-series = [read_series_csv(p) for p in snakemake.input.series]
+series = [read_table(p) for p in snakemake.input.series]
 n = len(series)
 paths = list(snakemake.input.forces)
 forces = {mu: [force_series(p) for p in paths[k * n:(k + 1) * n]]

@@ -5,7 +5,8 @@ import numpy as np
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from analysis.figures.common import group_by_density, write_csv
+from analysis.figures.common import group_by_density
+from analysis.io.table import write_rows
 from analysis.figures.thresholds import marginal_stability_figure
 from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
@@ -18,7 +19,7 @@ from analysis.observables.jamming import (
     summarize_transitions,
 )
 from analysis.observables.stability import TABLE_HEADER, marginal_strain, strain_windows, table_row, window_statistics, z_windows
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]
@@ -34,7 +35,7 @@ for phi, files in runs.items():
     jam, iso = [], []
     frame_z = []    # (Z, strain, network path, frame) of every network frame: the Z windows
     for forces_path, net_path, series_path in files:
-        series = read_series_csv(series_path)
+        series = read_table(series_path)
         frame_z += [(z, g, net_path, k) for k, (z, g) in enumerate(zip(series[z_column], series["strain"]))]
         fs = force_series(forces_path)
         jam.append(jamming_transition(fs["strain"], fs["mean_force"]))
@@ -82,4 +83,4 @@ z_header = ["phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_fr
 z_drawn = [dict(zip(z_header, row), z_lo=row[1], z_hi=row[2]) for row in z_rows]
 marginal_stability_figure(by_phi, min(candidates), thresholds, dim, snakemake.params.gamma_max,
                           png=snakemake.output.png, table=snakemake.output.csv, z_windows=z_drawn)
-write_csv(snakemake.output.z_windows, z_header, z_rows)
+write_rows(snakemake.output.z_windows, z_header, z_rows)

@@ -10,11 +10,11 @@ from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
 from analysis.io.rigidity_file import read_rigidity
 from analysis.observables.force_distribution import force_magnitudes
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 _, rig_frames = read_rigidity(snakemake.input.rigidity)
 _, force_frames = read_forces(snakemake.input.forces)
-series = read_series_csv(snakemake.input.series)
+series = read_table(snakemake.input.series)
 forces = {f["network_frame"]: f for f in force_frames}
 common = [r for r in rig_frames if r["network_frame"] in forces]
 pick = [common[int(k)] for k in np.linspace(0, len(common) - 1, min(snakemake.params.panels, len(common)))]

@@ -15,7 +15,7 @@ from analysis.observables.jamming import (
     quasistatic_transition,
     summarize_transitions,
 )
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
 dim = int(snakemake.wildcards.dim[0])
 phis = [float(p) for p in snakemake.params.phis]                  # of the series (every run)
@@ -27,7 +27,7 @@ def summary(transitions, of=phis):
     return {phi: summarize_transitions(ts) for phi, ts in group_by_density(of, transitions).items()}
 
 
-series = [read_series_csv(p) for p in snakemake.input.series]
+series = [read_table(p) for p in snakemake.input.series]
 z_column = snakemake.params.z_column            # the scene's headline Z convention
 summaries = {f"{Z_LABELS[z_column].split(':')[0]} = D + 1 = {dim + 1}":
              summary([isostatic_transition(s["strain"], s[z_column], dim) for s in series])}
@@ -38,7 +38,7 @@ for k, mu in enumerate(snakemake.params.mus):
     summaries[f"BCM jamming, mu = {mu}"] = summary([jamming_transition(f["strain"], f["mean_force"]) for f in fs],
                                                    force_phis)
 if snakemake.input.dem:
-    dem = [read_series_csv(p) for p in snakemake.input.dem]
+    dem = [read_table(p) for p in snakemake.input.dem]
     # quasistatic (inertial number < 1e-3): rate-made collisional forces are not jamming
     summaries["DEM jamming, mu = 1"] = summary([
         quasistatic_transition(s["strain"], dem_inertial_number(s, dim, snakemake.params.erate))

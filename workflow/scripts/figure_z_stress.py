@@ -4,9 +4,9 @@ import sys
 sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.figures.strain import z_stress_figure
-from analysis.observables.strain_series import read_series_csv
+from analysis.io.table import read_table
 
-series = [read_series_csv(p) for p in snakemake.input.series]
+series = [read_table(p) for p in snakemake.input.series]
 z_stress_figure(series, [float(p) for p in snakemake.params.phis],
                 dim=int(snakemake.wildcards.dim[0]),
                 png=snakemake.output.png, table=snakemake.output.csv,
