@@ -71,3 +71,27 @@ def test_the_stages_are_folders():
     folders = {p.name for p in ROOT.iterdir() if p.is_dir() and p.name != "__pycache__"}
     assert folders == {"io", "forces", "rigidity", "observables", "figures"}
     assert not [p.name for p in ROOT.glob("*.py") if _part(p) not in ALLOWED and _part(p) not in SHARED]
+
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "workflow" / "scripts"
+# run_lammps.py is no figure script: it launches a LAMMPS job safely (orchestration)
+GLUE = sorted(p for p in SCRIPTS.glob("*.py") if p.name != "run_lammps.py")
+ARITHMETIC = (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.FloorDiv, ast.Mod, ast.Pow, ast.MatMult)
+
+
+@pytest.mark.parametrize("path", GLUE, ids=[p.name for p in GLUE])
+def test_workflow_scripts_only_read_call_analysis_and_plot(path):
+    """A figure script reads its inputs, calls analysis and hands the result to a figure:
+    no loops, functions or arithmetic of its own (comprehensions over its inputs are the
+    reading), and no import but sys, json and analysis."""
+    tree = ast.parse(path.read_text(), str(path))
+    for node in ast.walk(tree):
+        where = f"{path.name}:{getattr(node, 'lineno', '?')}"
+        assert not isinstance(node, (ast.For, ast.While, ast.FunctionDef, ast.Lambda, ast.ClassDef)), \
+            f"{where}: {type(node).__name__} in a workflow script: move the computation to analysis/"
+        assert not (isinstance(node, ast.BinOp) and isinstance(node.op, ARITHMETIC)), \
+            f"{where}: arithmetic in a workflow script: move it to analysis/"
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
+            for name in names:
+                assert name in ("sys", "json") or name.startswith("analysis."), f"{where}: imports {name}"

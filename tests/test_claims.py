@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from analysis.io.table import Table
 from analysis.observables.claims import (
     AGREES,
     DIFFERS,
@@ -21,7 +22,6 @@ from analysis.observables.claims import (
     steady_state,
     value_verdict,
 )
-from analysis.io.table import Table
 
 
 def test_value_verdict_two_standard_errors_plus_resolution():

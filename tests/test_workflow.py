@@ -16,8 +16,8 @@ from analysis.io.backbone_file import read_backbone
 from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
 from analysis.io.rigidity_file import read_rigidity
-from analysis.observables.contacts import contact_number
 from analysis.io.table import read_table
+from analysis.observables.contacts import contact_number
 from tests.conftest import ROOT
 
 pytestmark = pytest.mark.slow

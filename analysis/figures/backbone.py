@@ -5,14 +5,10 @@ over-constrained discs.  Only plots what ``analysis.observables.backbone_series`
 
 import numpy as np
 
-from analysis.figures.common import (
-    Z_LABELS,
-    mean_by_density,
-    pyplot,
-    save_figure,
-)
+from analysis.figures.common import Z_LABELS, pyplot, save_figure
 from analysis.figures.thresholds import MARKERS, threshold_points
 from analysis.io.table import write_rows
+from analysis.observables.grouping import mean_by_density
 
 LINES = ("-", "--", ":", "-.")
 

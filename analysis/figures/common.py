@@ -1,7 +1,6 @@
 """What every figure module shares: pyplot without a display, atomic saving of a figure
-and its table, grouping runs by density, the labels of the Z conventions."""
+and its table, the labels of the Z conventions."""
 
-import numpy as np
 
 from analysis.io.atomic import atomic_path
 from analysis.io.table import write_rows
@@ -23,28 +22,6 @@ def save_figure(plt, fig, png, table, header, rows):
         fig.savefig(tmp, dpi=120, format="png")
     plt.close(fig)
     write_rows(table, header, rows)
-
-
-def group_by_density(phis, items):
-    """{phi: [items of the runs at that density]} (runs listed in the scene's order)."""
-    out = {}
-    for phi, item in zip(phis, items):
-        out.setdefault(float(phi), []).append(item)
-    return dict(sorted(out.items()))
-
-
-def mean_by_density(series, phis, column):
-    """Average one column over the seeds of each density, on the common strain grid."""
-    out = {}
-    for phi in sorted(set(phis)):
-        rows = [s for s, p in zip(series, phis) if p == phi]
-        n = min(len(s["strain"]) for s in rows)
-        strain = rows[0]["strain"][:n]
-        values = np.array([s[column][:n] for s in rows])
-        out[phi] = (strain, values.mean(axis=0), values.std(axis=0), len(rows))
-    return out
-
-
 
 
 def write_table_markdown(path, header, rows, caption):

@@ -13,7 +13,10 @@ FLAGS = (("rigid", "all", "-"), ("rigid", "one", ":"), ("stressed", "all", "--")
 def percolation_figure(by_phi, showcase, png, table):
     """``by_phi``: {phi: dict(strain=Table-like columns of percolation_strain.csv,
     z=..., sizes=..., sizes_dz=... (optional: cluster_sizes_dz.csv))}; ``showcase``: the
-    density whose P(Z) gets the phase shading and whose n(s) is drawn per dZ."""
+    density whose P(Z) gets the phase shading and whose n(s) is drawn per dZ (the middle
+    density when it is not among them)."""
+    if showcase not in by_phi:
+        showcase = sorted(by_phi)[len(by_phi) // 2]
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
     (ax_r, ax_s), (ax_z, ax_n) = axes

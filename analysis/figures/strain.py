@@ -3,7 +3,8 @@ S9) and the mean force with Z (Fig. 2).  Each function only plots what other mod
 
 import numpy as np
 
-from analysis.figures.common import Z_LABELS, mean_by_density, pyplot, save_figure
+from analysis.figures.common import Z_LABELS, pyplot, save_figure
+from analysis.observables.grouping import mean_by_density
 
 
 def _z_axis(ax, dim, ylabel):

@@ -1,7 +1,7 @@
 """The package's CSV tables: a header line of column names, then one row of numbers per
 frame (series.csv, force and backbone series, the percolation tables), and the figures'
-tables (text and numbers).  One reader and two writers, each writing under a temporary
-name."""
+tables (text and numbers).  A reader and a writer of each, the writers writing under a
+temporary name."""
 
 import csv
 from dataclasses import dataclass
@@ -57,6 +57,12 @@ def write_rows(path, header, rows):
             w = csv.writer(fh)
             w.writerow(header)
             w.writerows(rows)
+
+
+def read_rows(path):
+    """A CSV table as a list of {column: text} (the figures' tables, text and numbers)."""
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
 
 
 def read_table(path):

@@ -8,16 +8,18 @@ whose status is neither solved nor unjammed.
 """
 
 import csv
+import json
 
 import numpy as np
 
 from analysis.forces.ensemble import mean_pairwise_angle
 from analysis.io.force_file import read_forces
 from analysis.io.rigidity_file import read_rigidity
+from analysis.io.table import read_table
 from analysis.observables.force_distribution import force_distribution, force_magnitudes
 from analysis.observables.force_series import force_series
+from analysis.observables.grouping import group_by_density
 from analysis.observables.jamming import jamming_transition
-from analysis.io.table import read_table
 
 
 def benchmark_seconds(path):
@@ -119,3 +121,72 @@ def rigidity_record(rigidity_paths, rigidity_benchmarks):
                 per[k].append(f["attrs"].get(k, np.nan))
     return {**{k: float(np.nanmean(v)) for k, v in per.items()},
             "job_seconds": float(np.mean([benchmark_seconds(b) for b in rigidity_benchmarks]))}
+
+
+def method_residuals(phis, paths, methods):
+    """The paper's methods side by side (SI Fig. S1(b)): {method: {phi: dict(mean_force,
+    rel_unpolished (residual before the polish / <f_c>), rel_polished, status)}} over every
+    solution of the runs' files ``forces_<method>.h5`` (densities ``phis``)."""
+    by_method = {}
+    for method in methods:
+        files = [p for p in paths if str(p).endswith(f"forces_{method}.h5")]
+        by_phi = {}
+        for phi, group in group_by_density(phis, files).items():
+            d = {"mean_force": [], "rel_unpolished": [], "rel_polished": [], "status": []}
+            for path in group:
+                for f in read_forces(path)[1]:
+                    d["status"] += list(f["status"])
+                    for fc, unpol, rel in zip(f["mean_force"], f["residual_unpolished"], f["rel_residual"]):
+                        d["mean_force"].append(fc)
+                        d["rel_unpolished"].append(unpol / fc if fc > 0 else float("nan"))
+                        d["rel_polished"].append(rel)
+            by_phi[phi] = d
+        by_method[method] = by_phi
+    return by_method
+
+
+def accuracy_study(runs, files, aqs, gamma_max, strain_min, contacts, forces, mus, solutions, theta_range,
+                   sizes, n_2d, scene_aqs):
+    """The accuracy figure's records from the sweep's files.
+
+    ``runs``: the 3D runs (one label each); ``files``: {name: list of paths}, where the
+    per-variant lists hold one file per run for each variant in turn (aqs_series,
+    aqs_bench, aqs_forces per ``aqs`` variant; contacts_series, contacts_forces per
+    ``contacts`` variant; forces, forces_bench per (``forces`` variant, mu)), ensembles
+    the solution-count sweep, and sizes_* one file per 2D run for each of ``sizes`` in
+    turn (``n_2d`` runs per size; sizes_thresholds one per size).  ``gamma_max``: {aqs
+    variant: its gamma_max}; ``scene_aqs``: the scene's aqs section (the label of the
+    "scene" variant).  Returns (aqs, contacts, forces, solutions, sizes) records."""
+    n = len(runs)
+
+    def chunk(name, k):
+        return list(files[name])[k * n:(k + 1) * n]
+
+    aqs_records = {}
+    for k, v in enumerate(aqs):
+        aqs_records[v] = [dict(aqs_record(s, b, f, gamma_max[v], strain_min), system=r)
+                          for s, b, f, r in zip(chunk("aqs_series", k), chunk("aqs_bench", k),
+                                                chunk("aqs_forces", k), runs)]
+    contacts_records = {v: [dict(contacts_record(s, f, strain_min), system=r)
+                            for s, f, r in zip(chunk("contacts_series", k), chunk("contacts_forces", k), runs)]
+                        for k, v in enumerate(contacts)}
+    forces_records, k = {}, 0
+    for v in forces:
+        for mu in mus:
+            forces_records[(v, mu)] = [dict(forces_record(f, b), system=r)
+                                       for f, b, r in zip(chunk("forces", k), chunk("forces_bench", k), runs)]
+            k += 1
+    size_records = {}
+    for j, N in enumerate(sizes):
+        sl = slice(j * n_2d, (j + 1) * n_2d)
+        with open(list(files["sizes_thresholds"])[j]) as fh:     # one 2D density: one file per N
+            th = json.load(fh)
+        size_records[N] = {
+            **rigidity_record(list(files["sizes_rigidity"])[sl], list(files["sizes_rigidity_bench"])[sl]),
+            "aqs_seconds": float(np.mean([benchmark_seconds(b) for b in list(files["sizes_aqs_bench"])[sl]])),
+            "forces_seconds": float(np.mean([benchmark_seconds(b) for b in list(files["sizes_forces_bench"])[sl]])),
+            "z_rigid": th["percolates_rigid_all"]["z"], "z_stressed": th["percolates_stressed_all"]["z"]}
+    label = f"scene: dgamma={scene_aqs['dgamma']:g}, ftol={scene_aqs['ftol']:g}, epp_tol={scene_aqs['epp_tol']:g}"
+    aqs_records = {(label if v == "scene" else v): r for v, r in aqs_records.items()}
+    return (aqs_records, contacts_records, forces_records,
+            solutions_records(files["ensembles"], solutions, theta_range), size_records)

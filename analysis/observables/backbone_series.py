@@ -9,6 +9,8 @@ an ``unjammed`` frame has an empty backbone (0, and does not percolate).
 ``overconstrained_overlap(backbone_path, rigidity_path)``: on the network frames both
 files hold, the Jaccard index |B & O| / |B | O| of the backbone's particles B and the
 over-constrained (rigid + stressed) discs O; NaN where both are empty.
+
+``backbone_study``: all of it over the runs of a scene, per mu (the backbone figure).
 """
 
 import numpy as np
@@ -16,6 +18,13 @@ import numpy as np
 from analysis.io.backbone_file import read_backbone
 from analysis.io.rigidity_file import read_rigidity
 from analysis.io.table import table_of
+from analysis.observables.force_series import force_series
+from analysis.observables.grouping import group_by_density, split_runs
+from analysis.observables.jamming import (
+    jamming_transition,
+    percolation_transition,
+    summarize_transitions,
+)
 
 BACKBONE_COLUMNS = ("strain", "network_frame", "solved", "particle_fraction", "contact_fraction",
                     "z_backbone", "percolates_all", "percolates_one")
@@ -84,3 +93,29 @@ def agreement_with_forces(backbone, forces):
         compared += 1
         agree += (fraction > 0) == (solved > 0)
     return compared, agree
+
+
+def backbone_study(phis, mus, backbones, forces, rigidity=()):
+    """The backbone figure's numbers over the runs (densities ``phis``), per mu: ``backbones``
+    and ``forces`` hold, for each mu in turn, one file per run; ``rigidity`` (2D) one per run.
+
+    Returns (series {mu: [backbone series]}, overlaps {mu: [overlap series]} (2D),
+    thresholds {label: {phi: TransitionSummary}} of backbone percolation and BCM jamming,
+    agreement {(label, phi): (frames compared, frames that agree)})."""
+    series, overlaps, thresholds, agreement = {}, {}, {}, {}
+    backbones, forces = split_runs(backbones, mus), split_runs(forces, mus)
+    for mu in mus:
+        runs = backbones[mu]
+        series[mu] = [backbone_series(p) for p in runs]
+        fs = [force_series(p) for p in forces[mu]]
+        label = f"backbone percolates (all), mu = {mu}"
+        thresholds[label] = {phi: summarize_transitions(ts) for phi, ts in group_by_density(
+            phis, [percolation_transition(s["strain"], s["percolates_all"]) for s in series[mu]]).items()}
+        thresholds[f"BCM jamming, mu = {mu}"] = {phi: summarize_transitions(ts) for phi, ts in group_by_density(
+            phis, [jamming_transition(f["strain"], f["mean_force"]) for f in fs]).items()}
+        for phi, pairs in group_by_density(phis, [agreement_with_forces(b, f)
+                                                  for b, f in zip(series[mu], fs)]).items():
+            agreement[(label, phi)] = tuple(sum(x) for x in zip(*pairs))
+        if rigidity:
+            overlaps[mu] = [overconstrained_overlap(b, r) for b, r in zip(runs, rigidity)]
+    return series, overlaps, thresholds, agreement

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from analysis.io.table import read_table
 from analysis.observables.contacts import Z_CONVENTIONS
 from analysis.observables.ensemble_stats import null_space_zero
 from analysis.observables.jamming import (
@@ -629,7 +630,15 @@ def markdown(claims, title):
     return "\n".join(lines) + "\n"
 
 
-def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlation, dem, windows, z_windows,
+def read_percolation(entries, paths):
+    """{N: {phi: (P vs strain, P vs Z, configurations)}} from {N: [(phi, configurations)]}
+    and the flat list of each entry's percolation_strain.csv and percolation_z.csv in turn."""
+    files = iter(paths)
+    return {int(N): {float(phi): (read_table(next(files)), read_table(next(files)), n) for phi, n in rows}
+            for N, rows in entries.items()}
+
+
+def all_claims(runs, mus, *, ensemble, table1, stress_correlation, dem, windows, z_windows,
                percolation, critical_z, cluster_sizes_dz, z_curve_phi, cluster_phi,
                rigidity_step):
     """Every row of the claims table.  ``runs``: Run of every configuration (every N of each
@@ -651,6 +660,8 @@ def all_claims(runs, mus, *, ensemble, table1, n_configurations, stress_correlat
     if 3 in ensemble:
         out += ensemble_claims(ensemble[3], 3, PAPER["lower_limit_3d_inf"][0])
     if table1:
+        # the configurations behind each Table 1 density: the 3D ensemble's steady-state frames
+        n_configurations = {round(float(r["phi"]), 3): int(float(r["n_frames"])) for r in ensemble.get(3, [])}
         out += table1_claims(table1, n_configurations)
     if windows or z_windows:
         out += marginal_claims(windows, z_windows, runs, max(N for d, N in sizes if d == 3))

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
 from analysis.observables.contacts import rattlers
 
 
@@ -60,3 +62,9 @@ def lost_contacts(aqs_frame, dem_frame):
                     np.int64).reshape(-1, 2)
     ratt = rattlers(aqs_frame.n_particles, aqs_frame.contacts, aqs_frame.dim)
     return lost, ratt[lost[:, 0]] | ratt[lost[:, 1]] if len(lost) else np.zeros(0, bool)
+
+
+def dem_comparisons(networks, forces):
+    """compare_dem on the last frame of each DEM run: its network file and the BCM force
+    file solved on that network."""
+    return [compare_dem(read_network(net).frames[-1], read_forces(fp)[1][-1]) for net, fp in zip(networks, forces)]

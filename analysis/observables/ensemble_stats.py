@@ -5,6 +5,7 @@ drawn from a given force distribution (for uniform components it is arccos(3/4) 
 deg, the paper's line); drawing them from the measured P(f) is the fairer baseline.
 ``null_space_zero``: a straight-line fit of D_ns / (D(D+1)/2 N) against phi and where it
 reaches zero, the density below which the balance conditions have a unique solution.
+``ensembles_by_density``: both, with alpha_mean, from the runs' ensemble files.
 """
 
 from dataclasses import dataclass
@@ -12,6 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.forces.ensemble import mean_pairwise_angle
+from analysis.io.force_file import read_forces
+from analysis.observables.grouping import group_by_density
 
 
 def random_angle_baseline(component_samples, n_components, n_vectors=32, rng=None):
@@ -51,3 +54,36 @@ def null_space_zero(x, y):
         grad = np.array([b / a ** 2, -1.0 / a])          # d zero / d (a, b)
         err = float(np.sqrt(max(grad @ cov @ grad, 0.0)))
     return LinearZero(float(a), float(b), float(zero), err, int(x.size))
+
+
+def ensembles_by_density(phis, paths, dim, N, rng_seed=0):
+    """Per density, from the runs' ensemble files: alpha_mean of every frame (0 where only
+    F = 0 balances, NaN where no solution), the same angle of the normal forces alone,
+    the random-angle baseline drawn from the normalised f_n, and D_ns / (D(D+1)/2 N) of
+    the frames that computed it; then the straight-line zero of the mean D_ns / (D(D+1)/2 N)
+    over the densities where it is positive (None with fewer than two).
+    Returns ({phi: dict(alpha, alpha_normal, baseline, d_ns_scaled)}, LinearZero | None)."""
+    rows_per_particle = dim * (dim + 1) / 2
+    by_phi = {}
+    for phi, files in group_by_density(phis, paths).items():
+        alpha, alpha_n, d_ns, normals, n_contacts, n_sol = [], [], [], [], [], []
+        for path in files:
+            for f in read_forces(path)[1]:
+                attrs = f["attrs"]
+                if attrs["null_space_dim"] >= 0:
+                    d_ns.append(attrs["null_space_dim"] / (rows_per_particle * N))
+                if attrs["status"] != "solved":
+                    alpha.append(0.0 if attrs["status"] == "unjammed" else np.nan)
+                    alpha_n.append(alpha[-1])
+                    continue
+                alpha.append(attrs["alpha_mean"])
+                alpha_n.append(mean_pairwise_angle(f["normal"]))
+                normals.append((f["normal"] / f["normal"].mean(axis=1, keepdims=True)).ravel())
+                n_contacts.append(len(f["contacts"]))
+                n_sol.append(len(f["normal"]))
+        base = (random_angle_baseline(np.concatenate(normals), int(np.mean(n_contacts)), max(n_sol),
+                                      np.random.default_rng(rng_seed)) if normals else np.nan)
+        by_phi[phi] = dict(alpha=alpha, alpha_normal=alpha_n, baseline=base, d_ns_scaled=d_ns)
+    means = {phi: np.nanmean(v["d_ns_scaled"]) if len(v["d_ns_scaled"]) else np.nan for phi, v in by_phi.items()}
+    fit_points = [(phi, m) for phi, m in means.items() if np.isfinite(m) and m > 0]
+    return by_phi, (null_space_zero(*zip(*fit_points)) if len(fit_points) >= 2 else None)

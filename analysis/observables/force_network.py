@@ -14,7 +14,14 @@ of fewer than 5 discs, 1 rigid, 2 over-constrained, as the paper's Fig. 5(c)) an
 import numpy as np
 
 from analysis.forces.ensemble import LOAD_BEARING
-from analysis.io.network import NetworkFormatError
+from analysis.io.backbone_file import read_backbone
+from analysis.io.force_file import read_forces
+from analysis.io.network import NetworkFormatError, read_network
+from analysis.io.rigidity_file import read_rigidity
+from analysis.io.table import read_table
+from analysis.observables.force_distribution import force_magnitudes
+from analysis.observables.force_series import force_series
+from analysis.observables.jamming import jamming_transition
 from analysis.rigidity.clusters import disc_classes
 
 
@@ -70,7 +77,6 @@ def showcase_frames(strain, mean_force):
     """Indices (into a force series) of the frame just before the BCM jamming strain, the
     jamming strain itself and the last frame (the steady state); fewer when the run never
     jams or is jammed from the first frame."""
-    from analysis.observables.jamming import jamming_transition
     strain = np.asarray(strain, float)
     t = jamming_transition(strain, mean_force)
     last = len(strain) - 1
@@ -78,3 +84,40 @@ def showcase_frames(strain, mean_force):
         return [last]
     at = int(np.flatnonzero(strain == t.strain)[0])
     return sorted({max(at - 1, 0), at, last})
+
+
+SHOWCASE_LABELS = ("before jamming", "at the jamming strain", "steady state")
+
+
+def showcase_records(forces_path, backbone_path, network_path):
+    """(records, labels) of one run's showcase frames (``showcase_frames``) that its
+    backbone file also holds, as ``frame_record``s with forces and backbone."""
+    series = force_series(forces_path)
+    _, force_frames = read_forces(forces_path)
+    backbones = {f["network_frame"]: f for f in read_backbone(backbone_path)[1]}
+    picked = [force_frames[k] for k in showcase_frames(series["strain"], series["mean_force"])]
+    picked = [f for f in picked if f["network_frame"] in backbones]
+    network = read_network(network_path, frames=[f["network_frame"] for f in picked])
+    records = [frame_record(frame, forces=f, backbone=backbones[f["network_frame"]])
+               for f, frame in zip(picked, network.frames)]
+    labels = list(SHOWCASE_LABELS) if len(records) == 3 else ["frame"] * len(records)
+    return records, labels
+
+
+def overlay_panels(rigidity_path, forces_path, series_path, network_path, n_panels):
+    """Up to ``n_panels`` frames spread evenly over those both the rigidity and the force
+    file hold: dict(frame, rigidity, force (|F_c| of the first solution, None unless
+    solved), strain, z (Z_all))."""
+    _, rig_frames = read_rigidity(rigidity_path)
+    forces = {f["network_frame"]: f for f in read_forces(forces_path)[1]}
+    series = read_table(series_path)
+    common = [r for r in rig_frames if r["network_frame"] in forces]
+    pick = [common[int(k)] for k in np.linspace(0, len(common) - 1, min(n_panels, len(common)))]
+    network = read_network(network_path, frames=[r["network_frame"] for r in pick])
+    panels = []
+    for r, frame in zip(pick, network.frames):
+        f = forces[r["network_frame"]]
+        mag = force_magnitudes(f["normal"], f["tangential"])[0] if f["attrs"]["status"] == "solved" else None
+        panels.append({"frame": frame, "rigidity": r, "force": mag, "strain": frame.strain,
+                       "z": series["z_all"][r["network_frame"]]})
+    return panels

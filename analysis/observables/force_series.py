@@ -9,7 +9,9 @@ anisotropy, alpha_mean, and the Z of load-bearing contacts; an ``unjammed`` fram
 import numpy as np
 
 from analysis.io.force_file import read_forces
-from analysis.io.table import table_of
+from analysis.io.table import read_table, table_of
+from analysis.observables.grouping import group_by_density, mean_by_density
+from analysis.observables.jamming import isostatic_transition, summarize_transitions
 
 FORCE_COLUMNS = ("strain", "network_frame", "solved", "mean_force", "shear_stress",
                  "stress_anisotropy", "alpha_mean", "z_load_bearing")
@@ -32,3 +34,14 @@ def force_series(path):
                 rows[name].append(np.nan)
         rows["alpha_mean"].append(float(f["attrs"]["alpha_mean"]))
     return table_of(rows)
+
+
+def anisotropy_by_density(phis, series, forces, dim):
+    """Fig. 3(b), S14: per density the seed-mean stress anisotropy of the force files
+    (mean_by_density), the fabric anisotropy of series.csv, and the mean strain where
+    Z = D + 1 (the marker of the saturation)."""
+    tables = [read_table(p) for p in series]
+    iso = group_by_density(phis, [isostatic_transition(s["strain"], s["z"], dim) for s in tables])
+    return (mean_by_density([force_series(p) for p in forces], phis, "stress_anisotropy"),
+            mean_by_density(tables, phis, "fabric_anisotropy"),
+            {phi: summarize_transitions(t).mean for phi, t in iso.items()})

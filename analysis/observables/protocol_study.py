@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from analysis.io.table import read_table
 from analysis.observables.accuracy import benchmark_seconds
 from analysis.observables.contacts import (
     Z_CONVENTIONS,  # compared with the load-bearing Z of the solution
@@ -22,7 +23,6 @@ from analysis.observables.jamming import (
     jamming_transition,
     summarize_transitions,
 )
-from analysis.io.table import read_table
 
 # The paper's SI Fig. S5 (3D, phi = 0.61): Z windows against strain windows, drawn for
 # reference only: (strain_lo, strain_hi, z_lo, z_hi); steady-state Z 5.175.
@@ -113,3 +113,27 @@ def summarize(records):
         row["seconds_per_run"] = _mean_std([r.seconds for r in rs])[0]
         rows.append(row)
     return rows
+
+
+def protocol_study(runs, series, forces, benchmarks, forces_mu1, steady_min):
+    """(records, rows) of the protocol study: a RunRecord per run ``(label, dim text, N,
+    phi, seed)`` (its series, mu = inf force file and its 4 stage benchmarks in turn),
+    their ``summarize`` rows, and for the scene's own setting the frictional (mu = 1)
+    jamming strain beside mu = inf (``forces_mu1``: one file per run labelled "scene")."""
+    benchmarks = list(benchmarks)
+    records = [run_record(label, int(dim[0]), float(phi), int(seed), series[k], forces[k],
+                          benchmarks[4 * k:4 * k + 4], steady_min)
+               for k, (label, dim, N, phi, seed) in enumerate(runs)]
+    rows = summarize(records)
+    mu1 = iter(forces_mu1)
+    by_key = {}
+    for label, dim, N, phi, seed in runs:
+        if label == "scene":
+            f = force_series(next(mu1))
+            by_key.setdefault((int(dim[0]), float(phi)), []).append(jamming_transition(f["strain"], f["mean_force"]))
+    for row in rows:
+        ts = by_key.get((row["dim"], row["phi"])) if row["setting"] == "scene" else None
+        s = summarize_transitions(ts) if ts else None
+        row["gamma_J_mu1"] = s.mean if s else float("nan")
+        row["n_found_mu1"] = s.n_found if s else 0
+    return records, rows

@@ -6,14 +6,30 @@ frame count (each labelled with its strain and Z range, as the paper's Fig. 4(e)
 marginal strain is the lower end of the first window from which the extended-mode
 criterion holds in every later window.  ``z_windows`` groups frames by their Z instead,
 as the paper's own windows ([3, 4], [4, 4.3], [4.3, 5], [5, SS] at phi = 0.61, SI S5);
-``window_statistics`` gives one window's force and gap exponents.
+``window_statistics`` gives one window's force and gap exponents;
+``steady_state_statistics`` the steady state's per density (Table 1) and
+``marginal_stability_study`` the windows of every density (Fig. 4(b), (e), (f)).
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
-from analysis.observables.force_distribution import force_distribution
+from analysis.io.force_file import read_forces
+from analysis.io.network import read_network
+from analysis.io.table import read_table
+from analysis.observables.force_distribution import (
+    force_distribution,
+    solved_magnitudes,
+)
+from analysis.observables.force_series import force_series
+from analysis.observables.grouping import group_by_density
+from analysis.observables.jamming import (
+    Transition,
+    isostatic_transition,
+    jamming_transition,
+    summarize_transitions,
+)
 from analysis.observables.pair_correlation import gap_statistics
 
 
@@ -94,3 +110,106 @@ def window_statistics(label, magnitudes, frames, ranges):
     gs = gap_statistics(frames, ranges["gap"])
     return fd, gs, StabilityRow(label, gs.gamma_g, gs.gamma_g_error, fd.theta.exponent, fd.theta.error,
                                 fd.theta_b.exponent, fd.theta_b.error)
+
+
+def steady_state_statistics(phis, ensembles, networks, ranges, strain_min):
+    """{phi: window_statistics of the density's steady state}: every solution of its runs'
+    ensemble files, the network frames at strain >= strain_min (Table 1)."""
+    out = {}
+    for phi, files in group_by_density(phis, zip(ensembles, networks)).items():
+        magnitudes, frames = [], []
+        for ens, net in files:
+            magnitudes += solved_magnitudes(read_forces(ens)[1])
+            frames += [f for f in read_network(net).frames if f.strain >= strain_min]
+        out[phi] = window_statistics(f"{phi:.3f}", magnitudes, frames, ranges)
+    return out
+
+
+MAX_GAP_FRAMES = 40      # frames per Z window for g(r): spread evenly over the window's frames
+Z_WINDOW_HEADER = ("phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames", "n_solved",
+                   *TABLE_HEADER[1:])
+
+
+@dataclass(frozen=True)
+class MarginalStudy:
+    """The marginal-stability windows of every density.
+
+    ``by_phi``: {phi: [dict(strain_lo, strain_hi, z_lo, z_hi, forces, gaps, row)]} (equal-
+    count strain windows of the frames with solutions); ``thresholds``: {label: {phi:
+    TransitionSummary}} for the BCM jamming strain, Z = D + 1 and the marginal strain;
+    ``showcase_phi``: the lowest density with at least two windows (closest to the
+    transition); ``z_rows``: rows of Z_WINDOW_HEADER, the paper's Z windows at one density."""
+
+    by_phi: dict
+    thresholds: dict
+    showcase_phi: float
+    z_rows: list
+
+    @property
+    def z_window_dicts(self):
+        """The Z-window rows as dicts (with z_lo, z_hi: the window, as the strain windows)."""
+        return [dict(zip(Z_WINDOW_HEADER, row), z_lo=row[1], z_hi=row[2]) for row in self.z_rows]
+
+
+def _frames(entries):
+    """The network frames of (path, frame index) entries, read one file at a time."""
+    frames = []
+    for path in sorted({p for p, _ in entries}):
+        frames += read_network(path, frames=sorted(k for p, k in entries if p == path)).frames
+    return frames
+
+
+def marginal_stability_study(phis, forces, networks, series, dim, n_windows, ranges, z_column,
+                             z_windows_at=None, max_gap_frames=MAX_GAP_FRAMES):
+    """The windows of Fig. 4(e) per density and the marginal strain (Fig. 4(b)); with
+    ``z_windows_at`` = dict(phi, edges), also the paper's own Z windows at that density
+    (every frame whose ``z_column`` lies in the window for g(r), at most max_gap_frames of
+    them; the solved ones among them for P(f))."""
+    z_edges = list(z_windows_at["edges"]) if z_windows_at else []
+    by_phi, z_rows = {}, []
+    thresholds = {"BCM jamming, mu = inf": {}, f"Z = D + 1 = {dim + 1}": {}, "marginal": {}}
+    for phi, files in group_by_density(phis, zip(forces, networks, series)).items():
+        solved = []     # (strain, load-bearing Z, magnitudes of the frame's solutions, network path, frame)
+        jam, iso = [], []
+        frame_z = []    # (Z, strain, network path, frame) of every network frame: the Z windows
+        for forces_path, net_path, series_path in files:
+            s = read_table(series_path)
+            frame_z += [(z, g, net_path, k) for k, (z, g) in enumerate(zip(s[z_column], s["strain"]))]
+            fs = force_series(forces_path)
+            jam.append(jamming_transition(fs["strain"], fs["mean_force"]))
+            iso.append(isostatic_transition(s["strain"], s["z"], dim))
+            for f in read_forces(forces_path)[1]:
+                mags = solved_magnitudes([f])
+                if mags and np.mean(mags[0]) > 0:
+                    solved.append((f["strain"], float(np.mean(f["z_load_bearing"])), mags, net_path,
+                                   f["network_frame"]))
+        thresholds["BCM jamming, mu = inf"][phi] = summarize_transitions(jam)
+        thresholds[f"Z = D + 1 = {dim + 1}"][phi] = summarize_transitions(iso)
+        windows = []
+        for idx in strain_windows([r[0] for r in solved], n_windows) if solved else []:
+            rows = [solved[i] for i in idx]
+            fd, gs, row = window_statistics(f"{phi:.3f}", [m for r in rows for m in r[2]],
+                                            _frames([(r[3], r[4]) for r in rows]), ranges)
+            strain = [r[0] for r in rows]
+            z = [r[1] for r in rows]
+            windows.append(dict(strain_lo=min(strain), strain_hi=max(strain), z_lo=min(z), z_hi=max(z),
+                                forces=fd, gaps=gs, row=row))
+        by_phi[phi] = windows
+        if z_edges and abs(phi - z_windows_at["phi"]) < 1e-9:
+            mags = {(r[3], r[4]): r[2] for r in solved}
+            for lo, hi, idx in zip(z_edges, z_edges[1:] + [float("inf")],
+                                   z_windows([f[0] for f in frame_z], z_edges)):
+                chosen = [frame_z[i] for i in idx]
+                sample = ([chosen[i] for i in np.unique(np.linspace(0, len(chosen) - 1, max_gap_frames).astype(int))]
+                          if chosen else [])
+                solved_here = [mags[(c[2], c[3])] for c in chosen if (c[2], c[3]) in mags]
+                _, _, row = window_statistics(f"{phi:.3f}", [m for ms in solved_here for m in ms],
+                                              _frames([(c[2], c[3]) for c in sample]), ranges)
+                strain = [c[1] for c in chosen]
+                z_rows.append([phi, lo, hi, min(strain, default=np.nan), max(strain, default=np.nan),
+                               len(chosen), len(solved_here), *table_row(row)[1:]])
+        g = marginal_strain([w["strain_lo"] for w in windows], [w["row"].stable for w in windows])
+        thresholds["marginal"][phi] = summarize_transitions(
+            [Transition(g, "found") if np.isfinite(g) else Transition(g, "never")])
+    candidates = [phi for phi, ws in by_phi.items() if len(ws) >= 2] or list(by_phi)
+    return MarginalStudy(by_phi, thresholds, min(candidates), z_rows)

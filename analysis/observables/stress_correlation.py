@@ -14,7 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from analysis.forces.equilibrium import contact_basis, force_on_i, from_lab
+from analysis.io.force_file import read_forces
 from analysis.io.neighbours import pairs_within
+from analysis.io.network import read_network
+from analysis.observables.grouping import group_by_density
 
 PLANES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
@@ -56,3 +60,66 @@ def stress_correlation(points, values, box_lengths, box_tilt, r_max, bins=20):
     with np.errstate(invalid="ignore", divide="ignore"):
         c = np.where(n > 0, total / n / var, np.nan)
     return StressCorrelation(centres, c, n)
+
+
+BINS = 15                 # bins of X in the figure (15 bins up to r_max)
+R_MAX_FRACTION = 0.45     # r_max = 0.45 x the shortest box length: below half of it, so a
+                          # pair is counted once, through its nearest image only
+
+
+def planes_of(dim):
+    """The planes correlated in ``dim`` dimensions (2D: xy only)."""
+    return [p for p in PLANES if dim == 3 or p == "xy"]
+
+
+def shear_plane(dim):
+    return "xz" if dim == 3 else "xy"
+
+
+def pooled(parts):
+    """Pair-weighted mean of correlations over frames and solutions (same bins)."""
+    n = np.sum([c.n_pairs for c in parts], axis=0)
+    total = np.nansum([c.correlation * c.n_pairs for c in parts], axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return StressCorrelation(parts[0].distance, np.where(n > 0, total / n, np.nan), n)
+
+
+def solution_correlations(ensemble_path, network_path, dim, bins=BINS, r_max_fraction=R_MAX_FRACTION):
+    """{plane: [C(X) of each solution of each solved frame]} of one run's ensemble file."""
+    planes = planes_of(dim)
+    parts = {p: [] for p in planes}
+    frames = read_forces(ensemble_path)[1]
+    network = read_network(network_path, frames=[f["network_frame"] for f in frames])
+    for f, frame in zip(frames, network.frames):
+        if f["attrs"]["status"] != "solved":
+            continue
+        basis = contact_basis(frame)
+        points = contact_points(frame.position, frame.contacts, frame.branch, frame.radius)
+        r_max = r_max_fraction * min(frame.box_lengths)
+        for fn, ft in zip(f["normal"], f["tangential"]):
+            fi = force_on_i(from_lab(fn, ft, basis), basis)
+            for p in planes:
+                parts[p].append(stress_correlation(points, bond_stress(frame.branch, fi, p),
+                                                   frame.box_lengths, frame.box_tilt, r_max, bins))
+    return parts
+
+
+def figure_panels(by_phi_planes, dim):
+    """(shear-plane C(X) by density, the density of the planes panel, its C(X) by plane):
+    the planes panel is the lowest density that carries forces (the paper shows 0.61)."""
+    planes_phi = min(by_phi_planes) if by_phi_planes else float("nan")
+    return ({phi: v[shear_plane(dim)] for phi, v in by_phi_planes.items()}, planes_phi,
+            by_phi_planes.get(planes_phi, {}))
+
+
+def correlations_by_density(phis, ensembles, networks, dim, bins=BINS, r_max_fraction=R_MAX_FRACTION):
+    """{phi: {plane: C(X) pooled over the density's runs}}, densities with solved frames only."""
+    out = {}
+    for phi, files in group_by_density(phis, zip(ensembles, networks)).items():
+        parts = {p: [] for p in planes_of(dim)}
+        for ens, net in files:
+            for p, cs in solution_correlations(ens, net, dim, bins, r_max_fraction).items():
+                parts[p] += cs
+        if parts[shear_plane(dim)]:
+            out[phi] = {p: pooled(c) for p, c in parts.items()}
+    return out
