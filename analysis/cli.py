@@ -408,7 +408,7 @@ def cmd_backbone(args):
     dim, _, strains = read_strains(args.network)
     indices = _parse_frames(args.frames, len(strains), args.network)
     net = read_network(args.network, frames=indices)     # only the frames asked for
-    from analysis.rigidity.clusters import flat_flags, set_percolation
+    from analysis.rigidity.percolation import flat_flags, set_percolation
     results, failed = [], 0
     for index, frame in zip(indices, net.frames):
         try:

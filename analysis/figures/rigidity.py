@@ -70,7 +70,7 @@ def percolation_figure(by_phi, showcase, png, table):
         for color, col in zip(plt.cm.plasma(np.linspace(0, 0.8, len(cols))), cols):
             keep = dz[col] > 0
             ax_n.loglog(s[keep], dz[col][keep], "s-", ms=3, lw=1.5, color=color,
-                        label=f"$\phi$ = {showcase:.3f} rigid+stress, dZ = {col[6:]}")
+                        label=rf"$\phi$ = {showcase:.3f} rigid+stress, dZ = {col[6:]}")
         top = [dz[c][dz[c] > 0] for c in cols if (dz[c] > 0).any()]
         if top:
             ref = s[1:max(3, len(s) // 3)]

@@ -66,12 +66,3 @@ def fit_power_law(samples, lo, hi):
     var = (_log_norm(a + h, lo, hi) - 2 * _log_norm(a, lo, hi) + _log_norm(a - h, lo, hi)) / h ** 2
     err = 1.0 / np.sqrt(n * var) if var > 0 else float("nan")
     return PowerLawFit(a, float(err), float(lo), float(hi), int(n), int(x.size))
-
-
-def sample_power_law(a, lo, hi, n, rng):
-    """n samples of p(x) ~ x^a on [lo, hi] by inverting the CDF (for tests and baselines)."""
-    u = rng.random(n)
-    b = a + 1.0
-    if abs(b) < 1e-12:
-        return lo * (hi / lo) ** u
-    return (lo ** b + u * (hi ** b - lo ** b)) ** (1.0 / b)

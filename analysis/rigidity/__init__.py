@@ -8,9 +8,9 @@ Imports ``analysis.io`` and itself only (never forces, observables or figures).
 from analysis._api import lazy_api
 
 __getattr__, __dir__, __all__ = lazy_api(__name__, {
-    "clusters": ["rigidity", "Rigidity", "sliding_contacts", "load_compiled", "set_percolation"],
+    "clusters": ["rigidity", "Rigidity", "sliding_contacts", "load_compiled"],
     "pebble_game": ["pebble_game", "PebbleGame"],
-    "percolation": ["percolation"],
+    "percolation": ["percolation", "set_percolation"],
     "percolation_stats": ["percolation_statistics", "PercolationStats", "first_crossing"],
     "lattices": ["diluted_triangular"],
 })

@@ -20,9 +20,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from analysis.io.geometry import box_matrix, image_shift
+from analysis.io.geometry import box_matrix
 from analysis.rigidity.pebble_game import pebble_game
-from analysis.rigidity.percolation import percolation, wrapping_components
+from analysis.rigidity.percolation import (
+    flat_flags,
+    lattice_shifts,
+    subset_percolation,
+    wrapping_components,
+)
 
 
 @dataclass
@@ -53,48 +58,6 @@ class Rigidity:
             for what, defs in table.items():
                 out.update({k + tag: v for k, v in flat_flags(defs, f"percolates_{what}").items()})
         return out
-
-
-def lattice_shifts(frame, contacts):
-    """Integer image vector n of each contact (branch = x_j - x_i + H n)."""
-    i, j = contacts[:, 0], contacts[:, 1]
-    sep = frame.position[j] - frame.position[i]
-    return np.round(image_shift(frame.branch, sep, frame.box_lengths, frame.box_tilt)).astype(np.int64)
-
-
-def _set_percolation(frame, frac, tol, sites, contacts, shifts):
-    mask = np.zeros(frame.n_particles, bool)
-    mask[sites] = True
-    keep = mask[contacts[:, 0]] & mask[contacts[:, 1]]
-    local = -np.ones(frame.n_particles, np.int64)
-    local[sites] = np.arange(len(sites))
-    edges = local[contacts[keep]]
-    return percolation(frac[sites], tol, edges, shifts[keep])
-
-
-def set_percolation(frame, particles, contacts):
-    """Percolation flags ({definition: {direction: bool}}) of the discs of the mask
-    ``particles`` (N,) joined by the frame's contacts of the mask ``contacts`` (C,):
-    the rigidity analysis's definitions (in 3D their extension, ``analysis.rigidity.percolation``),
-    for any set: the load-bearing backbone, for example."""
-    contacts = np.asarray(contacts, bool)
-    pairs = np.asarray(frame.contacts, np.int64).reshape(-1, 2)
-    H = box_matrix(frame.box_lengths, frame.box_tilt)
-    frac = np.linalg.solve(H, frame.position.T).T
-    frac -= np.floor(frac)
-    tol = 2 * frame.radius.max() / frame.box_lengths.min()
-    return _set_percolation(frame, frac, tol, np.flatnonzero(particles), pairs[contacts],
-                            lattice_shifts(frame, pairs)[contacts])
-
-
-def flat_flags(table, prefix="percolates"):
-    """{definition: {direction: bool}} -> {prefix_<direction>[_<definition>]: bool} (the
-    extended-system definition unsuffixed), the attribute names of the result files."""
-    out = {}
-    for definition, dirs in table.items():
-        for d, v in dirs.items():
-            out[f"{prefix}_{d}" + ("" if definition == "extended" else f"_{definition}")] = bool(v)
-    return out
 
 
 def rigidity(frame, sliding=None):
@@ -139,8 +102,8 @@ def rigidity(frame, sliding=None):
             rigid_sites = np.flatnonzero(site_cluster == int(np.argmax(sizes_ok)))
         else:
             rigid_sites = np.zeros(0, np.int64)
-        return {"rigid": _set_percolation(frame, frac, tol, rigid_sites, contacts, shifts),
-                "stressed": _set_percolation(frame, frac, tol, stressed, contacts, shifts)}
+        return {"rigid": subset_percolation(frame, frac, tol, rigid_sites, contacts, shifts),
+                "stressed": subset_percolation(frame, frac, tol, stressed, contacts, shifts)}
 
     count = table(np.ones(n_clusters, bool))
     periodic = table(~floppy_when_periodic) if floppy_when_periodic.any() else count

@@ -24,6 +24,10 @@ x or y or compressive; "all": (x and y) or (compressive and dilative), as in the
 The same in 3D (for the load-bearing backbone): x (flow), y (vorticity), z (gradient),
 the shear plane's diagonals (1, 0, +-1), the 3 x 3 x 3 extended system; "one": x, y, z
 or compressive; "all": (x, y and z) or (compressive, dilative and y).
+
+``set_percolation(frame, particles, contacts)``: those flags for any set of discs and
+contacts of a frame (a rigid cluster, the over-constrained region, the 2D or 3D
+load-bearing backbone); ``flat_flags``: as the result files' attribute names.
 """
 
 import itertools
@@ -32,6 +36,8 @@ import numpy as np
 import scipy.sparse as sp
 from numba import njit
 from scipy.sparse.csgraph import connected_components
+
+from analysis.io.geometry import box_matrix, image_shift
 
 DIAGONAL_SLACK = 0.25   # diagonals: reach within a quarter of the span of each corner
 # directions in the box's lattice coordinates; the diagonals lie in the shear plane (flow x
@@ -202,3 +208,47 @@ def percolation(frac, diameter, edges, shifts):
             f["one"] = f["x"] or f["y"] or f["z"] or f["compressive"]
             f["all"] = (f["x"] and f["y"] and f["z"]) or (f["compressive"] and f["dilative"] and f["y"])
     return flags
+
+
+def lattice_shifts(frame, contacts):
+    """Integer image vector n of each contact (branch = x_j - x_i + H n)."""
+    i, j = contacts[:, 0], contacts[:, 1]
+    sep = frame.position[j] - frame.position[i]
+    return np.round(image_shift(frame.branch, sep, frame.box_lengths, frame.box_tilt)).astype(np.int64)
+
+
+def subset_percolation(frame, frac, tol, sites, contacts, shifts):
+    """``percolation`` of the discs ``sites`` joined by the ``contacts`` among them (with their
+    image ``shifts``); ``frac``: every disc's fractional position, ``tol``: the spanning tolerance."""
+    mask = np.zeros(frame.n_particles, bool)
+    mask[sites] = True
+    keep = mask[contacts[:, 0]] & mask[contacts[:, 1]]
+    local = -np.ones(frame.n_particles, np.int64)
+    local[sites] = np.arange(len(sites))
+    edges = local[contacts[keep]]
+    return percolation(frac[sites], tol, edges, shifts[keep])
+
+
+def set_percolation(frame, particles, contacts):
+    """Percolation flags ({definition: {direction: bool}}) of the discs of the mask
+    ``particles`` (N,) joined by the frame's contacts of the mask ``contacts`` (C,):
+    the rigidity analysis's definitions (in 3D their extension, ``analysis.rigidity.percolation``),
+    for any set: the load-bearing backbone, for example."""
+    contacts = np.asarray(contacts, bool)
+    pairs = np.asarray(frame.contacts, np.int64).reshape(-1, 2)
+    H = box_matrix(frame.box_lengths, frame.box_tilt)
+    frac = np.linalg.solve(H, frame.position.T).T
+    frac -= np.floor(frac)
+    tol = 2 * frame.radius.max() / frame.box_lengths.min()
+    return subset_percolation(frame, frac, tol, np.flatnonzero(particles), pairs[contacts],
+                            lattice_shifts(frame, pairs)[contacts])
+
+
+def flat_flags(table, prefix="percolates"):
+    """{definition: {direction: bool}} -> {prefix_<direction>[_<definition>]: bool} (the
+    extended-system definition unsuffixed), the attribute names of the result files."""
+    out = {}
+    for definition, dirs in table.items():
+        for d, v in dirs.items():
+            out[f"{prefix}_{d}" + ("" if definition == "extended" else f"_{definition}")] = bool(v)
+    return out

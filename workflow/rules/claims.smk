@@ -56,7 +56,7 @@ def _claims_inputs(w):
     }
 
 
-rule claims_table:
+rule figure_claims:
     input:
         unpack(_claims_inputs),
     output:
@@ -77,4 +77,4 @@ rule claims_table:
                                  if RIGIDITY else 0.0),
         ensemble_n=lambda w: {d: len(section_seeds("ensemble", d)) for d in SYSTEMS},
     script:
-        "../scripts/claims_table.py"
+        "../scripts/figure_claims.py"

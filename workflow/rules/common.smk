@@ -112,27 +112,14 @@ DISTRIBUTIONS = {"theta_range": [0.05, 0.7], "theta_b_range": [1e-4, 0.02],
 OVERLAY = {"panels": 4, "seed": None, "phi": None, **config.get("overlay", {})}
 FORCE_NETWORK = {"seed": None, "phi": None, **config.get("force_network", {})}
 
-# figure -> (systems it is drawn for, scene sections it needs besides systems)
-FIGURES = {
-    "z_stress": (("3d", "2d"), ()),
-    "force_strain": (("3d", "2d"), ("forces",)),
-    "phase_diagram": (("3d", "2d"), ("forces",)),
-    "force_distributions": (("3d", "2d"), ()),
-    "marginal_stability": (("3d", "2d"), ("forces",)),
-    "ensemble": (("3d", "2d"), ()),
-    "anisotropy": (("3d", "2d"), ("forces",)),
-    "stress_correlation": (("3d",), ()),
-    "methods": (("3d",), ()),
-    "percolation": (("2d",), ("rigidity",)),
-    "backbone": (("3d", "2d"), ("backbone", "forces")),
-    "overlay": (("2d",), ("rigidity", "forces")),
-    "force_network": (("3d",), ("forces", "backbone")),
-    "dem": (("3d", "2d"), ()),
-    "dem_shear": (("3d", "2d"), ()),
-    "accuracy": (("3d",), ("accuracy", "forces", "rigidity")),
-    "protocol": (("3d", "2d"), ("protocol", "forces")),
-    "claims": (("3d", "2d"), ("forces", "claims")),
-}
+# figure -> (systems it is drawn for, scene sections it needs besides systems): the one
+# table of figures, workflow/figures.yaml
+FIGURES = {name: (tuple(entry["systems"]), tuple(entry["needs"]))
+           for name, entry in yaml.safe_load((Path(workflow.basedir) / "workflow/figures.yaml").read_text()).items()}
+_unknown = [f for f in config.get("figures", []) if f not in FIGURES]
+if _unknown:
+    raise ValueError(f"scene {config['scene']}: figures {_unknown}: expected names of workflow/figures.yaml "
+                     f"({', '.join(FIGURES)})")
 
 
 def fmt_phi(phi):

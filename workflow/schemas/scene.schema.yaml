@@ -15,30 +15,10 @@ properties:
   figures:
     type: array
     uniqueItems: true
-    items:
-      enum: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability,
-             ensemble, anisotropy, stress_correlation, methods, percolation, overlay, dem,
-             dem_shear, accuracy, protocol, backbone, claims, force_network]
+    items: {type: string}
     description: >
-      Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its
-      numbers; docs/results.md's figure table says what each shows and which paper figure it
-      reproduces.  z_stress: Z and LAMMPS shear stress vs strain; force_strain: Z, BCM
-      shear stress and <f_c> vs strain per mu (needs forces); phase_diagram: jamming,
-      Z = D + 1, DEM and (2D) rigidity-percolation strains vs phi (needs forces);
-      force_distributions: steady-state P(f), theta, theta_b, gamma_g and table1_<dim>.md;
-      marginal_stability: the exponents in strain windows and the marginal strain (needs
-      forces with mu = inf); ensemble: alpha_mean and D_ns vs phi; anisotropy: stress
-      (mu = inf) and fabric anisotropy vs strain; stress_correlation (3D): contact-stress
-      correlation; methods (3D): the paper's null-space vs direct minimisation; percolation
-      and overlay (2D, need rigidity; overlay also forces with mu = inf); dem, dem_shear:
-      the frictional DEM validation and shear protocol (the only figures that run DEM);
-      accuracy: cost against accuracy of every knob (needs the accuracy section);
-      protocol: where shear jamming is found for each contact rule, initial state, strain
-      step and stopping rule (needs the protocol and forces sections); backbone: the
-      load-bearing backbone's size, percolation and Z vs strain, its percolation strain
-      beside the BCM jamming strain, in 2D its overlap with the over-constrained discs
-      (needs the backbone section, each of its mu in forces.mu; in 2D rigidity for the
-      overlap)
+      figures to make; the names, what each shows and what it needs are the table
+      workflow/figures.yaml (checked by workflow/rules/common.smk)
   systems:
     type: object
     additionalProperties: false

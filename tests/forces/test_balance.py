@@ -27,6 +27,7 @@ from analysis.io.force_file import read_forces
 from analysis.io.lammps_dump import import_lammps
 from analysis.io.network import Network, NetworkFormatError, read_network, write_network
 from tests.conftest import ROOT, run_cli
+from tests.forces.solutions import assert_valid
 from tests.networks import fcc_lattice, pair, ring, triangular_lattice, zigzag_chain
 
 INF = float("inf")
@@ -46,25 +47,6 @@ def _cross(a, b):
     if a.shape[-1] == 2:
         return np.array([a[0] * b[1] - a[1] * b[0]])
     return np.cross(a, b)
-
-
-def assert_valid(sol, basis, mu, coulomb="exact", rtol=1e-12):
-    """Constraints checked with code independent of M: lab-frame sums and lever arms."""
-    assert sol.status == "solved", sol.message
-    F = sol.F
-    assert np.all(np.isfinite(F))
-    mean = contact_force_magnitude(F, basis).mean()
-    force, torque = particle_residuals(F, basis)
-    assert np.abs(force).max() <= rtol * mean * 2
-    assert np.abs(torque).max() <= rtol * mean * 2
-    fn, ft = split(F, basis)
-    assert fn.min() >= -rtol * mean
-    if np.isfinite(mu):
-        tmag = np.linalg.norm(ft, axis=0)
-        if basis.dim == 3 and coulomb == "linear":
-            tmag = np.abs(ft).sum(axis=0)           # the diamond |f_theta| + |f_phi| <= mu f_n
-        assert np.all(tmag <= mu * fn + 2 * rtol * mean)
-    assert sol.rel_residual <= rtol
 
 
 # ------------------------------------------------------------------ the matrix M

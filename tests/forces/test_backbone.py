@@ -13,6 +13,7 @@ from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
 from analysis.forces.friction import Friction
 from analysis.io.arrays import network_frame
 from analysis.io.lammps_dump import import_lammps
+from tests.forces.solutions import assert_valid
 from tests.networks import (
     fcc_lattice,
     pair,
@@ -21,7 +22,6 @@ from tests.networks import (
     triangular_lattice,
     zigzag_chain,
 )
-from tests.test_forces import assert_valid
 
 INF = float("inf")
 
@@ -255,7 +255,7 @@ def _chain_3d(axis, n=6, box=8.0):
 
 @pytest.mark.parametrize("axis, name", [(0, "x"), (1, "y"), (2, "z")])
 def test_3d_percolation_of_a_wrapping_chain_is_along_its_axis_only(axis, name):
-    from analysis.rigidity.clusters import flat_flags, set_percolation
+    from analysis.rigidity.percolation import flat_flags, set_percolation
 
     frame = _chain_3d(axis)
     bb = backbone(frame)
@@ -268,7 +268,7 @@ def test_3d_percolation_of_a_wrapping_chain_is_along_its_axis_only(axis, name):
 
 
 def test_3d_percolation_of_a_crystal_and_of_a_layer():
-    from analysis.rigidity.clusters import flat_flags, set_percolation
+    from analysis.rigidity.percolation import flat_flags, set_percolation
 
     crystal = fcc_lattice()
     flags = flat_flags(set_percolation(crystal, np.ones(crystal.n_particles, bool), np.ones(crystal.n_contacts, bool)))

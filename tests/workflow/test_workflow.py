@@ -23,9 +23,8 @@ from tests.conftest import ROOT
 pytestmark = pytest.mark.slow
 
 SCENES = sorted(p.stem for p in (ROOT / "workflow/scenes").glob("*.yaml"))
-FIGURE_NAMES = ("z_stress", "force_strain", "phase_diagram", "force_distributions", "marginal_stability",
-                "ensemble", "anisotropy", "stress_correlation", "methods", "percolation", "overlay",
-                "dem", "dem_shear", "backbone", "force_network")
+FIGURES = yaml.safe_load((ROOT / "workflow/figures.yaml").read_text())
+FIGURE_NAMES = tuple(FIGURES)
 
 
 def snakemake(cwd, *args):
@@ -65,7 +64,7 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
         assert len(rows) == (2 if dim == "3d" else 1)            # one per run
         for row in rows:
             assert row["bcm_status"] in ("solved", "unjammed")
-            if row["bcm_status"] == "solved":                   # (how close: tests/test_dem.py)
+            if row["bcm_status"] == "solved":                   # (how close: tests/workflow/test_dem.py)
                 assert 0 < float(row["corr_normal"]) <= 1
     nets = sorted(test_scene_run.glob("*/N*/phi*/seed*/network.h5"))
     assert len(nets) == 3
@@ -391,7 +390,7 @@ def _check_claims_counts(cfg, counts):
     if "2d" in systems:
         assert counts["rigidity"] == main["2d"] + sizes["2d"]
         assert counts["percolation"] == phis["2d"] * (1 + len(systems["2d"].get("sizes", [])))
-    assert counts["claims_table"] == 1
+    assert counts["figure_claims"] == 1
 
 
 def _check_accuracy_counts(cfg, counts):
@@ -588,3 +587,23 @@ def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(work
     r = snakemake(workdir, "-n", "--configfile", path)
     out = r.stderr + r.stdout
     assert r.returncode != 0 and "forces.method = 'simplex'" in out and "dual, cone, cvxpy" in out, out[-2000:]
+
+
+@pytest.mark.parametrize("name", FIGURE_NAMES)
+def test_every_figure_of_the_table_has_its_rule_script_and_caption(name):
+    """workflow/figures.yaml is the one list of figures: each has a rule figure_<name>, a
+    script figure_<name>.py and a caption workflow/report/<name>.rst (valid RST: the
+    report test builds them)."""
+    rules = "".join(p.read_text() for p in (ROOT / "workflow/rules").glob("*.smk"))
+    assert f"\nrule figure_{name}:" in rules
+    assert f'"../scripts/figure_{name}.py"' in rules
+    assert (ROOT / f"workflow/scripts/figure_{name}.py").exists()
+    assert (ROOT / f"workflow/report/{name}.rst").exists()
+    entry = FIGURES[name]
+    assert set(entry) == {"systems", "needs", "shows"} and set(entry["systems"]) <= {"2d", "3d"}
+
+
+def test_a_figure_outside_the_table_is_refused_naming_the_table(workdir):
+    r = snakemake(workdir, "-n", "--configfile", "workflow/scenes/test.yaml", "--config", "figures=[z_stres]")
+    out = r.stderr + r.stdout
+    assert r.returncode != 0 and "figures ['z_stres']" in out and "workflow/figures.yaml" in out, out[-2000:]
