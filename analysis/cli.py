@@ -138,7 +138,7 @@ def cmd_export(args):
     if args.format == "ovito":
         check_outputs([out], [args.network, *given.values()])
     readers = {"forces": read_forces, "backbone": read_backbone, "rigidity": read_rigidity}
-    results = {kind: {f["network_frame"]: f for f in readers[kind](path)[1]} for kind, path in given.items()}
+    results = {kind: {f.network_frame: f for f in readers[kind](path).frames} for kind, path in given.items()}
     _, _, strains = read_strains(args.network)
     indices = _parse_frames(args.frames, len(strains), args.network)
     for kind, frames in results.items():       # each exported frame must be in every result file
@@ -213,30 +213,31 @@ def cmd_info(args):
     if fmt not in readers:
         raise NetworkFormatError(f"{args.file}: root attribute 'format' = {fmt!r}, expected one of "
                                  f"{['shearjam-network', *readers]}")
-    attrs, frames = readers[fmt](args.file)
+    result = readers[fmt](args.file)
+    attrs, frames = result.attrs, result.frames
     shown = {k: v for k, v in attrs.items() if k not in ("format", "version")}
     print(f"{args.file}: {fmt} v{attrs.get('version')}, {len(frames)} frames")
     print("  " + ", ".join(f"{k}={v}" for k, v in sorted(shown.items())))
     if fmt == "shearjam-forces":
         print(f"  {'frame':>5} {'network':>7} {'strain':>10} {'status':>18} {'<f_c>':>10} {'rel.resid':>10}")
         for k, f in enumerate(frames):
-            mean = float(np.mean(f["mean_force"])) if len(f["mean_force"]) else float("nan")
-            print(f"  {k:>5} {f['network_frame']:>7} {f['strain']:>10.5g} {f['attrs']['status']:>18} "
-                  f"{mean:>10.4g} {f['attrs']['rel_residual']:>10.2g}")
+            mean = float(np.mean(f.mean_force)) if len(f.mean_force) else float("nan")
+            print(f"  {k:>5} {f.network_frame:>7} {f.strain:>10.5g} {f.status:>18} "
+                  f"{mean:>10.4g} {f.attrs['rel_residual']:>10.2g}")
     elif fmt == "shearjam-rigidity":
         print(f"  {'frame':>5} {'network':>7} {'strain':>10} {'clusters':>8} {'largest':>8} "
               f"{'overconstr.':>11} {'rigid all':>9} {'stressed all':>12}")
         for k, f in enumerate(frames):
-            a = f["attrs"]
-            print(f"  {k:>5} {f['network_frame']:>7} {f['strain']:>10.5g} {a['n_clusters']:>8} "
+            a = f.attrs
+            print(f"  {k:>5} {f.network_frame:>7} {f.strain:>10.5g} {a['n_clusters']:>8} "
                   f"{a['largest_cluster']:>8} {a['n_overconstrained']:>11} {bool(a['percolates_rigid_all'])!s:>9} "
                   f"{bool(a['percolates_stressed_all'])!s:>12}")
     else:
         print(f"  {'frame':>5} {'network':>7} {'strain':>10} {'status':>18} {'particles':>9} "
               f"{'contacts':>8} {'rounds':>6}")
         for k, f in enumerate(frames):
-            a = f["attrs"]
-            print(f"  {k:>5} {f['network_frame']:>7} {f['strain']:>10.5g} {a['status']:>18} "
+            a = f.attrs
+            print(f"  {k:>5} {f.network_frame:>7} {f.strain:>10.5g} {a['status']:>18} "
                   f"{a['n_particles']:>9} {a['n_contacts']:>8} {a.get('rounds', 0):>6}")
 
 
@@ -362,7 +363,8 @@ def cmd_rigidity(args):
     net = read_network(args.network, frames=indices)     # only the frames asked for
     forces = {}
     if args.forces:
-        fattrs, fframes = read_forces(args.forces)
+        force_file = read_forces(args.forces)
+        fattrs, fframes = force_file.attrs, force_file.frames
         recorded = float(fattrs.get("mu", float("nan")))
         if fattrs.get("dim", dim) != dim:
             raise NetworkFormatError(f"{args.forces}: dim = {fattrs.get('dim')}, but {args.network} is {dim}D")
@@ -371,7 +373,7 @@ def cmd_rigidity(args):
         elif args.mu != recorded:
             raise OptionError("--mu", args.mu, f"the mu the force file was solved at, {recorded:g} "
                               f"({args.forces}); leave --mu out to use it")
-        forces = {f["network_frame"]: f for f in fframes}
+        forces = {f.network_frame: f for f in fframes}
     load_s = load_compiled()          # apart from the per-frame timers
     results = []
     for index, frame in zip(indices, net.frames):
@@ -380,10 +382,10 @@ def cmd_rigidity(args):
             f = forces.get(index)
             if f is None:
                 raise NetworkFormatError(f"{args.forces}: no force solution for network frame {index}")
-            if len(f["contacts"]) != frame.n_contacts or np.any(f["contacts"] != frame.contacts):
+            if len(f.contacts) != frame.n_contacts or np.any(f.contacts != frame.contacts):
                 raise NetworkFormatError(f"{args.forces}: frame {index}: contacts differ from {args.network}")
-            if len(f["normal"]):
-                sliding = sliding_contacts(f["normal"][0], f["tangential"][0], args.mu)
+            if len(f.normal):
+                sliding = sliding_contacts(f.normal[0], f.tangential[0], args.mu)
         r = rigidity(frame, sliding)
         flags = r.flags()
         print(f"  frame {index:>4} strain {frame.strain:<9.5g} independent {r.n_independent:>8} "
@@ -451,17 +453,17 @@ def cmd_percolation(args):
     check_outputs([out / name for name in PERCOLATION_OUTPUTS], [*args.rigidity, *args.series])
     runs = []
     for rpath, spath in zip(args.rigidity, args.series):
-        _, frames = read_rigidity(rpath)
+        frames = read_rigidity(rpath).frames
         series = read_table(spath)
         if args.z_column not in series.columns:
             raise NetworkFormatError(f"{spath}: no column {args.z_column!r}")
         z = series[args.z_column]
-        if max(f["network_frame"] for f in frames) >= len(z):
+        if max(f.network_frame for f in frames) >= len(z):
             raise NetworkFormatError(f"{spath}: {len(z)} frames, fewer than {rpath} refers to")
         if "z_all" in series.columns:     # the same run: each frame's 2C/N agrees
             for f in frames:
-                k = f["network_frame"]
-                z_all = 2.0 * len(f["contacts"]) / f["attrs"]["n_sites"]
+                k = f.network_frame
+                z_all = 2.0 * len(f.contacts) / f.n_sites
                 if not np.isclose(series["z_all"][k], z_all, rtol=1e-9, atol=0):
                     raise NetworkFormatError(
                         f"{spath}: frame {k} has Z_all = 2C/N = {series['z_all'][k]:.6g} but {rpath} "

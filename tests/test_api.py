@@ -70,23 +70,24 @@ def test_example_script_runs_and_its_results_hold(tmp_path):
     assert r.returncode == 0, r.stderr
     frame = read_network(tmp_path / "network.h5").frames[0]
     assert frame.n_contacts == 3 * frame.n_particles           # triangular lattice: Z = 6
-    attrs, frames = read_forces(tmp_path / "forces.h5")
+    result = read_forces(tmp_path / "forces.h5")
+    attrs, frames = result.attrs, result.frames
     f = frames[0]
-    assert f["attrs"]["status"] == "solved" and len(f["normal"]) == 4
+    assert f.attrs["status"] == "solved" and len(f.normal) == 4
     basis = contact_basis(frame)
-    for fn, ft in zip(f["normal"], f["tangential"]):           # balance recomputed here
+    for fn, ft in zip(f.normal, f.tangential):           # balance recomputed here
         F = from_lab(fn, ft, basis)
         assert max_residual(F, basis) < 1e-10 * fn.mean()
         assert fn.min() >= 0
         assert np.all(np.linalg.norm(ft, axis=1) <= attrs["mu"] * fn * (1 + 1e-8) + 1e-12)
-    rig = read_rigidity(tmp_path / "rigidity.h5")[1][0]
+    rig = read_rigidity(tmp_path / "rigidity.h5").frames[0]
     n = frame.n_particles
-    assert rig["attrs"]["n_clusters"] == 1 and rig["attrs"]["largest_cluster"] == n
-    assert rig["attrs"]["n_independent"] == 3 * n - 3               # rigid: 3 trivial motions left
+    assert rig.attrs["n_clusters"] == 1 and rig.attrs["largest_cluster"] == n
+    assert rig.attrs["n_independent"] == 3 * n - 3               # rigid: 3 trivial motions left
     # the command line on the example's files gives the same rigidity
     cli = run_cli("rigidity", tmp_path / "network.h5", "--forces", tmp_path / "forces.h5",
                   "--mu", attrs["mu"], "-o", tmp_path / "cli.h5")
     assert cli.returncode == 0, cli.stderr
-    again = read_rigidity(tmp_path / "cli.h5")[1][0]
+    again = read_rigidity(tmp_path / "cli.h5").frames[0]
     for key in ("site_cluster", "contact_cluster", "overconstrained", "sliding"):
-        np.testing.assert_array_equal(again[key], rig[key])
+        np.testing.assert_array_equal(getattr(again, key), getattr(rig, key))

@@ -328,7 +328,7 @@ def test_rigidity_takes_mu_from_the_force_file_and_refuses_another(tmp_path, val
     assert run("forces", valid_file, "-o", forces, "--mu", "0.5")[0] == 0
     code, lines = run("rigidity", valid_file, "--forces", forces, "-o", tmp_path / "r.h5")
     assert code == 0, lines
-    assert read_rigidity(tmp_path / "r.h5")[0]["mu"] == 0.5
+    assert read_rigidity(tmp_path / "r.h5").attrs["mu"] == 0.5
     before = _snapshot(tmp_path)
     code, lines = run("rigidity", valid_file, "--forces", forces, "--mu", "1", "-o", tmp_path / "r2.h5")
     _check_refused(code, lines, before, tmp_path)

@@ -105,8 +105,8 @@ def overlay_figure(panels, png, table):
     rows = []
     for ax, p in zip(axes[0], panels):
         f, rig, force = p["frame"], p["rigidity"], p["force"]
-        classes = disc_classes(rig["site_cluster"], rig["overconstrained"])
-        big = in_large_cluster(rig["site_cluster"])
+        classes = disc_classes(rig.site_cluster, rig.overconstrained)
+        big = in_large_cluster(rig.site_cluster)
         color = np.array(["orange", "tab:green", "tab:blue"])[classes]     # floppy, rigid, over-constrained
         ax.add_collection(PatchCollection([Circle(x, r) for x, r in zip(f.position, f.radius)],
                                           facecolor=color, edgecolor="none", alpha=0.9))
@@ -124,8 +124,8 @@ def overlay_figure(panels, png, table):
         ax.set_facecolor("0.25")
         ax.set_xticks([])
         ax.set_yticks([])
-        n_oc = int(np.sum(rig["overconstrained"]))
-        frac = float(np.mean(rig["overconstrained"][f.contacts[strong]].any(axis=1))) if strong.any() else np.nan
+        n_oc = int(np.sum(rig.overconstrained))
+        frac = float(np.mean(rig.overconstrained[f.contacts[strong]].any(axis=1))) if strong.any() else np.nan
         ax.set_title(f"$\\gamma$ = {p['strain']:.3f}, Z = {p['z']:.3f}\n{n_oc} over-constrained discs; "
                      f"{100 * frac:.0f}% of strong contacts touch one" if np.isfinite(frac)
                      else f"$\\gamma$ = {p['strain']:.3f}, Z = {p['z']:.3f}\n{n_oc} over-constrained; no forces",

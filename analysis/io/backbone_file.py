@@ -21,10 +21,22 @@
 
 import numpy as np
 
-from analysis.io.result_files import read_frames_file, write_frames_file
+from analysis.io.result_files import (
+    ResultFrame,
+    dataset,
+    read_frames_file,
+    write_frames_file,
+)
 
 FORMAT = "shearjam-backbone"
 VERSION = 1
+
+
+class BackboneFrame(ResultFrame):
+    """One frame of a backbone file (status, z, ... in ``attrs``)."""
+
+    contact = dataset("contact", "(C,) bool: in the backbone")
+    particle = dataset("particle", "(N,) bool: touches a backbone contact")
 
 
 def write_backbone(path, dim, frames, attrs):
@@ -43,5 +55,5 @@ def _fill(f, contacts, bb, flags):
 
 
 def read_backbone(path):
-    """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
-    return read_frames_file(path, FORMAT, VERSION, "backbone")
+    """A ResultFile of BackboneFrame."""
+    return read_frames_file(path, FORMAT, VERSION, "backbone", BackboneFrame)

@@ -23,10 +23,39 @@
 import h5py
 import numpy as np
 
-from analysis.io.result_files import read_frames_file, write_frames_file
+from analysis.io.result_files import (
+    ResultFrame,
+    dataset,
+    read_frames_file,
+    write_frames_file,
+)
 
 FORMAT = "shearjam-forces"
 VERSION = 1
+# the per-solution datasets, (S,) each
+PER_SOLUTION = ("residual", "rel_residual", "violation", "residual_unpolished", "wall_time_s", "scale",
+                "mean_force", "mean_normal", "mean_tangential", "n_load_bearing", "z_load_bearing",
+                "pressure", "shear_stress", "stress_anisotropy")
+
+
+class ForceFrame(ResultFrame):
+    """One frame of a force file: ``normal`` (S, C), ``tangential`` (S, C, dim) of the S
+    stored solutions, ``statuses`` of every attempted one, ``pressure_tensor`` (S, dim,
+    dim) and the per-solution arrays of PER_SOLUTION (``frame.mean_force``, ...); its
+    attributes (status, message, alpha_mean, null_space_dim, ...) in ``attrs``."""
+
+    normal = dataset("normal", "(S, C) f_n of each stored solution")
+    tangential = dataset("tangential", "(S, C, dim) f_t, lab frame")
+    pressure_tensor = dataset("pressure_tensor", "(S, dim, dim) contact pressure tensor")
+
+    @property
+    def statuses(self):
+        """The status of every attempted solution (str)."""
+        return [s.decode() if isinstance(s, bytes) else str(s) for s in self.data["status"]]
+
+
+for _name in PER_SOLUTION:
+    setattr(ForceFrame, _name, dataset(_name, f"(S,) {_name} of each stored solution"))
 
 
 def write_forces(path, dim, frames, attrs):
@@ -53,8 +82,5 @@ def _fill(f, contacts, ff):
 
 
 def read_forces(path):
-    """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
-    attrs, frames = read_frames_file(path, FORMAT, VERSION, "forces")
-    for f in frames:
-        f["status"] = [s.decode() if isinstance(s, bytes) else s for s in f["status"]]
-    return attrs, frames
+    """A ResultFile of ForceFrame (``.attrs``: mu, method, ...; ``.frames``)."""
+    return read_frames_file(path, FORMAT, VERSION, "forces", ForceFrame)

@@ -1,10 +1,14 @@
 """The per-frame result files (forces, rigidity, backbone): one writer and one reader
-for their common layout.
+for their common layout, and the typed result they read into.
 
 Each keeps the network's frame layout: ``/frames/<k>/`` with attrs ``strain`` and
 ``network_frame``, and one group of results per frame (``forces``, ``rigidity`` or
-``backbone``).
+``backbone``).  A file reads into a :class:`ResultFile` (its root attributes and its
+frames); each frame is a :class:`ResultFrame` subclass of its kind
+(``analysis.io.force_file.ForceFrame``, ...) whose datasets are attributes.
 """
+
+from dataclasses import dataclass
 
 import h5py
 import numpy as np
@@ -35,8 +39,45 @@ def _value(v):
     return v
 
 
-def read_frames_file(path, fmt, version, group):
-    """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
+@dataclass(frozen=True)
+class ResultFrame:
+    """One frame of a result file: its strain, the index of the network frame it was
+    computed on, its result attributes (``attrs``) and datasets (``data``; the kinds'
+    subclasses name each of them)."""
+
+    strain: float
+    network_frame: int
+    attrs: dict
+    data: dict
+
+    @property
+    def status(self):
+        """The frame's status attribute (forces, backbone), None where the kind has none."""
+        return self.attrs.get("status")
+
+    @property
+    def contacts(self):
+        """(C, 2) the network frame's contacts."""
+        return self.data["contacts"]
+
+
+def dataset(name, doc=""):
+    """A read-only attribute of a ResultFrame subclass for the dataset ``name``."""
+    return property(lambda self: self.data[name], doc=doc or name)
+
+
+@dataclass(frozen=True)
+class ResultFile:
+    """A result file read: its path, root attributes and frames (in file order)."""
+
+    path: str
+    attrs: dict
+    frames: list
+
+
+def read_frames_file(path, fmt, version, group, frame_class=ResultFrame):
+    """The file as a ResultFile of ``frame_class`` frames; a file that is not of format
+    ``fmt`` version ``version`` raises NetworkFormatError naming the file."""
     where = str(path)
     try:
         h5 = h5py.File(path, "r")
@@ -59,7 +100,6 @@ def read_frames_file(path, fmt, version, group):
                 raise NetworkFormatError(f"{where}: /frames/{k}: missing group '{group}'")
             f = g[group]
             data = {name: f[name][()] for name in f}
-            out.append({"strain": float(g.attrs["strain"]),
-                        "network_frame": int(g.attrs["network_frame"]),
-                        "attrs": {a: _value(v) for a, v in f.attrs.items()}, **data})
-    return attrs, out
+            out.append(frame_class(float(g.attrs["strain"]), int(g.attrs["network_frame"]),
+                                   {a: _value(v) for a, v in f.attrs.items()}, data))
+    return ResultFile(where, attrs, out)

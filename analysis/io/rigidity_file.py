@@ -23,10 +23,31 @@
 
 import numpy as np
 
-from analysis.io.result_files import read_frames_file, write_frames_file
+from analysis.io.result_files import (
+    ResultFrame,
+    dataset,
+    read_frames_file,
+    write_frames_file,
+)
 
 FORMAT = "shearjam-rigidity"
 VERSION = 1
+
+
+class RigidityFrame(ResultFrame):
+    """One frame of a rigidity file (datasets as attributes; counts and percolation flags
+    in ``attrs``)."""
+
+    contact_cluster = dataset("contact_cluster", "(C,) rigid cluster of each contact, -1 floppy")
+    site_cluster = dataset("site_cluster", "(N,) rigid cluster of each disc, -1 floppy")
+    overconstrained = dataset("overconstrained", "(N,) bool: rigid + stressed discs")
+    sliding = dataset("sliding", "(C,) bool: contacts counted as one bond")
+    cluster_sizes = dataset("cluster_sizes", "(n_clusters,) discs per rigid cluster")
+    cluster_wraps = dataset("cluster_wraps", "(n_clusters,) bool: the cluster wraps the box")
+
+    @property
+    def n_sites(self):
+        return int(self.attrs["n_sites"])
 
 
 def write_rigidity(path, frames, attrs):
@@ -56,5 +77,5 @@ def _fill(f, contacts, r, sliding):
 
 
 def read_rigidity(path):
-    """(root attrs, list of per-frame dicts: strain, network_frame, attrs, datasets)."""
-    return read_frames_file(path, FORMAT, VERSION, "rigidity")
+    """A ResultFile of RigidityFrame."""
+    return read_frames_file(path, FORMAT, VERSION, "rigidity", RigidityFrame)

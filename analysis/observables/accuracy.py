@@ -50,8 +50,8 @@ def aqs_record(series_path, aqs_benchmark, forces_path, gamma_max, strain_min):
 
 
 def _force_status_counts(forces_path):
-    _, frames = read_forces(forces_path)
-    status = [f["attrs"]["status"] for f in frames]
+    frames = read_forces(forces_path).frames
+    status = [f.status for f in frames]
     return {"n_frames_solved": status.count("solved"), "n_frames_unjammed": status.count("unjammed"),
             "n_frames_failed": sum(x not in ("solved", "unjammed") for x in status)}
 
@@ -59,9 +59,9 @@ def _force_status_counts(forces_path):
 def contacts_record(series_path, forces_path, strain_min):
     """Z of a contact definition and how many of its contacts carry load in the solutions."""
     s = read_table(series_path)
-    _, frames = read_forces(forces_path)
-    bearing = [float(np.mean(f["n_load_bearing"])) / len(f["contacts"])
-               for f in frames if f["attrs"]["status"] == "solved" and len(f["contacts"])]
+    frames = read_forces(forces_path).frames
+    bearing = [float(np.mean(f.n_load_bearing)) / len(f.contacts)
+               for f in frames if f.status == "solved" and len(f.contacts)]
     return {"z_ss": steady(s, "z", strain_min), "z_all_ss": steady(s, "z_all", strain_min),
             "load_bearing_fraction": float(np.mean(bearing)) if bearing else float("nan"),
             **_force_status_counts(forces_path)}
@@ -71,12 +71,12 @@ def forces_record(forces_path, job_benchmark):
     """Time per solution (solver timers: the frame's set-up, e.g. the null-space SVD,
     shared over its solutions, plus each solve and polish) and residuals of one
     force-balance setting."""
-    _, frames = read_forces(forces_path)
-    times = np.array([(f["attrs"].get("setup_time_s", 0.0) + np.sum(f["wall_time_s"])) / len(f["wall_time_s"])
-                      for f in frames if len(f["wall_time_s"])])
-    solved = [f for f in frames if f["attrs"]["status"] == "solved"]
-    rel = [float(np.max(f["rel_residual"])) for f in solved]
-    unpol = [float(np.max(f["residual_unpolished"] / f["mean_force"])) for f in solved]
+    frames = read_forces(forces_path).frames
+    times = np.array([(f.attrs.get("setup_time_s", 0.0) + np.sum(f.wall_time_s)) / len(f.wall_time_s)
+                      for f in frames if len(f.wall_time_s)])
+    solved = [f for f in frames if f.status == "solved"]
+    rel = [float(np.max(f.rel_residual)) for f in solved]
+    unpol = [float(np.max(f.residual_unpolished / f.mean_force)) for f in solved]
     return {"seconds_per_solution": float(times.mean()) if times.size else float("nan"),
             "job_seconds": benchmark_seconds(job_benchmark),
             "rel_residual_max": max(rel) if rel else float("nan"),
@@ -88,22 +88,22 @@ def solutions_records(ensemble_paths, counts, theta_range, rng=None):
     """alpha_mean and theta with their statistical errors against the number S of
     solutions per frame, from the first S solutions of every frame of the ensembles;
     the time is S x the mean solver time per solution."""
-    frames = [f for p in ensemble_paths for f in read_forces(p)[1] if f["attrs"]["status"] == "solved"]
+    frames = [f for p in ensemble_paths for f in read_forces(p).frames if f.status == "solved"]
     out = []
     for S in counts:
-        use = [f for f in frames if len(f["normal"]) >= S]
+        use = [f for f in frames if len(f.normal) >= S]
         if not use:          # no solved frame (unjammed networks): say so, do not drop S
             out.append({"solutions": S, "n_frames": 0, "alpha_mean": np.nan, "alpha_error": np.nan,
                         "theta": np.nan, "theta_error": np.nan, "seconds_per_frame": np.nan})
             continue
         alphas = []
         for f in use:
-            F = np.concatenate([f["normal"][:S], f["tangential"][:S].reshape(S, -1)], axis=1)
+            F = np.concatenate([f.normal[:S], f.tangential[:S].reshape(S, -1)], axis=1)
             alphas.append(mean_pairwise_angle(F))
         a = np.asarray(alphas, float)
-        fd = force_distribution([m for f in use for m in force_magnitudes(f["normal"][:S], f["tangential"][:S])],
+        fd = force_distribution([m for f in use for m in force_magnitudes(f.normal[:S], f.tangential[:S])],
                                 theta_range, (1e-4, 2e-2))
-        t = np.mean([np.sum(f["wall_time_s"][:S]) for f in use])
+        t = np.mean([np.sum(f.wall_time_s[:S]) for f in use])
         out.append({"solutions": S, "n_frames": len(use), "alpha_mean": float(np.nanmean(a)) if S > 1 else np.nan,
                     "alpha_error": float(np.nanstd(a) / np.sqrt(a.size)) if S > 1 else np.nan,
                     "theta": fd.theta.exponent, "theta_error": fd.theta.error,
@@ -116,9 +116,9 @@ def rigidity_record(rigidity_paths, rigidity_benchmarks):
     job's wall time, over the runs of one size."""
     per = {"time_game_s": [], "time_clusters_s": [], "time_percolation_s": []}
     for p in rigidity_paths:
-        for f in read_rigidity(p)[1]:
+        for f in read_rigidity(p).frames:
             for k in per:
-                per[k].append(f["attrs"].get(k, np.nan))
+                per[k].append(f.attrs.get(k, np.nan))
     return {**{k: float(np.nanmean(v)) for k, v in per.items()},
             "job_seconds": float(np.mean([benchmark_seconds(b) for b in rigidity_benchmarks]))}
 
@@ -134,9 +134,9 @@ def method_residuals(phis, paths, methods):
         for phi, group in group_by_density(phis, files).items():
             d = {"mean_force": [], "rel_unpolished": [], "rel_polished": [], "status": []}
             for path in group:
-                for f in read_forces(path)[1]:
-                    d["status"] += list(f["status"])
-                    for fc, unpol, rel in zip(f["mean_force"], f["residual_unpolished"], f["rel_residual"]):
+                for f in read_forces(path).frames:
+                    d["status"] += f.statuses
+                    for fc, unpol, rel in zip(f.mean_force, f.residual_unpolished, f.rel_residual):
                         d["mean_force"].append(fc)
                         d["rel_unpolished"].append(unpol / fc if fc > 0 else float("nan"))
                         d["rel_polished"].append(rel)

@@ -32,17 +32,17 @@ OVERLAP_COLUMNS = ("strain", "network_frame", "jaccard", "backbone_fraction", "o
 
 
 def backbone_series(path):
-    _, frames = read_backbone(path)
+    frames = read_backbone(path).frames
     rows = {c: [] for c in BACKBONE_COLUMNS}
     for f in frames:
-        a = f["attrs"]
-        ok = a["status"] != "numerical-failure"
+        a = f.attrs
+        ok = f.status != "numerical-failure"
         nan = np.nan
-        rows["strain"].append(f["strain"])
-        rows["network_frame"].append(f["network_frame"])
-        rows["solved"].append(1.0 if a["status"] == "solved" else 0.0)
-        rows["particle_fraction"].append(float(np.mean(f["particle"])) if ok and len(f["particle"]) else nan)
-        rows["contact_fraction"].append(float(np.mean(f["contact"])) if ok and len(f["contact"]) else nan)
+        rows["strain"].append(f.strain)
+        rows["network_frame"].append(f.network_frame)
+        rows["solved"].append(1.0 if f.status == "solved" else 0.0)
+        rows["particle_fraction"].append(float(np.mean(f.particle)) if ok and len(f.particle) else nan)
+        rows["contact_fraction"].append(float(np.mean(f.contact)) if ok and len(f.contact) else nan)
         rows["z_backbone"].append(float(a["z"]) if ok else nan)
         for which in ("all", "one"):
             rows[f"percolates_{which}"].append(float(bool(a[f"percolates_{which}"])) if ok else nan)
@@ -57,22 +57,22 @@ def jaccard(a, b):
 
 
 def overconstrained_overlap(backbone_path, rigidity_path):
-    _, bframes = read_backbone(backbone_path)
-    _, rframes = read_rigidity(rigidity_path)
-    rigid = {f["network_frame"]: f for f in rframes}
+    bframes = read_backbone(backbone_path).frames
+    rframes = read_rigidity(rigidity_path).frames
+    rigid = {f.network_frame: f for f in rframes}
     rows = {c: [] for c in OVERLAP_COLUMNS}
     for f in bframes:
-        r = rigid.get(f["network_frame"])
+        r = rigid.get(f.network_frame)
         if r is None:
             continue
-        failed = f["attrs"]["status"] == "numerical-failure"
-        bb = np.asarray(f["particle"], bool)
-        over = np.asarray(r["overconstrained"], bool)
+        failed = f.status == "numerical-failure"
+        bb = np.asarray(f.particle, bool)
+        over = np.asarray(r.overconstrained, bool)
         if bb.shape != over.shape:
-            raise ValueError(f"{backbone_path} and {rigidity_path}: network frame {f['network_frame']} has "
+            raise ValueError(f"{backbone_path} and {rigidity_path}: network frame {f.network_frame} has "
                              f"{bb.size} backbone particles but {over.size} rigidity sites (not the same network?)")
-        rows["strain"].append(f["strain"])
-        rows["network_frame"].append(f["network_frame"])
+        rows["strain"].append(f.strain)
+        rows["network_frame"].append(f.network_frame)
         rows["jaccard"].append(np.nan if failed else jaccard(bb, over))
         rows["backbone_fraction"].append(np.nan if failed else float(np.mean(bb)))
         rows["overconstrained_fraction"].append(float(np.mean(over)))

@@ -40,18 +40,18 @@ def _stats(a, b, scale):
 def compare_dem(frame, forces_frame):
     if frame.force_normal is None:
         raise ValueError("the network frame carries no DEM forces (force_normal)")
-    if forces_frame["normal"].shape[0] == 0:
-        raise ValueError(f"the force solution is {forces_frame['attrs']['status']}: nothing to compare")
-    if not np.array_equal(forces_frame["contacts"], frame.contacts):
+    if forces_frame.normal.shape[0] == 0:
+        raise ValueError(f"the force solution is {forces_frame.status}: nothing to compare")
+    if not np.array_equal(forces_frame.contacts, frame.contacts):
         raise ValueError("the force file's contacts are not the network frame's")
     dn = np.asarray(frame.force_normal, float)
     dt = np.linalg.norm(np.asarray(frame.force_tangential, float), axis=1)
-    bn = forces_frame["normal"][0]
-    bt = np.linalg.norm(forces_frame["tangential"][0], axis=1)
+    bn = forces_frame.normal[0]
+    bt = np.linalg.norm(forces_frame.tangential[0], axis=1)
     scale = float(dn.mean())
     cn, mn = _stats(dn, bn, scale)
     ct, mt = _stats(dt, bt, scale)
-    return DemComparison(dn, bn, dt, bt, cn, ct, mn, mt, str(forces_frame["attrs"]["status"]))
+    return DemComparison(dn, bn, dt, bt, cn, ct, mn, mt, str(forces_frame.status))
 
 
 def lost_contacts(aqs_frame, dem_frame):
@@ -67,4 +67,4 @@ def lost_contacts(aqs_frame, dem_frame):
 def dem_comparisons(networks, forces):
     """compare_dem on the last frame of each DEM run: its network file and the BCM force
     file solved on that network."""
-    return [compare_dem(read_network(net).frames[-1], read_forces(fp)[1][-1]) for net, fp in zip(networks, forces)]
+    return [compare_dem(read_network(net).frames[-1], read_forces(fp).frames[-1]) for net, fp in zip(networks, forces)]

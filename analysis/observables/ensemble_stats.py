@@ -68,8 +68,8 @@ def ensembles_by_density(phis, paths, dim, N, rng_seed=0):
     for phi, files in group_by_density(phis, paths).items():
         alpha, alpha_n, d_ns, normals, n_contacts, n_sol = [], [], [], [], [], []
         for path in files:
-            for f in read_forces(path)[1]:
-                attrs = f["attrs"]
+            for f in read_forces(path).frames:
+                attrs = f.attrs
                 if attrs["null_space_dim"] >= 0:
                     d_ns.append(attrs["null_space_dim"] / (rows_per_particle * N))
                 if attrs["status"] != "solved":
@@ -77,10 +77,10 @@ def ensembles_by_density(phis, paths, dim, N, rng_seed=0):
                     alpha_n.append(alpha[-1])
                     continue
                 alpha.append(attrs["alpha_mean"])
-                alpha_n.append(mean_pairwise_angle(f["normal"]))
-                normals.append((f["normal"] / f["normal"].mean(axis=1, keepdims=True)).ravel())
-                n_contacts.append(len(f["contacts"]))
-                n_sol.append(len(f["normal"]))
+                alpha_n.append(mean_pairwise_angle(f.normal))
+                normals.append((f.normal / f.normal.mean(axis=1, keepdims=True)).ravel())
+                n_contacts.append(len(f.contacts))
+                n_sol.append(len(f.normal))
         base = (random_angle_baseline(np.concatenate(normals), int(np.mean(n_contacts)), max(n_sol),
                                       np.random.default_rng(rng_seed)) if normals else np.nan)
         by_phi[phi] = dict(alpha=alpha, alpha_normal=alpha_n, baseline=base, d_ns_scaled=d_ns)

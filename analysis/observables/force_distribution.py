@@ -74,6 +74,6 @@ def solved_magnitudes(force_file_frames):
     """|F_c| of every stored solution of the solved frames of a read force file."""
     out = []
     for f in force_file_frames:
-        if f["attrs"]["status"] == "solved":
-            out += list(force_magnitudes(f["normal"], f["tangential"]))
+        if f.status == "solved":
+            out += list(force_magnitudes(f.normal, f.tangential))
     return out

@@ -26,7 +26,7 @@ from analysis.rigidity.clusters import disc_classes
 
 
 def _matching(result, frame, path, index):
-    contacts = np.asarray(result["contacts"]).reshape(-1, 2)
+    contacts = np.asarray(result.contacts).reshape(-1, 2)
     if contacts.shape != frame.contacts.shape or not np.array_equal(contacts, frame.contacts):
         raise NetworkFormatError(f"{path}: frame for network frame {index} has {len(contacts)} contacts that "
                                  f"are not the network's {frame.n_contacts}: not made from this network")
@@ -35,8 +35,8 @@ def _matching(result, frame, path, index):
 def force_arrays(result, frame, solution=0):
     """Per-contact force arrays of one force-file frame."""
     C = frame.n_contacts
-    normal = np.asarray(result["normal"]).reshape(-1, C)
-    status = result["attrs"]["status"]
+    normal = np.asarray(result.normal).reshape(-1, C)
+    status = result.status
     if normal.shape[0] == 0:
         value = 0.0 if status == "unjammed" else np.nan
         zero = np.full(C, value)
@@ -44,9 +44,9 @@ def force_arrays(result, frame, solution=0):
                 "load_bearing": np.zeros(C, np.int64)}
     k = min(int(solution), normal.shape[0] - 1)
     fn = normal[k]
-    ft = np.linalg.norm(np.asarray(result["tangential"]).reshape(normal.shape[0], C, -1)[k], axis=1)
+    ft = np.linalg.norm(np.asarray(result.tangential).reshape(normal.shape[0], C, -1)[k], axis=1)
     mag = np.hypot(fn, ft)
-    scale = float(np.asarray(result["scale"]).reshape(-1)[k])
+    scale = float(np.asarray(result.scale).reshape(-1)[k])
     return {"force_normal": fn, "force_tangential": ft, "force": mag,
             "load_bearing": (mag > LOAD_BEARING * scale).astype(np.int64)}
 
@@ -62,12 +62,12 @@ def frame_record(frame, forces=None, backbone=None, rigidity=None, solution=0, w
         contact.update(force_arrays(forces, frame, solution))
     if backbone is not None:
         _matching(backbone, frame, path.get("backbone", ""), index)
-        contact["backbone"] = np.asarray(backbone["contact"]).astype(np.int64)
-        particle["backbone"] = np.asarray(backbone["particle"]).astype(np.int64)
+        contact["backbone"] = np.asarray(backbone.contact).astype(np.int64)
+        particle["backbone"] = np.asarray(backbone.particle).astype(np.int64)
     if rigidity is not None:
         _matching(rigidity, frame, path.get("rigidity", ""), index)
-        particle["rigidity"] = disc_classes(rigidity["site_cluster"], rigidity["overconstrained"]).astype(np.int64)
-        particle["rigid_cluster"] = np.asarray(rigidity["site_cluster"]).astype(np.int64)
+        particle["rigidity"] = disc_classes(rigidity.site_cluster, rigidity.overconstrained).astype(np.int64)
+        particle["rigid_cluster"] = np.asarray(rigidity.site_cluster).astype(np.int64)
     return {"position": frame.position, "radius": frame.radius, "box_lengths": frame.box_lengths,
             "box_tilt": frame.box_tilt, "strain": frame.strain, "contacts": frame.contacts,
             "branch": frame.branch, "particle": particle, "contact": contact}
@@ -93,12 +93,12 @@ def showcase_records(forces_path, backbone_path, network_path):
     """(records, labels) of one run's showcase frames (``showcase_frames``) that its
     backbone file also holds, as ``frame_record``s with forces and backbone."""
     series = force_series(forces_path)
-    _, force_frames = read_forces(forces_path)
-    backbones = {f["network_frame"]: f for f in read_backbone(backbone_path)[1]}
+    force_frames = read_forces(forces_path).frames
+    backbones = {f.network_frame: f for f in read_backbone(backbone_path).frames}
     picked = [force_frames[k] for k in showcase_frames(series["strain"], series["mean_force"])]
-    picked = [f for f in picked if f["network_frame"] in backbones]
-    network = read_network(network_path, frames=[f["network_frame"] for f in picked])
-    records = [frame_record(frame, forces=f, backbone=backbones[f["network_frame"]])
+    picked = [f for f in picked if f.network_frame in backbones]
+    network = read_network(network_path, frames=[f.network_frame for f in picked])
+    records = [frame_record(frame, forces=f, backbone=backbones[f.network_frame])
                for f, frame in zip(picked, network.frames)]
     labels = list(SHOWCASE_LABELS) if len(records) == 3 else ["frame"] * len(records)
     return records, labels
@@ -108,16 +108,16 @@ def overlay_panels(rigidity_path, forces_path, series_path, network_path, n_pane
     """Up to ``n_panels`` frames spread evenly over those both the rigidity and the force
     file hold: dict(frame, rigidity, force (|F_c| of the first solution, None unless
     solved), strain, z (Z_all))."""
-    _, rig_frames = read_rigidity(rigidity_path)
-    forces = {f["network_frame"]: f for f in read_forces(forces_path)[1]}
+    rig_frames = read_rigidity(rigidity_path).frames
+    forces = {f.network_frame: f for f in read_forces(forces_path).frames}
     series = read_table(series_path)
-    common = [r for r in rig_frames if r["network_frame"] in forces]
+    common = [r for r in rig_frames if r.network_frame in forces]
     pick = [common[int(k)] for k in np.linspace(0, len(common) - 1, min(n_panels, len(common)))]
-    network = read_network(network_path, frames=[r["network_frame"] for r in pick])
+    network = read_network(network_path, frames=[r.network_frame for r in pick])
     panels = []
     for r, frame in zip(pick, network.frames):
-        f = forces[r["network_frame"]]
-        mag = force_magnitudes(f["normal"], f["tangential"])[0] if f["attrs"]["status"] == "solved" else None
+        f = forces[r.network_frame]
+        mag = force_magnitudes(f.normal, f.tangential)[0] if f.status == "solved" else None
         panels.append({"frame": frame, "rigidity": r, "force": mag, "strain": frame.strain,
-                       "z": series["z_all"][r["network_frame"]]})
+                       "z": series["z_all"][r.network_frame]})
     return panels

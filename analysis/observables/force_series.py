@@ -18,21 +18,21 @@ FORCE_COLUMNS = ("strain", "network_frame", "solved", "mean_force", "shear_stres
 
 
 def force_series(path):
-    _, frames = read_forces(path)
+    frames = read_forces(path).frames
     rows = {c: [] for c in FORCE_COLUMNS}
     for f in frames:
-        status = f["attrs"]["status"]
-        rows["strain"].append(f["strain"])
-        rows["network_frame"].append(f["network_frame"])
+        status = f.status
+        rows["strain"].append(f.strain)
+        rows["network_frame"].append(f.network_frame)
         rows["solved"].append(1.0 if status == "solved" else 0.0)
         for name in ("mean_force", "shear_stress", "stress_anisotropy", "z_load_bearing"):
             if status == "unjammed":
                 rows[name].append(0.0 if name != "stress_anisotropy" else np.nan)
-            elif status == "solved" and len(f[name]):
-                rows[name].append(float(np.nanmean(f[name])))
+            elif status == "solved" and len(getattr(f, name)):
+                rows[name].append(float(np.nanmean(getattr(f, name))))
             else:
                 rows[name].append(np.nan)
-        rows["alpha_mean"].append(float(f["attrs"]["alpha_mean"]))
+        rows["alpha_mean"].append(float(f.attrs["alpha_mean"]))
     return table_of(rows)
 
 

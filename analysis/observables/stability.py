@@ -119,7 +119,7 @@ def steady_state_statistics(phis, ensembles, networks, ranges, strain_min):
     for phi, files in group_by_density(phis, zip(ensembles, networks)).items():
         magnitudes, frames = [], []
         for ens, net in files:
-            magnitudes += solved_magnitudes(read_forces(ens)[1])
+            magnitudes += solved_magnitudes(read_forces(ens).frames)
             frames += [f for f in read_network(net).frames if f.strain >= strain_min]
         out[phi] = window_statistics(f"{phi:.3f}", magnitudes, frames, ranges)
     return out
@@ -178,11 +178,11 @@ def marginal_stability_study(phis, forces, networks, series, dim, n_windows, ran
             fs = force_series(forces_path)
             jam.append(jamming_transition(fs["strain"], fs["mean_force"]))
             iso.append(isostatic_transition(s["strain"], s["z"], dim))
-            for f in read_forces(forces_path)[1]:
+            for f in read_forces(forces_path).frames:
                 mags = solved_magnitudes([f])
                 if mags and np.mean(mags[0]) > 0:
-                    solved.append((f["strain"], float(np.mean(f["z_load_bearing"])), mags, net_path,
-                                   f["network_frame"]))
+                    solved.append((f.strain, float(np.mean(f.z_load_bearing)), mags, net_path,
+                                   f.network_frame))
         thresholds["BCM jamming, mu = inf"][phi] = summarize_transitions(jam)
         thresholds[f"Z = D + 1 = {dim + 1}"][phi] = summarize_transitions(iso)
         windows = []

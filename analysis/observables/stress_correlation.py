@@ -88,15 +88,15 @@ def solution_correlations(ensemble_path, network_path, dim, bins=BINS, r_max_fra
     """{plane: [C(X) of each solution of each solved frame]} of one run's ensemble file."""
     planes = planes_of(dim)
     parts = {p: [] for p in planes}
-    frames = read_forces(ensemble_path)[1]
-    network = read_network(network_path, frames=[f["network_frame"] for f in frames])
+    frames = read_forces(ensemble_path).frames
+    network = read_network(network_path, frames=[f.network_frame for f in frames])
     for f, frame in zip(frames, network.frames):
-        if f["attrs"]["status"] != "solved":
+        if f.status != "solved":
             continue
         basis = contact_basis(frame)
         points = contact_points(frame.position, frame.contacts, frame.branch, frame.radius)
         r_max = r_max_fraction * min(frame.box_lengths)
-        for fn, ft in zip(f["normal"], f["tangential"]):
+        for fn, ft in zip(f.normal, f.tangential):
             fi = force_on_i(from_lab(fn, ft, basis), basis)
             for p in planes:
                 parts[p].append(stress_correlation(points, bond_stress(frame.branch, fi, p),

@@ -76,16 +76,16 @@ def percolation_statistics(runs, z_bin=0.02, dz=0.05, dz_values=DZ_VALUES):
     """``runs``: list of (rigidity frames, Z per network frame)."""
     if not runs:
         raise ValueError("no configurations")
-    flags = sorted(k for k in runs[0][0][0]["attrs"] if k.startswith("percolates_"))
+    flags = sorted(k for k in runs[0][0][0].attrs if k.startswith("percolates_"))
     n_frames = min(len(r[0]) for r in runs)
-    strain = np.array([runs[0][0][k]["strain"] for k in range(n_frames)])
+    strain = np.array([runs[0][0][k].strain for k in range(n_frames)])
     value = np.zeros((len(runs), n_frames, len(flags)))
     z = np.zeros((len(runs), n_frames))
     for a, (frames, zs) in enumerate(runs):
         for k in range(n_frames):
             f = frames[k]
-            value[a, k] = [bool(f["attrs"][name]) for name in flags]
-            z[a, k] = zs[f["network_frame"]]
+            value[a, k] = [bool(f.attrs[name]) for name in flags]
+            z[a, k] = zs[f.network_frame]
     p_strain = value.mean(axis=0)
     # pooled in Z bins
     zz = z.ravel()
@@ -111,9 +111,9 @@ def percolation_statistics(runs, z_bin=0.02, dz=0.05, dz_values=DZ_VALUES):
         for k in range(n_frames):
             if abs(z[a, k] - zc) <= window:
                 f = frames[k]
-                rigid_sizes.append(np.asarray(f["cluster_sizes"]))
-                n_sites += int(f["attrs"]["n_sites"])
-                stressed_sizes.append(connected_sizes(f["overconstrained"], f["contacts"]))
+                rigid_sizes.append(np.asarray(f.cluster_sizes))
+                n_sites += int(f.attrs["n_sites"])
+                stressed_sizes.append(connected_sizes(f.overconstrained, f.contacts))
     col = {name: i for i, name in enumerate(flags)}
     # per configuration: its own Z_c, and the frame nearest Z_c - dZ before it
     z_c = np.full(len(runs), np.nan)
@@ -127,8 +127,8 @@ def percolation_statistics(runs, z_bin=0.02, dz=0.05, dz_values=DZ_VALUES):
             k = int(np.argmin(np.abs(z[a, :hit[0] + 1] - (z_c[a] - d))))
             f = frames[k]
             chunks, sites = dz_chunks[d]
-            dz_chunks[d] = (chunks + [connected_sizes(f["overconstrained"], f["contacts"])],
-                            sites + int(f["attrs"]["n_sites"]))
+            dz_chunks[d] = (chunks + [connected_sizes(f.overconstrained, f.contacts)],
+                            sites + int(f.attrs["n_sites"]))
     all_sizes = np.concatenate(rigid_sizes + stressed_sizes + [c for ch, _ in dz_chunks.values() for c in ch]
                                + [np.zeros(0)])
     top = max(float(all_sizes.max()) if all_sizes.size else 2.0, 2.0)

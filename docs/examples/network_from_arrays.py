@@ -14,8 +14,17 @@ from pathlib import Path
 import numpy as np
 
 from analysis.forces import frame_forces
-from analysis.io import (make_network, minimum_image, network_frame, read_forces, read_network,
-                         read_rigidity, write_forces, write_network, write_rigidity)
+from analysis.io import (
+                         make_network,
+                         minimum_image,
+                         network_frame,
+                         read_forces,
+                         read_network,
+                         read_rigidity,
+                         write_forces,
+                         write_network,
+                         write_rigidity,
+)
 from analysis.rigidity import rigidity, sliding_contacts
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
@@ -50,10 +59,10 @@ write_rigidity(out / "rigidity.h5", [(0, frame.strain, frame.contacts, rig, slid
                {"network": str(out / "network.h5"), "forces": str(out / "forces.h5"), "mu": mu})
 
 # --- read the results back -------------------------------------------------------------
-f = read_forces(out / "forces.h5")[1][0]
-r = read_rigidity(out / "rigidity.h5")[1][0]
+f = read_forces(out / "forces.h5").frames[0]
+r = read_rigidity(out / "rigidity.h5").frames[0]
 print(f"{frame.n_particles} discs, {frame.n_contacts} contacts (Z = {2 * frame.n_contacts / frame.n_particles:g})")
-print(f"forces: {f['attrs']['status']}, {len(f['normal'])} solutions, "
-      f"max relative residual {f['attrs']['rel_residual']:.1e}, mean |f| {np.mean(f['mean_force']):.4g}")
-print(f"rigidity: {r['attrs']['n_clusters']} rigid cluster(s), largest {r['attrs']['largest_cluster']} discs, "
-      f"{r['attrs']['n_redundant']} redundant bonds, percolates: {r['attrs']['percolates_rigid_all']}")
+print(f"forces: {f.status}, {len(f.normal)} solutions, "
+      f"max relative residual {f.attrs['rel_residual']:.1e}, mean |f| {np.mean(f.mean_force):.4g}")
+print(f"rigidity: {r.attrs['n_clusters']} rigid cluster(s), largest {r.attrs['largest_cluster']} discs, "
+      f"{r.attrs['n_redundant']} redundant bonds, percolates: {r.attrs['percolates_rigid_all']}")

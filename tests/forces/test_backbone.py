@@ -235,12 +235,12 @@ def test_command_line_writes_the_backbone_file_and_refuses_bad_input(tmp_path):
     write_network(tmp_path / "net.h5", Network(dim=2, frames=[frame]))
     r = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bb.h5", "--mu", "inf")
     assert r.returncode == 0, r.stderr
-    attrs, frames = read_backbone(tmp_path / "bb.h5")
+    frames = read_backbone(tmp_path / "bb.h5").frames
     f = frames[0]
-    np.testing.assert_array_equal(f["contact"], backbone(frame).contact)
-    assert f["attrs"]["status"] == "solved" and f["attrs"]["n_contacts"] == 8 and f["attrs"]["n_particles"] == 8
+    np.testing.assert_array_equal(f.contact, backbone(frame).contact)
+    assert f.attrs["status"] == "solved" and f.attrs["n_contacts"] == 8 and f.attrs["n_particles"] == 8
     # the chain wraps the box along x (flow), not along y
-    assert f["attrs"]["percolates_x_wrapping"] and not f["attrs"]["percolates_y_wrapping"]
+    assert f.attrs["percolates_x_wrapping"] and not f.attrs["percolates_y_wrapping"]
     bad = run_cli("backbone", tmp_path / "net.h5", "-o", tmp_path / "bad.h5", "--mu", "-1")
     assert bad.returncode == 2 and "--mu" in bad.stderr and not (tmp_path / "bad.h5").exists()
 
@@ -311,8 +311,8 @@ def test_backbone_series_and_overlap_read_what_the_command_wrote(tmp_path):
     assert s["z_backbone"][0] == pytest.approx(2.0) and s["solved"][0] == 1.0
     assert s["percolates_one"][0] == 1.0 and s["percolates_all"][0] == 0.0    # along x, not y
     assert agreement_with_forces(s, force_series(tmp_path / "f.h5")) == (1, 1)
-    _, rig = read_rigidity(tmp_path / "r.h5")
-    over = rig[0]["overconstrained"]
+    rig = read_rigidity(tmp_path / "r.h5").frames
+    over = rig[0].overconstrained
     inside = np.arange(13) >= 7
     expected = (over & inside).sum() / (over | inside).sum()
     assert overconstrained_overlap(tmp_path / "bb.h5", tmp_path / "r.h5")["jaccard"][0] == pytest.approx(expected)

@@ -330,20 +330,26 @@ def test_cli_writes_solutions_and_statuses(lammps_runs, tmp_path):
     out = tmp_path / "forces.h5"
     r = run_cli("forces", net, "-o", out, "--mu", "1", "--solutions", "3", "--frames", "0,-1")
     assert r.returncode == 0, r.stderr
-    attrs, frames = read_forces(out)
+    result = read_forces(out)
+    attrs, frames = result.attrs, result.frames
     assert attrs["mu"] == 1.0 and len(frames) == 2
+    from analysis.io.force_file import PER_SOLUTION, ForceFrame
     for f in frames:
-        assert f["attrs"]["status"] in ("solved", "unjammed")
-        assert len(f["status"]) == 3
-        if f["attrs"]["status"] == "solved":
-            assert f["normal"].shape[0] == 3 and f["attrs"]["rel_residual"] <= 1e-12
+        # a typed frame: every dataset the file format names is an attribute of its shape
+        assert isinstance(f, ForceFrame) and f.status == f.attrs["status"] in ("solved", "unjammed")
+        assert len(f.statuses) == 3 and f.contacts.shape[1] == 2
+        S = f.normal.shape[0]
+        assert f.tangential.shape == (S, len(f.contacts), 2) and f.pressure_tensor.shape == (S, 2, 2)
+        assert all(getattr(f, name).shape == (S,) for name in PER_SOLUTION)
+        if f.status == "solved":
+            assert S == 3 and f.attrs["rel_residual"] <= 1e-12
     with h5py.File(out) as h5:
         assert h5["frames/1/forces/tangential"].shape[2] == 2
     from analysis.observables.force_series import force_series
     fs = force_series(out)
     for k, f in enumerate(frames):
-        if f["attrs"]["status"] == "solved":
-            assert fs["mean_force"][k] == pytest.approx(f["mean_force"].mean()) and fs["solved"][k] == 1
+        if f.attrs["status"] == "solved":
+            assert fs["mean_force"][k] == pytest.approx(f.mean_force.mean()) and fs["solved"][k] == 1
         else:                                   # unjammed: only F = 0 balances
             assert fs["mean_force"][k] == 0 and fs["shear_stress"][k] == 0
     # a force-series table written and read back keeps its own columns, values exactly
@@ -369,8 +375,8 @@ def test_bad_input_is_named_and_leaves_no_output(tmp_path):
     # no contacts at all (a dilute state) is not bad input: only F = 0, unjammed
     r = run_cli("forces", _write(tmp_path, empty, 2), "-o", tmp_path / "empty.h5", "--solutions", "2")
     assert r.returncode == 0, r.stderr
-    _, frames = read_forces(tmp_path / "empty.h5")
-    assert frames[0]["attrs"]["status"] == "unjammed" and frames[0]["normal"].shape == (2, 0)
+    frames = read_forces(tmp_path / "empty.h5").frames
+    assert frames[0].attrs["status"] == "unjammed" and frames[0].normal.shape == (2, 0)
     # a zero-length branch: the writer refuses it, a file written elsewhere is refused on read
     with pytest.raises(NetworkFormatError, match="'branch' is zero"):
         _write(tmp_path, same, 2)
@@ -620,7 +626,7 @@ def test_mu_0_on_the_command_line(tmp_path):
     write_network(net, Network(dim=2, frames=[triangular_lattice()]))
     r = run_cli("forces", net, "-o", tmp_path / "f.h5", "--mu", "0")
     assert r.returncode == 0, r.stderr
-    assert read_forces(tmp_path / "f.h5")[1][0]["attrs"]["status"] == "solved"
+    assert read_forces(tmp_path / "f.h5").frames[0].attrs["status"] == "solved"
     r = run_cli("forces", net, "-o", tmp_path / "g.h5", "--mu", "-0.1")
     assert r.returncode == 2 and ">= 0" in r.stderr
 

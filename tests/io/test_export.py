@@ -31,10 +31,10 @@ def test_ovito_opens_the_export_with_the_force_files_numbers(tmp_path, lattice_f
                 "--rigidity", f["rigidity"], "--format", "ovito", "-o", out)
     assert r.returncode == 0, r.stderr
     data = import_file(str(out)).compute(0)
-    forces = read_forces(f["forces"])[1][0]
-    assert data.particles.count == 36 and data.particles.bonds.count == len(forces["contacts"]) == 108
-    np.testing.assert_array_equal(np.sort(np.asarray(data.particles.bonds.topology), axis=1), forces["contacts"])
-    np.testing.assert_allclose(np.asarray(data.particles.bonds["force_normal"]), forces["normal"][0])
+    forces = read_forces(f["forces"]).frames[0]
+    assert data.particles.count == 36 and data.particles.bonds.count == len(forces.contacts) == 108
+    np.testing.assert_array_equal(np.sort(np.asarray(data.particles.bonds.topology), axis=1), forces.contacts)
+    np.testing.assert_allclose(np.asarray(data.particles.bonds["force_normal"]), forces.normal[0])
     assert np.all(np.asarray(data.particles.bonds["load_bearing"]) == 1)      # the lattice is jammed
     assert np.all(np.asarray(data.particles.bonds["backbone"]) == 1)
     assert set(np.asarray(data.particles["rigidity"])) == {2}                  # all over-constrained
@@ -68,9 +68,9 @@ def test_vtk_export_reads_back_with_meshio_with_the_same_numbers(tmp_path, latti
     f = lattice_files
     r = run_cli("export", f["network"], "--forces", f["forces"], "--format", "vtk", "-o", tmp_path / "v")
     assert r.returncode == 0, r.stderr
-    forces = read_forces(f["forces"])[1][0]
+    forces = read_forces(f["forces"]).frames[0]
     lines = meshio.read(tmp_path / "v/contacts_0.vtu")
-    np.testing.assert_allclose(lines.cell_data["force_normal"][0], forces["normal"][0])
+    np.testing.assert_allclose(lines.cell_data["force_normal"][0], forces.normal[0])
     particles = meshio.read(tmp_path / "v/particles_0.vtu")
     assert len(particles.points) == 36 and np.all(particles.point_data["contacts"] == 6)
 

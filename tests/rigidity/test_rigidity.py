@@ -164,11 +164,11 @@ def test_cli_writes_flags_and_rejects_3d(tmp_path):
     out = tmp_path / "rigid.h5"
     r = run_cli("rigidity", net, "-o", out)
     assert r.returncode == 0, r.stderr
-    _, frames = read_rigidity(out)
-    a = frames[0]["attrs"]
+    frames = read_rigidity(out).frames
+    a = frames[0].attrs
     assert a["n_independent"] + a["n_redundant"] == a["n_bonds"]
     assert "percolates_rigid_all" in a and "percolates_stressed_x_wrapping_periodic" in a
-    assert frames[0]["contact_cluster"].shape == (a["n_contacts"],)
+    assert frames[0].contact_cluster.shape == (a["n_contacts"],)
     from tests.networks import fcc_lattice
     net3 = tmp_path / "net3.h5"
     write_network(net3, Network(dim=3, frames=[fcc_lattice(2)]))
@@ -211,13 +211,13 @@ def test_percolation_probability_across_configurations(tmp_path):
     # cluster spans one direction, recomputed here from its rigidity file
     critical = json.loads((out / "critical_z.json").read_text())
     for got, rpath, spath in zip(critical["per_configuration"], rig, ser):
-        frames = read_rigidity(rpath)[1]
-        first = next((f for f in frames if f["attrs"]["percolates_stressed_one"]), None)
+        frames = read_rigidity(rpath).frames
+        first = next((f for f in frames if f.attrs["percolates_stressed_one"]), None)
         with open(spath) as fh:
             z_all = [float(row["z_all"]) for row in csv.DictReader(fh)]
         assert (got is None) == (first is None)
         if first is not None:
-            assert got == pytest.approx(z_all[first["network_frame"]], abs=1e-9)
+            assert got == pytest.approx(z_all[first.network_frame], abs=1e-9)
     with open(out / "cluster_sizes_dz.csv") as fh:
         dz_rows = list(csv.DictReader(fh))
     assert [f"n_s_dz{d:g}" for d in critical["dz"]] == list(dz_rows[0])[2:]

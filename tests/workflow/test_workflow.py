@@ -82,16 +82,16 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
     forces = sorted(test_scene_run.glob("*/N*/phi*/seed*/forces_mu*.h5"))
     assert {p.name for p in forces} == {"forces_muinf.h5", "forces_mu1.h5"} and len(forces) == 6
     for path in forces:
-        attrs, frames = read_forces(path)
-        assert [f["network_frame"] for f in frames] == [0, 4, 8, 12]
+        frames = read_forces(path).frames
+        assert [f.network_frame for f in frames] == [0, 4, 8, 12]
         for f in frames:
-            assert f["attrs"]["status"] in ("solved", "unjammed"), f["attrs"]["message"]
-            if f["attrs"]["status"] == "solved":
-                assert f["attrs"]["rel_residual"] <= 1e-12
+            assert f.attrs["status"] in ("solved", "unjammed"), f.attrs["message"]
+            if f.attrs["status"] == "solved":
+                assert f.attrs["rel_residual"] <= 1e-12
     rig = sorted(test_scene_run.glob("2d/N*/phi*/seed*/rigidity.h5"))
     assert len(rig) == 1 and not list(test_scene_run.glob("3d/N*/phi*/seed*/rigidity.h5"))
-    _, frames = read_rigidity(rig[0])
-    assert [f["network_frame"] for f in frames] == list(range(0, 13, 2))
+    frames = read_rigidity(rig[0]).frames
+    assert [f.network_frame for f in frames] == list(range(0, 13, 2))
     with open(next(test_scene_run.glob("2d/N*/phi*/percolation/percolation_strain.csv"))) as fh:
         rows = list(csv.DictReader(fh))
     assert len(rows) == 7
@@ -116,10 +116,11 @@ def test_test_scene_builds_every_figure_and_table_1(test_scene_run):
         assert table[0].startswith("Table 1 analog") and len(table) == 5   # one density each
     # ensembles: 3 solutions on steady-state frames, D_ns in 3D only
     for path in test_scene_run.glob("*/N*/phi*/seed*/ensemble.h5"):
-        attrs, frames = read_forces(path)
-        assert attrs["solutions"] == 3 and all(f["strain"] >= 0.3 for f in frames)
+        result = read_forces(path)
+        attrs, frames = result.attrs, result.frames
+        assert attrs["solutions"] == 3 and all(f.strain >= 0.3 for f in frames)
         for f in frames:
-            assert (f["attrs"]["null_space_dim"] >= 0) == ("/3d/" in str(path))
+            assert (f.attrs["null_space_dim"] >= 0) == ("/3d/" in str(path))
 
 
 def test_test_scene_backbone_agrees_with_force_balance_on_which_frames_are_jammed(test_scene_run):
@@ -132,14 +133,14 @@ def test_test_scene_backbone_agrees_with_force_balance_on_which_frames_are_jamme
     paths = sorted(test_scene_run.glob("*/N*/phi*/seed*/backbone_mu*.h5"))
     assert len(paths) == 2 * 3 and {p.name for p in paths} == {"backbone_muinf.h5", "backbone_mu1.h5"}
     for path in paths:
-        root, frames = read_backbone(path)
-        assert [f["network_frame"] for f in frames] == [0, 4, 8, 12]
+        frames = read_backbone(path).frames
+        assert [f.network_frame for f in frames] == [0, 4, 8, 12]
         for f in frames:
-            assert f["contact"].shape == (len(f["contacts"]),)
-            particle = np.zeros_like(f["particle"])
-            particle[f["contacts"][f["contact"]].ravel()] = True
-            assert np.array_equal(particle, f["particle"])
-            assert (f["attrs"]["status"] == "unjammed") == (not f["contact"].any())
+            assert f.contact.shape == (len(f.contacts),)
+            particle = np.zeros_like(f.particle)
+            particle[f.contacts[f.contact].ravel()] = True
+            assert np.array_equal(particle, f.particle)
+            assert (f.attrs["status"] == "unjammed") == (not f.contact.any())
     for dim in ("2d", "3d"):
         with open(test_scene_run / f"figures/backbone_thresholds_{dim}.csv") as fh:
             rows = [r for r in csv.DictReader(fh) if r["threshold"].startswith("backbone")]
