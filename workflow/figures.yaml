@@ -1,7 +1,7 @@
 # The figures a scene may list under `figures:`, the one table of them.  Per figure: the
 # systems it is drawn for, the scene sections it needs besides systems, and what it shows.
 # Each figure is results/<scene>/figures/<figure>_<2d|3d>.png with a CSV of its numbers
-# (accuracy, protocol: one figure for the scene; claims: claims.csv and claims.md), made
+# (`once: true`: one for the whole scene, accuracy.png, protocol.png, claims.csv/.md), made
 # by the rule figure_<figure> (workflow/rules/) with the caption workflow/report/<figure>.rst;
 # docs/results.md's figure table says which paper figure each reproduces.
 # workflow/rules/common.smk reads this file; tests/workflow/test_workflow.py checks that
@@ -69,15 +69,18 @@ dem_shear:
   needs: []
   shows: the DEM shear protocol (runs DEM)
 accuracy:
+  once: true
   systems: [3d]
   needs: [accuracy, forces, rigidity]
   shows: cost against accuracy of every knob (one figure for the sweep)
 protocol:
+  once: true
   systems: [3d, 2d]
   needs: [protocol, forces]
   shows: where shear jamming is found for each contact rule, initial state, strain step and
     stopping rule (one figure for the study)
 claims:
+  once: true
   systems: [3d, 2d]
   needs: [forces, claims]
   shows: the paper's claims against the runs (claims.csv, claims.md)

@@ -5,6 +5,7 @@ import pytest
 
 from analysis.forces.ensemble import frame_forces
 from analysis.forces.equilibrium import contact_basis, from_lab, particle_residuals
+from analysis.io.force_file import ForceFrame
 from analysis.io.lammps_dump import import_lammps
 from analysis.observables.dem_compare import compare_dem, lost_contacts
 from tests.conftest import TEMPLATES, run_lammps
@@ -71,8 +72,8 @@ def test_dem_forces_balance_obey_coulomb_and_match_bcm(lammps_runs, tmp_path, di
     assert np.abs(np.einsum("cd,cd->c", frame.force_tangential, basis.normal)).max() < 1e-9 * fc
     ff = frame_forces(frame, mu=1.0, guess="network")
     assert ff.status == "solved", ff.message
-    forces_frame = {"normal": ff.normal, "tangential": ff.tangential, "contacts": frame.contacts,
-                    "attrs": {"status": ff.status}}
+    forces_frame = ForceFrame(frame.strain, 0, {"status": ff.status},
+                              {"normal": ff.normal, "tangential": ff.tangential, "contacts": frame.contacts})
     cmp_ = compare_dem(frame, forces_frame)
     assert cmp_.corr_normal > 0.999 and cmp_.median_rel_normal < 1e-2
     aqs = import_lammps(src / "atoms.dump", src / "contacts.dump", src / "steps.txt", dim).frames[-1]

@@ -101,11 +101,10 @@ def test_test_scene_outputs_consistent_with_contact_files(test_scene_run):
 
 
 def test_test_scene_builds_every_figure_and_table_1(test_scene_run):
-    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d",
-            "force_network": "3d"}
-    for fig in FIGURE_NAMES:
+    scene = yaml.safe_load((ROOT / "workflow/scenes/test.yaml").read_text())
+    for fig in scene["figures"]:
         for dim in ("2d", "3d"):
-            if only.get(fig, dim) != dim:
+            if dim not in FIGURES[fig]["systems"]:
                 assert not (test_scene_run / f"figures/{fig}_{dim}.png").exists()
                 continue
             assert (test_scene_run / f"figures/{fig}_{dim}.png").stat().st_size > 10_000, fig
@@ -331,11 +330,10 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
     assert counts["lammps_init"] == counts["lammps_aqs"] == n_runs
     needs_network = "z_stress" in cfg["figures"] or "forces" in cfg or "rigidity" in cfg
     assert counts.get("import_network", 0) == (n_runs if needs_network else 0)
-    only = {"stress_correlation": "3d", "methods": "3d", "percolation": "2d", "overlay": "2d",
-            "force_network": "3d"}
     for fig in FIGURE_NAMES:
-        drawn = [d for d in cfg["systems"] if only.get(fig, d) == d] if fig in cfg["figures"] else []
-        assert counts.get(f"figure_{fig}", 0) == len(drawn), fig
+        drawn = [d for d in cfg["systems"] if d in FIGURES[fig]["systems"]] if fig in cfg["figures"] else []
+        expected = min(len(drawn), 1) if FIGURES[fig].get("once") else len(drawn)
+        assert counts.get(f"figure_{fig}", 0) == expected, fig
     three = cfg["systems"].get("3d")
     n_3d = len(three["phi"]) * (three["seeds"] if isinstance(three["seeds"], int) else len(three["seeds"])) if three else 0
     ensembles = {"ensemble", "force_distributions", "stress_correlation"} & set(cfg["figures"])
@@ -601,7 +599,7 @@ def test_every_figure_of_the_table_has_its_rule_script_and_caption(name):
     assert (ROOT / f"workflow/scripts/figure_{name}.py").exists()
     assert (ROOT / f"workflow/report/{name}.rst").exists()
     entry = FIGURES[name]
-    assert set(entry) == {"systems", "needs", "shows"} and set(entry["systems"]) <= {"2d", "3d"}
+    assert set(entry) - {"once"} == {"systems", "needs", "shows"} and set(entry["systems"]) <= {"2d", "3d"}
 
 
 def test_a_figure_outside_the_table_is_refused_naming_the_table(workdir):
