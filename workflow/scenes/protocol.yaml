@@ -52,6 +52,12 @@ protocol:
     - {compress_steps: 1600000, dims: [3d]}  # a 4x slower compression
     - {dgamma: 0.0005, every: 20, dims: [3d]}  # the paper's strain step, same resolution 0.01
     - {ftol: 1.0e-14, epp_tol: 0, dims: [3d]}  # the stopping rule: force norm only, tighter
+    - {compress_steps: 25000}            # a 16x faster compression
+    - {compress_steps: 100000}           # a 4x faster compression
+    # the stopping rule of the paper group's public minimiser: mean squared force per
+    # particle < 1e-16, i.e. |F| < 1e-8 sqrt(N): ftol = 1.6e-7 at N = 256, 3.16e-7 at 1000
+    - {ftol: 1.6e-7, epp_tol: 0, dims: [3d]}
+    - {ftol: 3.16e-7, epp_tol: 0, dims: [2d]}
   large: {N: 2000, phi: [0.60], seeds: [1]}
 lammps:
   mpi_ranks: 1
