@@ -606,3 +606,18 @@ def test_a_figure_outside_the_table_is_refused_naming_the_table(workdir):
     r = snakemake(workdir, "-n", "--configfile", "workflow/scenes/test.yaml", "--config", "figures=[z_stres]")
     out = r.stderr + r.stdout
     assert r.returncode != 0 and "figures ['z_stres']" in out and "workflow/figures.yaml" in out, out[-2000:]
+
+
+def test_aqs_dumps_marked_temporary_are_deleted_once_imported(workdir):
+    """storage.keep_aqs_dumps: false: the network file is made and the dumps it was made
+    from are gone (steps.txt, small, stays); the default keeps them."""
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene.update(scene="nodumps", figures=[], storage={"keep_aqs_dumps": False})
+    path = workdir / "nodumps.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    target = "results/nodumps/2d/N64/phi0.820/seed1/series.csv"
+    r = snakemake(workdir, "--cores", "2", target, "--configfile", path)
+    run = workdir / target.rsplit("/", 1)[0]
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert (run / "network.h5").exists() and (run / "aqs/steps.txt").exists()
+    assert not (run / "aqs/atoms.dump").exists() and not (run / "aqs/contacts.dump").exists()

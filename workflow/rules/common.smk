@@ -97,6 +97,7 @@ AQS = config["aqs"]
 CONTACTS = config.get("contacts", {"overlap_min": 0.0})
 Z_HEADLINE = config.get("z_headline", "z")   # the Z convention of Fig. 1(a) and the Z = D + 1 strain
 LAMMPS = config["lammps"]
+STORAGE = {"keep_aqs_dumps": True, **config.get("storage", {})}
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
 BACKBONE = config.get("backbone")  # None: no backbone (used only by the "backbone" figure)

@@ -55,8 +55,9 @@ rule lammps_aqs:
         minimize="lammps_inputs/minimize.lmp",
         data=lambda w: variant_run(w, "init") + "/init.data",
     output:
-        atoms=RUN + "/aqs/atoms.dump",
-        contacts=RUN + "/aqs/contacts.dump",
+        # storage.keep_aqs_dumps: false: deleted once the network import (and DEM) read them
+        atoms=RUN + "/aqs/atoms.dump" if STORAGE["keep_aqs_dumps"] else temp(RUN + "/aqs/atoms.dump"),
+        contacts=RUN + "/aqs/contacts.dump" if STORAGE["keep_aqs_dumps"] else temp(RUN + "/aqs/contacts.dump"),
         steps=RUN + "/aqs/steps.txt",
     log:
         RUN + "/logs/aqs.log",

@@ -64,3 +64,7 @@ claims:
   z_curve_phi: 0.61         # S5's Z(gamma) points are at phi = 0.61
 lammps:
   mpi_ranks: 1
+# ~950 MB of dumps per 3D N = 2000 run: deleted once imported (the scene would
+# otherwise need ~100 GB; docs/results.md)
+storage:
+  keep_aqs_dumps: false

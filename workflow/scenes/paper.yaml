@@ -60,3 +60,6 @@ dem_shear:
 lammps:
   mpi_ranks: 4
   launcher: "srun -n {ranks}"
+# the dumps are deleted once imported (the network files hold every frame)
+storage:
+  keep_aqs_dumps: false

@@ -365,6 +365,18 @@ properties:
         type: string
         default: "mpirun -np {ranks}"
         description: MPI launcher used when mpi_ranks > 1 ({ranks} is replaced)
+  storage:
+    type: object
+    additionalProperties: false
+    properties:
+      keep_aqs_dumps:
+        type: boolean
+        default: true
+        description: >
+          keep each run's AQS dumps (aqs/atoms.dump, aqs/contacts.dump) after the network
+          file is made from them; false marks them temporary, so Snakemake deletes them
+          once every job that reads them is done (a 3D N = 2000 run to strain 1 writes
+          ~950 MB of dumps beside its ~490 MB network file); snakemake --notemp keeps them
 definitions:
   phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   seed_choice:
