@@ -311,7 +311,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         # the same scene with 3 seeds per system: every rule and key of it, and a DAG of
         # ~100 jobs instead of 24 829 (38 s to build; its size is in docs/running.md)
         for s in cfg["systems"].values():
-            s["seeds"] = min(s["seeds"], 3) if isinstance(s["seeds"], int) else s["seeds"][:3]
+            for size in [s, *s.get("sizes", [])]:
+                size["seeds"] = min(size["seeds"], 3) if isinstance(size["seeds"], int) else size["seeds"][:3]
         scene_file = "workflow/scenes/paper_3_seeds.yaml"
         (workdir / scene_file).write_text(yaml.safe_dump(cfg))
     r = snakemake(workdir, "-n", "--configfile", scene_file, "--forceall")
@@ -321,8 +322,8 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         return _check_accuracy_counts(cfg, counts)
     if "protocol" in cfg:
         return _check_protocol_counts(cfg, counts)
-    if "claims" in cfg["figures"]:
-        return _check_claims_counts(cfg, counts)
+    if "claims" in cfg["figures"] or scene == "paper":
+        return _check_design_counts(cfg, counts)
     n_runs = 0
     for dim, s in cfg["systems"].items():
         seeds = s["seeds"] if isinstance(s["seeds"], int) else len(s["seeds"])
@@ -371,10 +372,18 @@ def _section_seeds(cfg, section, dim):
     return have if want is None else min(have, _seed_count(want))
 
 
-def _check_claims_counts(cfg, counts):
-    """A claims scene: every run of every size is simulated and has a strain series; the
-    force balance runs on forces.seeds at the system's N and on every seed of a further
-    size; the ensemble and DEM on their sections' seeds; the table once."""
+def _size_seeds(size, section):
+    """How many seeds of a further size an analysis runs on (its own count, default all)."""
+    want = size.get(section)
+    have = _seed_count(size["seeds"])
+    return have if want is None else min(have, _seed_count(want))
+
+
+def _check_design_counts(cfg, counts):
+    """A scene with per-analysis sample counts (the claims and paper scenes): every run of
+    every size is simulated and has a strain series; each analysis runs on its section's
+    seeds at the system's N and on the size's own count at a further size; the
+    figure-only analyses (ensembles, the paper's methods, DEM) at the system's N."""
     systems = cfg["systems"]
     phis = {d: len(s["phi"]) for d, s in systems.items()}
     main = {d: phis[d] * _seed_count(s["seeds"]) for d, s in systems.items()}
@@ -382,14 +391,25 @@ def _check_claims_counts(cfg, counts):
     n_runs = sum(main.values()) + sum(sizes.values())
     assert counts["lammps_init"] == counts["lammps_aqs"] == counts["import_network"] == n_runs
     assert counts["strain_series"] == n_runs
+
+    def at(section, dims=systems):
+        return sum(phis[d] * _section_seeds(cfg, section, d) for d in dims)
+
+    def at_sizes(section, d):
+        return phis[d] * sum(_size_seeds(x, section) for x in systems[d].get("sizes", []))
+
     n_mu = len(cfg["forces"]["mu"])
-    assert counts["forces"] == n_mu * sum(phis[d] * _section_seeds(cfg, "forces", d) + sizes[d] for d in systems)
-    assert counts["forces_ensemble"] == sum(phis[d] * _section_seeds(cfg, "ensemble", d) for d in systems)
-    assert counts["lammps_dem"] == sum(phis[d] * _section_seeds(cfg, "dem", d) for d in systems)
+    assert counts["forces"] == n_mu * (at("forces") + sum(at_sizes("forces", d) for d in systems))
+    assert counts["forces_ensemble"] == at("ensemble")
+    assert counts["lammps_dem"] == at("dem")
+    assert counts.get("lammps_dem_shear", 0) == (at("dem_shear") if "dem_shear" in cfg["figures"] else 0)
+    assert counts.get("forces_method", 0) == (2 * at("methods", ["3d"]) if "methods" in cfg["figures"] else 0)
     if "2d" in systems:
-        assert counts["rigidity"] == main["2d"] + sizes["2d"]
-        assert counts["percolation"] == phis["2d"] * (1 + len(systems["2d"].get("sizes", [])))
-    assert counts["figure_claims"] == 1
+        two = systems["2d"]
+        assert counts["rigidity"] == phis["2d"] * _section_seeds(cfg, "rigidity", "2d") + at_sizes("rigidity", "2d")
+        percolating = 1 + sum(_size_seeds(x, "rigidity") > 0 for x in two.get("sizes", []))
+        assert counts["percolation"] == phis["2d"] * percolating
+    assert counts.get("figure_claims", 0) == ("claims" in cfg["figures"])
 
 
 def _check_accuracy_counts(cfg, counts):
@@ -575,6 +595,21 @@ def test_per_analysis_seeds_run_end_to_end_and_each_figure_counts_its_own_runs(w
 def test_per_analysis_seeds_that_a_system_lacks_are_refused(workdir, seeds, named):
     r = snakemake(workdir, "-n", "--configfile", _subset_scene(workdir, "badseeds", **seeds))
     assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]
+
+
+@pytest.mark.parametrize("size_seeds, named", [({"forces": [7]}, "seeds [7] are not among that size's seeds"),
+                                               ({"rigidity": -1}, "rigidity")])
+def test_a_further_size_with_analysis_seeds_it_lacks_is_refused(workdir, size_seeds, named):
+    """A further size's own analysis counts (systems.<dim>.sizes[].forces / .rigidity)
+    name its seeds: one it does not have, or a negative count, stops before any job."""
+    scene = yaml.safe_load((workdir / "workflow/scenes/test_claims.yaml").read_text())
+    scene["scene"] = "badsizeseeds"
+    scene["systems"]["2d"]["sizes"][0].update(size_seeds)
+    path = workdir / "badsizeseeds.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "--configfile", path)
+    assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]
+    assert not (workdir / "results/badsizeseeds").exists()
 
 
 def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(workdir):

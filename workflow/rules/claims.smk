@@ -6,15 +6,14 @@ CLAIMS = {"z_curve_phi": 0.61, "cluster_phi": 0.80, **(config.get("claims") or {
 
 def _claims_runs(w):
     """[dim, N, phi, seed, series path, {mu: force path}] of every run the table reads:
-    each system's runs (force files on forces.seeds) and its further sizes (all seeds)."""
+    each system's runs and its further sizes (force files on their forces seeds)."""
     out = []
     for dim in SYSTEMS:
-        with_forces = set(runs(dim, "forces"))
+        with_forces = set(runs(dim, "forces")) | set(size_runs(dim, "forces"))
         for N, p, seed in runs(dim) + size_runs(dim):
             run = RUN.format(scene=w.scene, dim=dim, N=N, phi=p, seed=seed)
-            main = N == SYSTEMS[dim]["N"]
             forces = ({mu: f"{run}/forces_mu{mu}.h5" for mu in scene_mus()}
-                      if (not main or (N, p, seed) in with_forces) else {})
+                      if (N, p, seed) in with_forces else {})
             out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces])
     return out
 
@@ -31,7 +30,7 @@ def _claims_percolation(w):
     s = SYSTEMS["2d"]
     return {N: [(p, f"results/{w.scene}/2d/N{N}/phi{fmt_phi(p)}/percolation/", len(percolation_seeds(N)))
                 for p in s["phi"]]
-            for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])]}
+            for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] if percolation_seeds(N)}
 
 
 def _claims_inputs(w):

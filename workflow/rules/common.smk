@@ -246,14 +246,34 @@ def runs(dim, section=None):
     return [(s["N"], fmt_phi(p), seed) for p in s["phi"] for seed in seeds]
 
 
-def size_runs(dim):
-    """(N, phi-text, seed) of the runs of a system's further sizes (its ``sizes`` key):
-    every per-run stage runs on them, the figures do not read them."""
+SIZE_ANALYSES = ("forces", "rigidity")   # the analyses a further size runs (sizes[].<analysis>)
+
+
+def size_seeds(dim, size, section=None):
+    """The seeds of a further size (an entry of the system's ``sizes``) that analysis
+    ``section`` runs on: the entry's own count or list (0: none), default all its seeds."""
+    seeds = list(size["seeds"])
+    want = size.get(section) if section else None
+    if want is None:
+        return seeds
+    if isinstance(want, int):
+        return seeds[:want]
+    missing = [x for x in want if x not in seeds]
+    if missing:
+        raise ValueError(f"scene {SCENE}: systems.{dim}.sizes (N = {size['N']}).{section} {want}: seeds "
+                         f"{missing} are not among that size's seeds {seeds}")
+    return [x for x in seeds if x in want]
+
+
+def size_runs(dim, section=None):
+    """(N, phi-text, seed) of the runs of a system's further sizes (its ``sizes`` key), of
+    one analysis when ``section`` is given: the per-run stages run on them, the figures do
+    not read them."""
     s = SYSTEMS.get(dim)
     if s is None:
         return []
     return [(size["N"], fmt_phi(p), seed) for size in s.get("sizes", [])
-            for p in s["phi"] for seed in size["seeds"]]
+            for p in s["phi"] for seed in size_seeds(dim, size, section)]
 
 
 def aqs_of(w):
@@ -270,6 +290,9 @@ def _check_section_seeds():
     for dim in SYSTEMS:
         for section in ANALYSES:
             section_seeds(section, dim)               # raises on seeds the system lacks
+        for size in SYSTEMS[dim].get("sizes", []):
+            for section in SIZE_ANALYSES:
+                size_seeds(dim, size, section)
         subsets = [("backbone", "forces")]            # the backbone figure compares with BCM
         if dim == "2d" and RIGIDITY:
             subsets.append(("backbone", "rigidity"))  # ... and with the pebble game
@@ -332,14 +355,15 @@ def scene_targets():
         for dim in SYSTEMS:
             targets += run_files(dim, f"forces_mu{mu}.h5", section="forces")
             targets += [RUN.format(scene=SCENE, dim=dim, N=N, phi=p, seed=seed) + f"/forces_mu{mu}.h5"
-                        for N, p, seed in size_runs(dim)]
+                        for N, p, seed in size_runs(dim, "forces")]
     for dim in SYSTEMS:
         targets += [RUN.format(scene=SCENE, dim=dim, N=N, phi=p, seed=seed) + "/series.csv"
                     for N, p, seed in size_runs(dim)]
     if RIGIDITY and "2d" in SYSTEMS:
         s = SYSTEMS["2d"]
         targets += [f"results/{SCENE}/2d/N{N}/phi{fmt_phi(p)}/percolation/thresholds.json"
-                    for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] for p in s["phi"]]
+                    for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] for p in s["phi"]
+                    if percolation_seeds(N)]
     for fig in config["figures"]:
         dims, needs = FIGURES[fig]
         missing = [n for n in needs if not config.get(n)]

@@ -28,11 +28,11 @@ rule rigidity:
 
 def percolation_seeds(N):
     """The seeds of the 2D runs of size N that percolation pools: rigidity's seeds at the
-    system's N, all seeds of a further size."""
+    system's N or at a further size (its own ``rigidity`` count; default all its seeds)."""
     s = SYSTEMS["2d"]
     for size in s.get("sizes", []):
         if int(N) == size["N"]:
-            return size["seeds"]
+            return size_seeds("2d", size, "rigidity")
     return section_seeds("rigidity", "2d")
 
 

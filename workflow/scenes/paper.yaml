@@ -1,10 +1,12 @@
-# The paper's sizes and sample counts (Methods): for a cluster, not for CI.
+# The paper's design and sample counts (Methods, SI): for a cluster, not for CI.
 #   snakemake --configfile workflow/scenes/paper.yaml --workflow-profile slurm
-# 3D: N = 256 and 2000 (this scene: 2000), 5-10 samples, phi 0.55-0.63.
-# 2D: N = 2000 ... 10^6; 300 configurations at N = 2000 (scale seeds/N by hand for
-# the larger sizes: one N per scene file).
+# 3D: N = 2000 and 256, phi 0.55-0.63; 10 configurations ("between 5 and 10" for Fig. 1
+#   and 2), the ensembles on 6 (Fig. 3(a): 6 at N = 2000, 5 at N = 256), DEM on 3.
+# 2D: N = 2000, 20 000, 10^5, 10^6 with 300, 75, 10, 10 configurations for rigidity and
+#   percolation (Fig. 5, S11); BCM on 15 of the N = 2000 ones (S9: 5 configurations, 15 at
+#   phi 0.80), DEM on 3; the larger sizes have percolation only.
 scene: paper
-description: Paper sizes - 3D N=2000 (10 seeds), 2D N=2000 (300 seeds).
+description: The paper's design - 3D N=2000 and 256 (10 seeds), 2D N=2000/20000/1e5/1e6 (300/75/10/10 seeds for percolation, BCM on 15 at N=2000).
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
           anisotropy, stress_correlation, methods, percolation, overlay, dem, dem_shear]
 systems:
@@ -12,10 +14,16 @@ systems:
     N: 2000
     phi: [0.55, 0.56, 0.57, 0.58, 0.59, 0.60, 0.61, 0.62, 0.627, 0.63]
     seeds: 10
+    sizes:
+      - {N: 256, seeds: 10}
   2d:
     N: 2000
     phi: [0.79, 0.80, 0.81, 0.82, 0.83, 0.835]
     seeds: 300
+    sizes:                      # S11's finite-size series: the pebble game and percolation only
+      - {N: 20000, seeds: 75, forces: 0}
+      - {N: 100000, seeds: 10, forces: 0}
+      - {N: 1000000, seeds: 10, forces: 0}
 init:              # as the default scene: a slowly compressed fluid
   protocol: fluid
   phi_start: {3d: 0.25, 2d: 0.40}
@@ -37,6 +45,7 @@ forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   method: dual
   solutions: 10
   every: 5
+  seeds: {2d: 15}  # S9: the 2D BCM curves average 5 configurations (15 at phi 0.80)
 rigidity:
   every: 1
 ensemble:          # Fig. 3(a): all solutions of 5-6 steady-state configurations; S8: 500 solutions
@@ -44,19 +53,23 @@ ensemble:          # Fig. 3(a): all solutions of 5-6 steady-state configurations
   every: 200
   solutions: 100
   null_space_dims: [3d]
-methods:
+  seeds: 6         # Fig. 3(a): 6 configurations at N = 2000 (the figure reads the system's N)
+methods:           # the paper's methods figure: steady-state frames of a few configurations
   strain_min: 0.5
   every: 1000
+  seeds: 2
 distributions:
   windows: 6
 dem:
   mu: 1.0
   relax: 20000
   gamma_dem: 0.01
+  seeds: 3         # S2 and Fig. 2: a few DEM configurations
 dem_shear:
   erate: 1.0e-4
   gamma_max: 0.3
   dgamma_out: 0.005
+  seeds: 3
 lammps:
   mpi_ranks: 4
   launcher: "srun -n {ranks}"

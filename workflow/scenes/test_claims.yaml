@@ -1,7 +1,7 @@
 # Tiny claims scene for the test suite: the claims table end to end (every claim family a
 # row, verdicts computed), at sizes where most verdicts are "not decidable".
 scene: test_claims
-description: Tiny claims-table check (3D N=64 and a further size N=32, 2D N=64, 3 seeds, 13 strain steps).
+description: Tiny claims-table check (3D N=64 and a further size N=32, 2D N=64 and N=32 (percolation only), 3 seeds, 13 strain steps).
 figures: [ensemble, force_distributions, stress_correlation, percolation, dem, claims]
 systems:
   3d:
@@ -14,6 +14,8 @@ systems:
     N: 64
     phi: [0.80, 0.84]
     seeds: 3
+    sizes:
+      - {N: 32, seeds: 2, forces: 0}   # percolation only, as the paper's larger 2D sizes
     aqs: {dgamma: 0.04, gamma_max: 0.4}
 aqs:
   dgamma: 0.05

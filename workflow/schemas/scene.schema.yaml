@@ -396,6 +396,14 @@ definitions:
         properties:
           "2d": {$ref: "#/definitions/seed_choice"}
           "3d": {$ref: "#/definitions/seed_choice"}
+  size_seeds:
+    description: >
+      the seeds of this size that the analysis runs on: a count n (the first n; 0: none,
+      as the paper's 2D N >= 20 000, which have percolation only) or a list of its
+      seeds; default all of them
+    oneOf:
+      - {type: integer, minimum: 0}
+      - {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
   range:
     type: array
     minItems: 2
@@ -437,7 +445,7 @@ definitions:
         description: >
           further system sizes at the same densities and settings, each with its own seeds:
           they run through every per-run stage (AQS, network, series, force balance at
-          each forces.mu, in 2D the pebble game and percolation) on all their seeds, and
+          each forces.mu, in 2D the pebble game and percolation) on their seeds, and
           the claims table compares them with the system's N; the figures draw N only
         type: array
         minItems: 1
@@ -451,3 +459,5 @@ definitions:
               oneOf:
                 - {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
                 - {type: integer, minimum: 1}
+            forces: {$ref: "#/definitions/size_seeds"}
+            rigidity: {$ref: "#/definitions/size_seeds"}
