@@ -7,16 +7,18 @@ executor: slurm
 jobs: 200
 latency-wait: 60
 rerun-incomplete: true
+# Each per-run job asks for its own runtime and memory (workflow/costs.py: the measured
+# cost model, table workflow/costs.yaml, scaled with the job's N, density and work: twice
+# the slowest measured seed, 1.5x its peak memory). A job killed for its time is retried
+# with twice the time (retries). The defaults below are for the rest (figures,
+# percolation, the DEM imports) and for a stage the table has not measured.
+retries: 2
 default-resources:
   slurm_account: "CHANGE_ME"
   slurm_partition: "CHANGE_ME"
   runtime: 60        # minutes
   mem_mb: 2000
   cpus_per_task: 1
-set-resources:
-  lammps_aqs:
-    runtime: 720
-    mem_mb: 4000
 # Fewer, larger submissions (groups matter only to a cluster executor; a local run
 # ignores them): each run's initial state and AQS in one (both LAMMPS, the same ranks, in
 # series); the chain of short analysis jobs of 5 runs in one (network import, series,

@@ -14,6 +14,8 @@ rule backbone:
     params:
         every=lambda w: BACKBONE.get("every", 1),
         coulomb=lambda w: BACKBONE.get("coulomb", "exact"),
+    resources:
+        **job_resources("backbone"),
     shell:
         "python -m analysis backbone {input} -o {output} --mu {wildcards.mu} --coulomb {params.coulomb}"
         " --frames every:{params.every} > {log} 2>&1"

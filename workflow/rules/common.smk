@@ -1,6 +1,7 @@
 # Scene loading and validation, paths, and the target list of a scene.
 import copy
 import math
+import sys
 from pathlib import Path
 
 import yaml
@@ -10,6 +11,8 @@ from analysis.cli import _parse_value as _value     # KEY=VALUE text -> int, flo
 from analysis.forces import methods as force_methods
 
 SCENE_DIR = Path("workflow/scenes")
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
+import costs as cost_model                            # workflow/costs.py: the measured cost model
 
 
 def _deep_update(base, extra):
@@ -302,6 +305,29 @@ def _check_section_seeds():
                 if extra:
                     raise ValueError(f"scene {SCENE}: {part} runs on {dim} seeds {sorted(extra)} that "
                                      f"{whole} does not: {part}.seeds must be among {whole}.seeds")
+
+
+# Per-job runtime (minutes) and memory (MB) for a cluster executor, from the measured cost
+# model (workflow/costs.py, table workflow/costs.yaml): scaled with the job's N, density and
+# work, doubled at each retry.  A local run does not use them.  Where the model has no
+# measurement for a stage and system, the SLURM profile's default (60 min, 2000 MB).
+COSTS = cost_model.CostModel.load()
+UNMEASURED = {"runtime": 60, "mem_mb": 2000}
+
+
+def job_resources(rule, ranks=1):
+    """{runtime, mem_mb} of a per-run rule, as functions of each job's wildcards."""
+    def _request(w, attempt):
+        stage = cost_model.STAGE[rule].format(**w)
+        return cost_model.request(COSTS, config, stage, w.dim, w.N, w.phi, attempt, ranks)
+
+    def runtime(wildcards, attempt):
+        return _request(wildcards, attempt)[0] or UNMEASURED["runtime"] * attempt
+
+    def mem_mb(wildcards, attempt):
+        return _request(wildcards, attempt)[1] or UNMEASURED["mem_mb"]
+
+    return {"runtime": runtime, "mem_mb": mem_mb}
 
 
 def lammps_launch(ranks):

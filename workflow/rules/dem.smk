@@ -24,6 +24,7 @@ rule lammps_dem:
         launch=lammps_launch(LAMMPS["mpi_ranks"]),
     threads: LAMMPS["mpi_ranks"]
     resources:
+        **job_resources("lammps_dem", ranks=LAMMPS["mpi_ranks"]),
         tasks=LAMMPS["mpi_ranks"],
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
@@ -99,6 +100,7 @@ rule lammps_dem_shear:
         launch=lammps_launch(LAMMPS["mpi_ranks"]),
     threads: LAMMPS["mpi_ranks"]
     resources:
+        **job_resources("lammps_dem_shear", ranks=LAMMPS["mpi_ranks"]),
         tasks=LAMMPS["mpi_ranks"],
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"

@@ -16,6 +16,8 @@ rule forces:
         tol=lambda w: stage_settings(w.scene, "forces", w.dim).get("tol", 1e-10),
         solutions=lambda w: stage_settings(w.scene, "forces", w.dim).get("solutions", 1),
         every=lambda w: stage_settings(w.scene, "forces", w.dim).get("every", 1),
+    resources:
+        **job_resources("forces"),
     shell:
         "python -m analysis forces {input} -o {output} --mu {wildcards.mu}"
         " --method {params.method} --coulomb {params.coulomb} --tol {params.tol}"

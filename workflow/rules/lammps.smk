@@ -41,6 +41,7 @@ rule lammps_init:
         launch=lammps_launch(LAMMPS["mpi_ranks"]),
     threads: LAMMPS["mpi_ranks"]
     resources:
+        **job_resources("lammps_init", ranks=LAMMPS["mpi_ranks"]),
         tasks=LAMMPS["mpi_ranks"],
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.data})"
@@ -70,6 +71,7 @@ rule lammps_aqs:
         gamma_max=lambda w: stage_settings(w.scene, "aqs", w.dim)["gamma_max"],
     threads: LAMMPS["mpi_ranks"]
     resources:
+        **job_resources("lammps_aqs", ranks=LAMMPS["mpi_ranks"]),
         tasks=LAMMPS["mpi_ranks"],
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"

@@ -26,6 +26,8 @@ rule import_network:
                         f"--meta dgamma={a['dgamma']} --meta min_style={a['min_style']} "
                         f"--meta ftol={a['ftol']} --meta epp_tol={a['epp_tol']}")(
                             stage_settings(w.scene, "aqs", w.dim), stage_settings(w.scene, "init")),
+    resources:
+        **job_resources("import_network"),
     shell:
         "python -m analysis import-lammps {input.atoms} {input.contacts} --steps {input.steps}"
         " --dim {wildcards.dim[0]} {params.rule} {params.meta}"
@@ -41,5 +43,7 @@ rule strain_series:
         RUN + "/logs/series.log",
     benchmark:
         RUN + "/benchmarks/series.tsv"
+    resources:
+        **job_resources("strain_series"),
     shell:
         "python -m analysis series {input} -o {output} > {log} 2>&1"

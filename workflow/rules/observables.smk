@@ -16,6 +16,8 @@ rule forces_ensemble:
         every=lambda w: ENSEMBLE["every"],
         strain_min=lambda w: ENSEMBLE["strain_min"],
         null_space=lambda w: "--null-space-dim" if w.dim in ENSEMBLE.get("null_space_dims", ["3d"]) else "",
+    resources:
+        **job_resources("forces_ensemble"),
     shell:
         "python -m analysis forces {input} -o {output} --mu inf --solutions {params.solutions}"
         " --seed {wildcards.seed} --frames every:{params.every} --strain-min {params.strain_min}"
@@ -36,6 +38,8 @@ rule forces_method:
     params:
         every=lambda w: METHODS["every"],
         strain_min=lambda w: METHODS["strain_min"],
+    resources:
+        **job_resources("forces_method"),
     shell:
         "python -m analysis forces {input} -o {output} --mu inf --method {wildcards.method}"
         " --seed {wildcards.seed} --frames every:{params.every} --strain-min {params.strain_min}"

@@ -21,6 +21,8 @@ rule rigidity:
     params:
         every=lambda w: RIGIDITY.get("every", 1),
         forces=lambda w, input: f"--forces {input.forces[0]} --mu {RIGIDITY['forces_mu']}" if input.forces else "",
+    resources:
+        **job_resources("rigidity"),
     shell:
         "python -m analysis rigidity {input.network} -o {output} --frames every:{params.every}"
         " {params.forces} > {log} 2>&1"

@@ -1,0 +1,103 @@
+"""The cost model (workflow/costs.py) and the per-job requests the SLURM profile makes."""
+
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "workflow"))
+import costs  # noqa: E402
+
+SCENE = {"figures": [], "aqs": {"dgamma": 0.01, "gamma_max": 1.0},
+         "systems": {"3d": {"N": 100, "phi": [0.6], "seeds": 1}}, "forces": {"every": 10, "solutions": 2}}
+TABLE = {"aqs": {"3d": {"N_ref": 100, "jobs": 3, "exponent": 1.5, "exponent_measured": True,
+                        "seconds_per_unit": {0.55: 1.0, 0.61: 4.0}, "mem_mb": [50.0, 0.5]}}}
+
+
+def test_units_count_the_work_of_a_job():
+    assert costs.units(SCENE, "aqs", "3d") == 101                  # strain steps 0 ... 1.0
+    assert costs.units(SCENE, "forces_muinf", "3d") == 11 * 2      # every 10th frame, 2 solutions
+    assert costs.n_selected(101, 10) == 11 and costs.n_selected(101, 30) == 5   # + the last frame
+
+
+def test_seconds_scale_with_the_exponent_and_take_the_density_at_or_above():
+    model = costs.CostModel(TABLE)
+    assert model.seconds("aqs", "3d", 100, 0.55, 10) == pytest.approx(10.0)
+    assert model.seconds("aqs", "3d", 100, 0.58, 10) == pytest.approx(40.0)      # the denser one
+    assert model.seconds("aqs", "3d", 100, 0.63, 10) == pytest.approx(40.0)      # the densest
+    assert model.seconds("aqs", "3d", 400, 0.55, 10) == pytest.approx(10.0 * 4 ** 1.5)
+    assert model.seconds("aqs", "2d", 100, 0.55, 10) is None                    # not measured
+    assert model.mem_mb("aqs", "3d", 1000) == pytest.approx(550.0)
+
+
+def test_requests_have_a_floor_a_safety_factor_and_double_at_each_retry():
+    model = costs.CostModel(TABLE)
+    scene = {**SCENE, "systems": {"3d": {"N": 100000, "phi": [0.6], "seeds": 1}}}
+    secs = model.seconds("aqs", "3d", 100000, 0.6, 101)
+    r1, m1 = costs.request(model, scene, "aqs", "3d", 100000, 0.6, attempt=1)
+    r2, _ = costs.request(model, scene, "aqs", "3d", 100000, 0.6, attempt=2)
+    assert r1 == math.ceil(costs.RUNTIME_SAFETY * secs / 60) and r2 == math.ceil(2 * costs.RUNTIME_SAFETY * secs / 60)
+    assert m1 == math.ceil(costs.MEMORY_SAFETY * (50 + 0.5 * 100000))
+    small = costs.request(model, {**SCENE, "aqs": {"dgamma": 0.5, "gamma_max": 0.5}}, "aqs", "3d", 10, 0.55)
+    assert small == (costs.MIN_RUNTIME_MIN, costs.MIN_MEM_MB)
+
+
+def test_measure_fits_the_exponent_between_two_sizes(tmp_path):
+    """Benchmark files of a 2-size scene: the exponent is the measured ratio, the memory a
+    line through both sizes' peaks."""
+    scene = {**SCENE, "systems": {"3d": {"N": 800, "phi": [0.6], "seeds": 1, "sizes": [{"N": 100, "seeds": 1}]}}}
+    for N, secs, rss in ((100, 10.1, 60.0), (800, 80.8 * 2, 410.0)):
+        d = tmp_path / f"3d/N{N}/phi0.600/seed1/benchmarks"
+        d.mkdir(parents=True)
+        (d / "aqs.tsv").write_text("s\th:m:s\tmax_rss\n" f"{secs}\t0:00:10\t{rss}\n")
+    entry = costs.measure(tmp_path, scene)["aqs"]["3d"]
+    assert entry["N_ref"] == 800 and entry["exponent_measured"]
+    assert entry["exponent"] == pytest.approx(math.log(16) / math.log(8), abs=1e-3)
+    assert entry["mem_mb"] == pytest.approx([10.0, 0.5])
+    assert entry["seconds_per_unit"] == {0.6: pytest.approx(161.6 / 101)}
+
+
+def _jobs(stdout):
+    """[(rule, wildcards, resources)] of a dry run's job blocks."""
+    out = []
+    for block in re.split(r"\n\s*(?=(?:local)?rule \w+:)", stdout):
+        m = re.match(r"(?:local)?rule (\w+):", block)
+        w = re.search(r"wildcards: (.*)", block)
+        r = re.search(r"resources: (.*)", block)
+        if m and w and r:
+            out.append((m.group(1), dict(kv.split("=", 1) for kv in w.group(1).split(", ")),
+                        dict(kv.split("=", 1) for kv in r.group(1).split(", "))))
+    return out
+
+
+def test_every_per_run_job_of_the_slurm_profile_asks_what_the_model_says(tmp_path):
+    """A dry run through the SLURM profile at sizes nobody runs here (3D N = 2 * 10^6):
+    each per-run job's runtime and mem_mb are the model's request for its own N and
+    density (the profile's defaults where the table has no measurement), and the LAMMPS
+    jobs of the large size ask for more than the floor."""
+    scene = yaml.safe_load((ROOT / "workflow/scenes/test.yaml").read_text())
+    scene["scene"] = "costcheck"
+    scene["systems"]["3d"]["N"] = 2000000
+    path = tmp_path / "costcheck.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = subprocess.run(["snakemake", "-n", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path)],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    model, checked = costs.CostModel.load(), 0
+    for rule, w, res in _jobs(r.stdout):
+        if rule not in costs.STAGE:
+            continue
+        stage = costs.STAGE[rule].format(**w)
+        ranks = scene["lammps"]["mpi_ranks"] if rule.startswith("lammps_") else 1
+        want = costs.request(model, scene, stage, w["dim"], w["N"], w["phi"], 1, ranks)
+        assert int(res["runtime"]) == (want[0] or 60), (rule, w)
+        assert int(res["mem_mb"]) == (want[1] or 2000), (rule, w)
+        checked += 1
+        if rule == "lammps_aqs" and w["N"] == "2000000" and model.entry("aqs", "3d"):
+            assert int(res["runtime"]) > costs.MIN_RUNTIME_MIN
+    assert checked >= 10

@@ -1,0 +1,196 @@
+"""The pipeline's cost model: seconds and memory of one per-run job, from measurement.
+
+One job of stage s (a benchmark name: init, aqs, import, series, forces_muinf, rigidity,
+...) of a system (dim) at size N and density phi is modelled as
+
+    seconds = t_s(phi) * units * (N / N_ref) ** a_s         mem_mb = m0_s + m1_s * N
+
+- units: the job's work (strain steps, frames solved x solutions, MD steps; `units`).
+- t_s(phi): the slowest seconds per unit over the seeds measured at N_ref. It is taken at
+  the measured density nearest at or above phi, as the cost rises with phi (AQS at 3D
+  phi 0.627 is ~3x phi 0.61), or the densest one measured.
+- a_s: measured between two sizes where a scene ran both, else the exponent the scaling
+  benchmarks measured (`EXPONENT`; docs/performance.md).
+- m0 + m1 N: a line through the peak memory (max_rss) at the sizes measured. With one
+  size, m1 = m0 / N_ref: memory proportional to N, an upper estimate at large N.
+
+`benchmarks/scene_cost.py --measure` writes the table (workflow/costs.yaml) from a
+finished scene's benchmark files. The same table gives the SLURM profile's per-job
+runtime and memory (`resources`) and scene_cost's estimate of a whole scene. Both read
+it here, so the requests and the estimate cannot drift apart.
+"""
+
+import csv
+import glob
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import yaml
+
+TABLE = Path(__file__).with_name("costs.yaml")
+
+# The scaling benchmarks' exponents (docs/performance.md), used where no scene measured
+# two sizes. AQS s/step N = 256 -> 2000: a = 1.04. Dual force balance: a = 1.2. The dense
+# SVD of M (3D ensembles, the null-space method): a = 3. The direct method: a = 1.5. The
+# pebble game and percolation: a = 1.1 (N = 2e3 -> 1e6). DEM per MD step: a = 1.
+EXPONENT = {"init": 1.0, "aqs": 1.04, "import": 1.0, "series": 1.0, "forces_muinf": 1.2,
+            "forces_mu1": 1.2, "ensemble": 1.2, "forces_nullspace": 3.0, "forces_direct": 1.5,
+            "rigidity": 1.1, "dem": 1.0, "dem_shear": 1.0, "backbone_muinf": 1.2, "backbone_mu1": 1.2}
+
+# Snakemake rule -> its benchmark name (wildcards filled per job)
+STAGE = {"lammps_init": "init", "lammps_aqs": "aqs", "import_network": "import",
+         "strain_series": "series", "forces": "forces_mu{mu}", "forces_ensemble": "ensemble",
+         "forces_method": "forces_{method}", "rigidity": "rigidity", "backbone": "backbone_mu{mu}",
+         "lammps_dem": "dem", "lammps_dem_shear": "dem_shear"}
+
+# The requests: twice the model's time (the slowest seed already), doubled again at each
+# retry (the profile's `retries`); 1.5x the memory; a floor for startup and the scheduler.
+RUNTIME_SAFETY = 2.0
+MEMORY_SAFETY = 1.5
+MIN_RUNTIME_MIN = 5
+MIN_MEM_MB = 500
+# Not measured yet: LAMMPS jobs under MPI are assumed to run at half of ideal speed-up.
+MPI_EFFICIENCY = 0.5
+
+
+def stage_aqs(scene, dim):
+    """The scene's aqs section with the system's own keys over it (systems.<dim>.aqs)."""
+    return {**scene["aqs"], **scene["systems"].get(dim, {}).get("aqs", {})}
+
+
+def n_frames(scene, dim):
+    a = stage_aqs(scene, dim)
+    return int(round(a["gamma_max"] / a["dgamma"])) + 1
+
+
+def n_selected(n, every, strain_min=None, dgamma=None):
+    """How many of n frames `every:k` (and the last, from strain_min on) selects."""
+    ks = sorted(set(range(0, n, every)) | {n - 1})
+    if strain_min is not None:
+        ks = [k for k in ks if k * dgamma >= strain_min - 1e-12]
+    return len(ks)
+
+
+def units(scene, stage, dim):
+    """Work units of one job of ``stage`` in ``scene`` (None: the scene has no such job)."""
+    n = n_frames(scene, dim)
+    dg = stage_aqs(scene, dim)["dgamma"]
+    f = scene.get("forces") or {}
+    e = {"strain_min": 0.5, "every": 100, "solutions": 8, "null_space_dims": ["3d"], **(scene.get("ensemble") or {})}
+    m = {"strain_min": 0.5, "every": 250, **(scene.get("methods") or {})}
+    figs = scene["figures"]
+    if stage == "init":
+        return 1
+    if stage in ("aqs", "import", "series"):
+        return n
+    if stage.startswith("forces_mu") or stage.startswith("backbone_mu"):
+        section = f if stage.startswith("forces") else (scene.get("backbone") or {})
+        return n_selected(n, section.get("every", 1)) * (f.get("solutions", 1) if stage.startswith("forces") else 1)
+    if stage == "ensemble":
+        k = n_selected(n, e["every"], e["strain_min"], dg)
+        return k if dim in e["null_space_dims"] else k * e["solutions"]   # the SVD dominates
+    if stage in ("forces_nullspace", "forces_direct"):
+        return n_selected(n, m["every"], m["strain_min"], dg)
+    if stage == "rigidity":
+        return n_selected(n, (scene.get("rigidity") or {}).get("every", 1))
+    if stage == "dem":
+        return (scene.get("dem") or {}).get("relax", 20000)
+    if stage == "dem_shear":
+        shear = scene.get("dem_shear") or {}
+        return shear.get("gamma_max", 0.3) / shear.get("erate", 1e-3)
+    return None
+
+
+def benchmark_rows(results):
+    """[(stage, dim, N, phi, seconds, max_rss MB)] of every per-run benchmark file under a
+    scene's results directory (results/<scene>/<dim>/N*/phi*/seed*/benchmarks/*.tsv)."""
+    out = []
+    for path in sorted(glob.glob(f"{results}/*/N*/phi*/seed*/benchmarks/*.tsv")):
+        p = Path(path)
+        with open(p) as fh:
+            row = next(csv.DictReader(fh, delimiter="\t"))
+        rss = float(row["max_rss"]) if row.get("max_rss") not in (None, "", "-", "NA") else math.nan
+        out.append((p.stem, p.parts[-6], int(p.parts[-5][1:]), float(p.parts[-4][3:]), float(row["s"]), rss))
+    return out
+
+
+def measure(results, scene):
+    """The cost table (the content of workflow/costs.yaml) from a finished scene."""
+    groups = defaultdict(list)
+    for stage, dim, N, phi, secs, rss in benchmark_rows(results):
+        u = units(scene, stage, dim) if dim in scene["systems"] else None
+        if u:
+            groups[(stage, dim)].append((N, phi, secs / u, rss))
+    table = {}
+    for (stage, dim), rows in sorted(groups.items()):
+        sizes = sorted({N for N, _, _, _ in rows})
+        ref = sizes[-1]
+        per_phi = defaultdict(float)
+        for N, phi, t, _ in rows:
+            if N == ref:
+                per_phi[round(phi, 4)] = max(per_phi[round(phi, 4)], t)
+        a, measured_a = EXPONENT.get(stage, 1.0), False
+        if len(sizes) >= 2:                      # the slowest per unit at each size, as t_s
+            lo = max(t for N, _, t, _ in rows if N == sizes[0])
+            hi = max(per_phi.values())
+            if lo > 0 and hi > 0:
+                a, measured_a = math.log(hi / lo) / math.log(ref / sizes[0]), True
+        peak = {N: max(r for n, _, _, r in rows if n == N) for N in sizes}
+        if len(sizes) >= 2 and peak[ref] > peak[sizes[0]]:
+            m1 = (peak[ref] - peak[sizes[0]]) / (ref - sizes[0])
+            m0 = peak[ref] - m1 * ref
+        else:
+            m0, m1 = peak[ref] / 2, peak[ref] / 2 / ref
+        table.setdefault(stage, {})[dim] = {
+            "N_ref": ref, "jobs": len(rows), "exponent": round(a, 3), "exponent_measured": measured_a,
+            "seconds_per_unit": {float(p): float(f"{t:.4g}") for p, t in sorted(per_phi.items())},
+            "mem_mb": [round(m0, 1), float(f"{m1:.4g}")]}
+    return table
+
+
+class CostModel:
+    """The table of `measure` as predictions: ``seconds`` and ``mem_mb`` of one job."""
+
+    def __init__(self, table):
+        self.table = table or {}
+
+    @classmethod
+    def load(cls, path=TABLE):
+        path = Path(path)
+        return cls(yaml.safe_load(path.read_text())["stages"] if path.exists() else {})
+
+    def entry(self, stage, dim):
+        return self.table.get(stage, {}).get(dim)
+
+    def seconds(self, stage, dim, N, phi, n_units):
+        """Predicted seconds of one job on one core (None: not measured)."""
+        e = self.entry(stage, dim)
+        if e is None or not n_units:
+            return None
+        phis = sorted(e["seconds_per_unit"])
+        at = next((p for p in phis if p >= float(phi) - 1e-9), phis[-1])
+        return e["seconds_per_unit"][at] * n_units * (int(N) / e["N_ref"]) ** e["exponent"]
+
+    def mem_mb(self, stage, dim, N):
+        e = self.entry(stage, dim)
+        if e is None:
+            return None
+        m0, m1 = e["mem_mb"]
+        return max(m0 + m1 * int(N), 1.0)
+
+
+def request(model, scene, stage, dim, N, phi, attempt=1, ranks=1):
+    """(runtime minutes, mem_mb) to ask a scheduler for one job (None where not measured)."""
+    secs = model.seconds(stage, dim, N, phi, units(scene, stage, dim))
+    mem = model.mem_mb(stage, dim, N)
+    runtime = None
+    if secs is not None:
+        if ranks > 1:
+            secs /= ranks * MPI_EFFICIENCY
+        runtime = max(MIN_RUNTIME_MIN, math.ceil(RUNTIME_SAFETY * secs / 60 * 2 ** (attempt - 1)))
+    if mem is not None and ranks > 1:           # each rank carries the base, the particles split
+        m0, _ = model.entry(stage, dim)["mem_mb"]
+        mem += m0 * (ranks - 1)
+    memory = None if mem is None else max(MIN_MEM_MB, math.ceil(MEMORY_SAFETY * mem))
+    return runtime, memory
