@@ -46,6 +46,10 @@ percolation:
   systems: [2d]
   needs: [rigidity]
   shows: rigid and rigid + stress percolation against strain and Z, cluster sizes
+finite_size:
+  systems: [2d]
+  needs: [rigidity]
+  shows: P(rigid) and P(rigid + stress) against strain per system size, Z_c against N (S11)
 backbone:
   systems: [3d, 2d]
   needs: [backbone, forces]

@@ -135,3 +135,37 @@ def overlay_figure(panels, png, table):
                  "white: f_c > <f_c> (BCM mu = inf)", fontsize=9)
     save_figure(plt, fig, png, table, ["strain", "z", "n_overconstrained", "n_rigid_5plus", "n_strong",
                                  "strong_touching_overconstrained"], rows)
+
+
+def finite_size_figure(percolation, thresholds, phi, png, table):
+    """P(rigid) and P(rigid + stress) ("all") against strain per N at density ``phi``
+    (left, middle) and the thresholds in Z against N at every density (right; the
+    paper's 2.89 and 3.0 dotted).  ``percolation``: {N: {phi: (P vs strain, P vs Z, n)}};
+    ``thresholds``: [SizeThreshold] (`finite_size.size_thresholds`)."""
+    from analysis.observables.finite_size import KINDS, ROW_HEADER
+
+    plt = pyplot()
+    fig, (ax_r, ax_s, ax_n) = plt.subplots(1, 3, figsize=(15, 4.5), constrained_layout=True)
+    sizes = sorted(percolation)
+    colors = dict(zip(sizes, plt.cm.plasma(np.linspace(0, 0.8, len(sizes)))))
+    for N in sizes:
+        st, _, n = percolation[N][phi]
+        for (kind, column), ax in zip(KINDS, (ax_r, ax_s)):
+            ax.plot(st["strain"], st[column], "-", color=colors[N], label=f"N = {N} ({n} configurations)")
+    for (kind, _), ax in zip(KINDS, (ax_r, ax_s)):
+        ax.axhline(0.5, color="0.6", lw=0.8)
+        ax.set(xlabel="strain $\\gamma$", ylabel=f"P({kind}, all)", title=f"{kind}, $\\phi$ = {phi:.3f}")
+        ax.legend(fontsize=8)
+    phis = sorted({t.phi for t in thresholds})
+    shades = dict(zip(phis, plt.cm.viridis(np.linspace(0, 0.9, len(phis)))))
+    for t_phi in phis:
+        for kind, marker, paper in (("rigid", "o-", 2.89), ("rigid + stress", "s--", 3.0)):
+            ts = [t for t in thresholds if t.phi == t_phi and t.kind == kind]
+            ax_n.errorbar([t.N for t in ts], [t.z.value for t in ts], yerr=[t.z.error for t in ts], fmt=marker,
+                          color=shades[t_phi], capsize=3,
+                          label=f"{kind}, $\\phi$ = {t_phi:.3f}" if t_phi in (phis[0], phis[-1]) else None)
+            if t_phi == phis[0]:
+                ax_n.axhline(paper, color="k", ls=":", lw=0.8)
+    ax_n.set(xscale="log", xlabel="N", ylabel="$Z_c$ (P = 1/2, Z = 2C/N)", title="thresholds (paper: 2.89, 3.0 dotted)")
+    ax_n.legend(fontsize=7)
+    save_figure(plt, fig, png, table, ROW_HEADER, [t.row() for t in thresholds])

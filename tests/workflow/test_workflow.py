@@ -250,6 +250,13 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
     assert {row["verdict"] for row in rows} >= {"differs", UNDECIDED}
     md = (out / "claims.md").read_text()
     assert md.count("\n| ") == len(rows) + 1           # one line per row, and the header
+    # the percolation-only 2D size (forces: 0) has its percolation rows and no force file
+    assert any("2D N = 32" in row["statement"] for row in rows if row["key"] == "z_c_rigid")
+    assert not list((workdir / "results/test_claims/2d/N32").glob("phi*/seed*/forces_mu*.h5"))
+    with open(out / "finite_size_2d.csv") as fh:
+        sizes = list(csv.DictReader(fh))
+    assert {(row["N"], row["kind"]) for row in sizes} == {(N, k) for N in ("32", "64") for k in ("rigid", "rigid + stress")}
+    assert {int(row["configurations"]) for row in sizes if row["N"] == "32"} == {2}
 
 
 def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):
@@ -322,7 +329,7 @@ def test_dry_run_lists_only_what_the_scene_needs(workdir, scene):
         return _check_accuracy_counts(cfg, counts)
     if "protocol" in cfg:
         return _check_protocol_counts(cfg, counts)
-    if "claims" in cfg["figures"] or scene == "paper":
+    if "claims" in cfg["figures"] or any("sizes" in s for s in cfg["systems"].values()):
         return _check_design_counts(cfg, counts)
     n_runs = 0
     for dim, s in cfg["systems"].items():
@@ -380,7 +387,7 @@ def _size_seeds(size, section):
 
 
 def _check_design_counts(cfg, counts):
-    """A scene with per-analysis sample counts (the claims and paper scenes): every run of
+    """A scene with per-analysis sample counts or further sizes (claims, paper, finite_size): every run of
     every size is simulated and has a strain series; each analysis runs on its section's
     seeds at the system's N and on the size's own count at a further size; the
     figure-only analyses (ensembles, the paper's methods, DEM) at the system's N."""
@@ -398,10 +405,11 @@ def _check_design_counts(cfg, counts):
     def at_sizes(section, d):
         return phis[d] * sum(_size_seeds(x, section) for x in systems[d].get("sizes", []))
 
-    n_mu = len(cfg["forces"]["mu"])
-    assert counts["forces"] == n_mu * (at("forces") + sum(at_sizes("forces", d) for d in systems))
-    assert counts["forces_ensemble"] == at("ensemble")
-    assert counts["lammps_dem"] == at("dem")
+    n_mu = len(cfg["forces"]["mu"]) if "forces" in cfg else 0
+    assert counts.get("forces", 0) == n_mu * (at("forces") + sum(at_sizes("forces", d) for d in systems))
+    ensembles = {"ensemble", "force_distributions", "stress_correlation"} & set(cfg["figures"])
+    assert counts.get("forces_ensemble", 0) == (at("ensemble") if ensembles else 0)
+    assert counts.get("lammps_dem", 0) == (at("dem") if "dem" in cfg["figures"] else 0)
     assert counts.get("lammps_dem_shear", 0) == (at("dem_shear") if "dem_shear" in cfg["figures"] else 0)
     assert counts.get("forces_method", 0) == (2 * at("methods", ["3d"]) if "methods" in cfg["figures"] else 0)
     if "2d" in systems:
@@ -409,7 +417,9 @@ def _check_design_counts(cfg, counts):
         assert counts["rigidity"] == phis["2d"] * _section_seeds(cfg, "rigidity", "2d") + at_sizes("rigidity", "2d")
         percolating = 1 + sum(_size_seeds(x, "rigidity") > 0 for x in two.get("sizes", []))
         assert counts["percolation"] == phis["2d"] * percolating
-    assert counts.get("figure_claims", 0) == ("claims" in cfg["figures"])
+    for fig in cfg["figures"]:               # (the claims table also asks for figure tables it reads)
+        drawn = [d for d in systems if d in FIGURES[fig]["systems"]]
+        assert counts.get(f"figure_{fig}", 0) == (min(len(drawn), 1) if FIGURES[fig].get("once") else len(drawn)), fig
 
 
 def _check_accuracy_counts(cfg, counts):

@@ -23,20 +23,10 @@ def _cluster_phi():
     return min(SYSTEMS["2d"]["phi"], key=lambda p: abs(p - CLAIMS["cluster_phi"]))
 
 
-def _claims_percolation(w):
-    """{N: [(phi, percolation directory, configurations)]} of the 2D sizes."""
-    if not (RIGIDITY and "2d" in SYSTEMS):
-        return {}
-    s = SYSTEMS["2d"]
-    return {N: [(p, f"results/{w.scene}/2d/N{N}/phi{fmt_phi(p)}/percolation/", len(percolation_seeds(N)))
-                for p in s["phi"]]
-            for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] if percolation_seeds(N)}
-
-
 def _claims_inputs(w):
     rs = _claims_runs(w)
     dims = list(SYSTEMS)
-    perc = _claims_percolation(w)
+    perc = percolation_by_size(w)
     fig = FIG.format(scene=w.scene)
     at = (perc[SYSTEMS["2d"]["N"]][SYSTEMS["2d"]["phi"].index(_cluster_phi())][1] if perc else None)
     return {
@@ -69,8 +59,8 @@ rule figure_claims:
         runs=_claims_runs,
         mus=lambda w: scene_mus(),
         dims=lambda w: list(SYSTEMS),
-        percolation=lambda w: {N: [(p, n) for p, _, n in entries] for N, entries in _claims_percolation(w).items()},
-        cluster_phi=lambda w: _cluster_phi() if _claims_percolation(w) else None,
+        percolation=lambda w: {N: [(p, n) for p, _, n in entries] for N, entries in percolation_by_size(w).items()},
+        cluster_phi=lambda w: _cluster_phi() if percolation_by_size(w) else None,
         z_curve_phi=CLAIMS["z_curve_phi"],
         rigidity_step=lambda w: (stage_settings(w.scene, "aqs", "2d")["dgamma"] * RIGIDITY.get("every", 1)
                                  if RIGIDITY else 0.0),

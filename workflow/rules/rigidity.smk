@@ -38,6 +38,17 @@ def percolation_seeds(N):
     return section_seeds("rigidity", "2d")
 
 
+def percolation_by_size(w):
+    """{N: [(phi, percolation directory, configurations)]} of the 2D sizes with percolation
+    (the claims table and the finite-size figure read them)."""
+    if not (RIGIDITY and "2d" in SYSTEMS):
+        return {}
+    s = SYSTEMS["2d"]
+    return {N: [(p, f"results/{w.scene}/2d/N{N}/phi{fmt_phi(p)}/percolation/", len(percolation_seeds(N)))
+                for p in s["phi"]]
+            for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] if percolation_seeds(N)}
+
+
 rule percolation:
     input:
         rigidity=lambda w: [RUN.format(scene=w.scene, dim="2d", N=w.N, phi=w.phi, seed=s) + "/rigidity.h5"
@@ -59,3 +70,25 @@ rule percolation:
     shell:
         "python -m analysis percolation {input.rigidity} --series {input.series}"
         " -o {params.outdir} > {log} 2>&1"
+
+
+# The finite-size figure (S11): every 2D size with percolation, at the scene's densities.
+FINITE_SIZE = {"phi": 0.82, **(config.get("finite_size") or {})}
+
+
+rule figure_finite_size:
+    input:
+        tables=lambda w: [d + name for entries in percolation_by_size(w).values() for _, d, _ in entries
+                          for name in ("percolation_strain.csv", "percolation_z.csv")],
+    output:
+        png=fig_report("finite_size"),
+        csv=FIG + "finite_size_{dim}.csv",
+    log:
+        FIG_LOG + "finite_size_{dim}.log",
+    wildcard_constraints:
+        dim="2d",
+    params:
+        entries=lambda w: {N: [(p, n) for p, _, n in entries] for N, entries in percolation_by_size(w).items()},
+        phi=FINITE_SIZE["phi"],
+    script:
+        "../scripts/figure_finite_size.py"

@@ -239,6 +239,12 @@ properties:
       phi: {$ref: "#/definitions/phi"}
       seed: {type: integer, minimum: 1}
       panels: {type: integer, minimum: 1, maximum: 8, default: 4}
+  finite_size:
+    type: object
+    additionalProperties: false
+    description: the density whose P against strain the finite_size figure draws per N (the grid's nearest; default 0.82)
+    properties:
+      phi: {$ref: "#/definitions/phi"}
   force_network:
     type: object
     additionalProperties: false
