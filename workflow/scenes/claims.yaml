@@ -7,7 +7,7 @@
 # The larger design (3D N = 2000 at 10 densities x 4 seeds, 2D 5 densities x 30 seeds) is
 # ~19 core-hours by the same measured job times; the table says where more seeds would decide.
 scene: claims
-description: The paper's claims decided where one sitting on 2 cores can - 3D N=2000 (3 seeds) and N=256 (8 seeds) at phi 0.55, 0.58, 0.61, 2D N=2000 (6 seeds) at phi 0.79-0.82, and the claims table.
+description: The paper's claims decided where one sitting on 2 cores can - 3D N=2000 (3 seeds) and N=256 (4 seeds) at phi 0.55, 0.58, 0.61, 2D N=2000 (4 seeds) at phi 0.79, 0.81, 0.82, and the claims table.
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
           anisotropy, stress_correlation, percolation, dem, claims]
 systems:
@@ -17,13 +17,13 @@ systems:
     seeds: 3                  # (strain 0.62-0.79 at 0.58), and S5's density
 
     sizes:
-      - {N: 256, seeds: 8}  # the paper's small 3D size: finite size of gamma_J and Z
+      - {N: 256, seeds: 4}  # the paper's small 3D size: finite size of gamma_J and Z
     forces: {every: 20}     # BCM every 0.01 of strain: near gamma_J one N = 2000 solution
                             # takes up to a minute (measured: 13-53 s at phi 0.61)
   2d:
     N: 2000                 # the paper's 2D size for percolation (300 configurations there)
-    phi: [0.79, 0.80, 0.81, 0.82]   # the paper's 2D limits (mu = inf 0.79, mu = 1 0.81)
-    seeds: 6
+    phi: [0.79, 0.81, 0.82]   # the paper's 2D limits (mu = inf 0.79, mu = 1 0.81)
+    seeds: 4
     aqs:                    # 2D thresholds lie below strain 0.3 (default scene, N = 1000);
       dgamma: 0.001         # Z_all is flat from ~0.3 at 0.79-0.80 (the steadiness check of
       gamma_max: 0.6        # the claims table says where it is not)
@@ -51,11 +51,11 @@ forces:                     # BCM every 10th step (2D: strain 0.01; 3D above: ev
   seeds: {2d: 3}            # the paper's 2D BCM curves: 5 configurations (15 at 0.80)
 rigidity:                   # every strain step, every 2D seed (the paper: 300 configurations)
   every: 1
-ensemble:                   # Fig. 3(a), S3, Table 1, S8: 8 solutions at strain 0.5 and 1.0 (3D)
-  strain_min: 0.5           # and 0.5, 0.6 (2D), 2 seeds (the dense SVD of D_ns is O(C^3))
-  every: 1000
+ensemble:                   # Fig. 3(a), S3, Table 1, S8: 8 solutions on the last frame (3D strain
+  strain_min: 0.5           # 1.0, 2D 0.6) of 3 seeds (the dense SVD of D_ns is O(C^3))
+  every: 2000
   solutions: 8
-  seeds: 2
+  seeds: 3
 distributions:
   windows: 4
 dem:                        # S2: BCM = DEM forces, on the last AQS frame of 1 seed per
