@@ -5,8 +5,10 @@ exponents between the sizes, and the extrapolation to N the machine cannot run.
     python benchmarks/large_n.py --N 2000 --md-steps 2000 --aqs-steps 3  # a smoke run
 
 For each N, one after the other (so the timings compare): the compressed-fluid initial
-state with `--md-steps` MD steps instead of the scene's 450 000 (the seconds per MD step
-are what is measured; the compression's cost is linear in its steps); `--aqs-steps` AQS
+state with 2 MD steps (the insertion of the discs and the final minimisation: LAMMPS's
+random insertion with an overlap check is O(N^2)) and with `--md-steps` MD steps instead
+of the scene's 450 000 (the difference gives the seconds per MD step; the compression's
+cost is linear in its steps); `--aqs-steps` AQS
 steps of dgamma = 1e-3 from that state (seconds and minimiser iterations per step, from
 steps.txt); the network import; the pebble game with clusters and percolation on every
 frame; force balance (dual, mu = inf) on the last frame. LAMMPS runs under `mpirun -np
@@ -64,15 +66,22 @@ def measure(N, args, work):
               "-var", "ftol", args.ftol if args.ftol else 1e-12, "-var", "epp_tol", 1e-16, "-var", "maxiter", 1000000,
               "-var", "allow_unconverged", 0]
     out = {"N": N}
-    hold = max(args.md_steps // 9, 1)            # the scene's 400 000 : 50 000 split
-    compress = args.md_steps - hold
-    out["init_s"], out["init_mb"] = timed(lammps(d, ["init.data"], args.ranks, "-in", T / "init_fluid.lmp", *common,
-                                                 "-var", "phi_start", 0.4, "-var", "temperature", 1e-5,
-                                                 "-var", "damping", 1.0, "-var", "timestep", 0.05,
-                                                 "-var", "compress_steps", compress, "-var", "hold_steps", hold,
-                                                 "-var", "N", N, "-var", "phi", args.phi, "-var", "seed", 1),
-                                          d / "init.log")
-    out["init_s_per_md_step"] = out["init_s"] / args.md_steps
+
+    def init(md_steps, where):
+        hold = max(md_steps // 9, 1)             # the scene's 400 000 : 50 000 split
+        where.mkdir(exist_ok=True)
+        return timed(lammps(where, ["init.data"], args.ranks, "-in", T / "init_fluid.lmp", *common,
+                            "-var", "phi_start", 0.4, "-var", "temperature", 1e-5,
+                            "-var", "damping", 1.0, "-var", "timestep", 0.05,
+                            "-var", "compress_steps", md_steps - hold, "-var", "hold_steps", hold,
+                            "-var", "N", N, "-var", "phi", args.phi, "-var", "seed", 1), where / "init.log")
+
+    # the random sequential addition of the discs (LAMMPS create_atoms ... overlap: each
+    # try is checked against every disc placed, O(N^2)) and the final minimisation,
+    # then the same with md_steps MD steps: the difference is the MD's
+    out["insertion_s"], _ = init(2, d / "insertion")
+    out["init_s"], out["init_mb"] = init(args.md_steps, d)
+    out["init_s_per_md_step"] = (out["init_s"] - out["insertion_s"]) / (args.md_steps - 2)
     out["aqs_s"], out["aqs_mb"] = timed(lammps(d, ["atoms.dump", "contacts.dump", "steps.txt"], args.ranks,
                                                "-in", T / "aqs.lmp", *common, "-var", "data", d / "init.data",
                                                "-var", "dgamma", 1e-3, "-var", "gamma_max", 1e-3 * args.aqs_steps),
@@ -112,7 +121,7 @@ def main(argv=None):
         for N in sorted(args.N):
             rows.append(measure(N, args, Path(tmp)))
             print(json.dumps(rows[-1]), flush=True)
-    keys = ["init_s_per_md_step", "aqs_s_per_step", "aqs_iterations_per_step", "import_s", "rigidity_s_per_frame",
+    keys = ["insertion_s", "init_s_per_md_step", "aqs_s_per_step", "aqs_iterations_per_step", "import_s", "rigidity_s_per_frame",
             "forces_s", "aqs_mb", "import_mb", "rigidity_mb", "network_bytes_per_frame"]
     print(f"\n{'quantity':<26}" + "".join(f"{'N = ' + str(r['N']):>14}" for r in rows)
           + f"{'exponent':>10}{'N = ' + str(args.extrapolate) + ' (extrapolated)':>30}")
