@@ -622,6 +622,32 @@ def test_a_further_size_with_analysis_seeds_it_lacks_is_refused(workdir, size_se
     assert not (workdir / "results/badsizeseeds").exists()
 
 
+def test_a_system_solves_only_its_own_friction_coefficients(workdir):
+    """systems.3d.forces.mu = [inf]: no 3D force balance at mu = 1 (and no figure asks for
+    it), 2D keeps both; a coefficient outside forces.mu is refused, naming the system."""
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene["scene"] = "ownmu"
+    scene["systems"]["3d"]["forces"] = {"mu": [float("inf")]}
+    scene["backbone"]["mu"] = [float("inf")]           # (the backbone figure compares with BCM)
+    path = workdir / "ownmu.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "--forceall", "--configfile", path)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "/3d/" in r.stdout and not re.search(r"3d/N\d+/phi[\d.]+/seed\d+/forces_mu1\.h5", r.stdout)
+    assert re.search(r"3d/N\d+/phi[\d.]+/seed\d+/forces_muinf\.h5", r.stdout)
+    assert re.search(r"2d/N\d+/phi[\d.]+/seed\d+/forces_mu1\.h5", r.stdout)
+    scene["systems"]["3d"]["forces"] = {"mu": [0.5]}
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "--configfile", path)
+    assert r.returncode != 0 and "systems.3d.forces.mu has ['0.5'], not in forces.mu" in r.stderr + r.stdout
+    scene["systems"]["3d"]["forces"] = {"mu": [float("inf")]}
+    scene["figures"] = scene["figures"] + ["backbone"] if "backbone" not in scene["figures"] else scene["figures"]
+    scene["backbone"]["mu"] = [float("inf"), 1.0]
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "--configfile", path)   # the backbone figure needs BCM at its mu
+    assert r.returncode != 0 and "each must be in the 3d system's forces.mu ['inf']" in r.stderr + r.stdout
+
+
 def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(workdir):
     scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
     scene["scene"] = "badmethod"

@@ -35,8 +35,8 @@ def _accuracy_inputs(w):
         "aqs_forces": [f for sc in [base] + v_aqs for f in _runs_3d(sc, "forces_muinf.h5")],
         "contacts_series": [f for sc in [base] + v_con for f in _runs_3d(sc, "series.csv")],
         "contacts_forces": [f for sc in [base] + v_con for f in _runs_3d(sc, "forces_muinf.h5")],
-        "forces": [f for sc in [base] + v_for for mu in scene_mus() for f in _runs_3d(sc, f"forces_mu{mu}.h5")],
-        "forces_bench": [f for sc in [base] + v_for for mu in scene_mus()
+        "forces": [f for sc in [base] + v_for for mu in scene_mus("3d") for f in _runs_3d(sc, f"forces_mu{mu}.h5")],
+        "forces_bench": [f for sc in [base] + v_for for mu in scene_mus("3d")
                          for f in _runs_3d(sc, f"benchmarks/forces_mu{mu}.tsv")],
         "ensembles": _runs_3d(base, "ensemble.h5"),
         "sizes_rigidity": _sizes_files(w, "rigidity.h5"),
@@ -66,7 +66,7 @@ rule figure_accuracy:
         aqs=lambda w: ["scene"] + accuracy_variants("aqs"),
         contacts=lambda w: ["scene"] + accuracy_variants("contacts"),
         forces=lambda w: ["scene"] + accuracy_variants("forces"),
-        mus=lambda w: scene_mus(),
+        mus=lambda w: scene_mus("3d"),
         solutions=ACCURACY.get("solutions", []),
         sizes=ACCURACY.get("sizes", []),
         n_2d=lambda w: len(SYSTEMS["2d"]["phi"]) * len(SYSTEMS["2d"]["seeds"]),

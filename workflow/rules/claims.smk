@@ -12,7 +12,7 @@ def _claims_runs(w):
         with_forces = set(runs(dim, "forces")) | set(size_runs(dim, "forces"))
         for N, p, seed in runs(dim) + size_runs(dim):
             run = RUN.format(scene=w.scene, dim=dim, N=N, phi=p, seed=seed)
-            forces = ({mu: f"{run}/forces_mu{mu}.h5" for mu in scene_mus()}
+            forces = ({mu: f"{run}/forces_mu{mu}.h5" for mu in scene_mus(dim)}
                       if (N, p, seed) in with_forces else {})
             out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces])
     return out

@@ -343,8 +343,21 @@ def fmt_mu(mu):
     return "inf" if mu == float("inf") else f"{mu:g}"
 
 
-def scene_mus():
-    return [fmt_mu(m) for m in FORCES["mu"]] if FORCES else []
+def scene_mus(dim=None):
+    """The friction coefficients (wildcard text) of the scene's force balance: of system
+    ``dim`` (its own systems.<dim>.forces.mu, default the scene's), or of any system."""
+    if not FORCES:
+        return []
+    if dim is None:
+        return [mu for mu in (fmt_mu(m) for m in FORCES["mu"]) if any(mu in scene_mus(d) for d in SYSTEMS)]
+    own = SYSTEMS[dim].get("forces", {}).get("mu") if dim in SYSTEMS else None
+    mus = [fmt_mu(m) for m in FORCES["mu"]]
+    if own is None:
+        return mus
+    extra = [fmt_mu(m) for m in own if fmt_mu(m) not in mus]
+    if extra:
+        raise ValueError(f"scene {SCENE}: systems.{dim}.forces.mu has {extra}, not in forces.mu {mus}")
+    return [mu for mu in mus if mu in {fmt_mu(m) for m in own}]
 
 
 def backbone_mus():
@@ -354,8 +367,9 @@ def backbone_mus():
 def forces_files(dim, mu, scene, section="forces"):
     """Force files at one mu (which must be in the scene's forces) of the runs of a system
     that ``section`` runs on."""
-    if mu not in scene_mus():
-        raise ValueError(f"scene {SCENE}: this figure needs mu = {mu} in forces.mu (has {scene_mus()})")
+    if mu not in scene_mus(dim):
+        raise ValueError(f"scene {SCENE}: this figure needs mu = {mu} in the {dim} system's forces.mu "
+                         f"(has {scene_mus(dim)})")
     return run_files(dim, f"forces_mu{mu}.h5", scene, section)
 
 
@@ -377,8 +391,8 @@ def phis_of(w, section=None):
 def scene_targets():
     targets = []
     _check_section_seeds()
-    for mu in scene_mus():
-        for dim in SYSTEMS:
+    for dim in SYSTEMS:
+        for mu in scene_mus(dim):
             targets += run_files(dim, f"forces_mu{mu}.h5", section="forces")
             targets += [RUN.format(scene=SCENE, dim=dim, N=N, phi=p, seed=seed) + f"/forces_mu{mu}.h5"
                         for N, p, seed in size_runs(dim, "forces")]
@@ -395,12 +409,14 @@ def scene_targets():
         missing = [n for n in needs if not config.get(n)]
         if missing:
             raise ValueError(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
-        if fig == "backbone" and not set(backbone_mus()) <= set(scene_mus()):
-            raise ValueError(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
-                             f"{backbone_mus()}: each must be in forces.mu {scene_mus()}")
-        if fig == "force_network" and ("inf" not in scene_mus() or "inf" not in backbone_mus()):
+        drawn = [d for d in SYSTEMS if d in dims]
+        for dim in drawn if fig == "backbone" else []:
+            if not set(backbone_mus()) <= set(scene_mus(dim)):
+                raise ValueError(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
+                                 f"{backbone_mus()}: each must be in the {dim} system's forces.mu {scene_mus(dim)}")
+        if fig == "force_network" and ("inf" not in scene_mus("3d") or "inf" not in backbone_mus()):
             raise ValueError(f"scene {SCENE}: the force_network figure needs mu = inf in forces.mu and backbone.mu")
-        if fig == "overlay" and "inf" not in scene_mus():
+        if fig == "overlay" and "inf" not in scene_mus("2d"):
             raise ValueError(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
         if fig == "accuracy":        # one figure for the whole sweep (3D and 2D runs)
             if not {"2d", "3d"} <= set(SYSTEMS):

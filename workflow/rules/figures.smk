@@ -21,7 +21,7 @@ rule figure_z_stress:
 rule figure_force_strain:
     input:
         series=lambda w: run_files(w.dim, "series.csv", w.scene, "forces"),
-        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
+        forces=lambda w: [f for mu in scene_mus(w.dim) for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
     output:
         png=fig_report("force_strain"),
         csv=FIG + "force_strain_{dim}.csv",
@@ -30,7 +30,7 @@ rule figure_force_strain:
     params:
         z_column=Z_HEADLINE,
         phis=lambda w: phis_of(w, "forces"),
-        mus=lambda w: scene_mus(),
+        mus=lambda w: scene_mus(w.dim),
     script:
         "../scripts/figure_force_strain.py"
 
@@ -43,7 +43,7 @@ def _percolation_dir(w):
 rule figure_phase_diagram:
     input:
         series=lambda w: run_files(w.dim, "series.csv", w.scene),
-        forces=lambda w: [f for mu in scene_mus() for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
+        forces=lambda w: [f for mu in scene_mus(w.dim) for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
         dem=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene, "dem_shear")
                       if "dem_shear" in config["figures"] else [],
         thresholds=lambda w: [d + "thresholds.json" for d in _percolation_dir(w)]
@@ -58,7 +58,7 @@ rule figure_phase_diagram:
         phis=phis_of,
         force_phis=lambda w: phis_of(w, "forces"),
         dem_phis=lambda w: phis_of(w, "dem_shear"),
-        mus=lambda w: scene_mus(),
+        mus=lambda w: scene_mus(w.dim),
         threshold_phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]] if w.dim == "2d" and RIGIDITY else [],
         erate=DEM_SHEAR.get("erate", 1e-3),
         gamma_max=lambda w: aqs_of(w)["gamma_max"],

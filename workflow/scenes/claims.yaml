@@ -18,8 +18,10 @@ systems:
 
     sizes:
       - {N: 256, seeds: 4}  # the paper's small 3D size: finite size of gamma_J and Z
-    forces: {every: 20}     # BCM every 0.01 of strain: near gamma_J one N = 2000 solution
-                            # takes up to a minute (measured: 13-53 s at phi 0.61)
+    forces:                 # BCM every 0.01 of strain: near gamma_J one N = 2000 solution
+      every: 20             # takes up to a minute (measured: 13-53 s at phi 0.61)
+      mu: [.inf]            # 3D mu = 1 is the default scene's (N = 256, 2 seeds): here it
+                            # would cost ~1.2 core-hours more (mu = 1 solves ~1.6x mu = inf)
   2d:
     N: 2000                 # the paper's 2D size for percolation (300 configurations there)
     phi: [0.79, 0.81, 0.82]   # the paper's 2D limits (mu = inf 0.79, mu = 1 0.81)

@@ -441,12 +441,21 @@ definitions:
         description: >
           this system's own force-balance frame spacing, over the scene's forces.every (the
           claims scene: every 20th step in 3D N = 2000, where a solution near the jamming
-          strain takes up to a minute, every 10th in 2D)
+          strain takes up to a minute, every 10th in 2D), and its own friction
+          coefficients (a subset of forces.mu; default all of them), for it and its sizes
         type: object
         additionalProperties: false
         minProperties: 1
         properties:
           every: {type: integer, minimum: 1}
+          mu:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              anyOf:
+                - {type: number, minimum: 0}
+                - {enum: [inf, .inf]}
       sizes:
         description: >
           further system sizes at the same densities and settings, each with its own seeds:
