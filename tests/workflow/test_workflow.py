@@ -543,11 +543,17 @@ def test_a_scene_with_a_contact_rule_it_cannot_have_is_refused_before_any_job(wo
     rules would silently use the gap: both refused at validation, naming the key."""
     scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
     scene.update(scene="badcontacts", contacts=yaml.safe_load(contacts))
-    path = workdir / "badcontacts.yaml"
+    _assert_refused(workdir, scene, named)
+
+
+def _assert_refused(workdir, scene, named):
+    """The scene (a dict, written as <its name>.yaml) stops its dry run with a message
+    containing ``named``, and nothing is written under results/<its name>."""
+    path = workdir / f"{scene['scene']}.yaml"
     path.write_text(yaml.safe_dump(scene))
     r = snakemake(workdir, "-n", "--configfile", path)
     assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]
-    assert not (workdir / "results/badcontacts").exists()
+    assert not (workdir / f"results/{scene['scene']}").exists()
 
 
 def test_a_valid_scene_validates_without_a_schema_warning(workdir):
@@ -615,11 +621,7 @@ def test_a_further_size_with_analysis_seeds_it_lacks_is_refused(workdir, size_se
     scene = yaml.safe_load((workdir / "workflow/scenes/test_claims.yaml").read_text())
     scene["scene"] = "badsizeseeds"
     scene["systems"]["2d"]["sizes"][0].update(size_seeds)
-    path = workdir / "badsizeseeds.yaml"
-    path.write_text(yaml.safe_dump(scene))
-    r = snakemake(workdir, "-n", "--configfile", path)
-    assert r.returncode != 0 and named in r.stderr + r.stdout, (r.stderr + r.stdout)[-2000:]
-    assert not (workdir / "results/badsizeseeds").exists()
+    _assert_refused(workdir, scene, named)
 
 
 def test_a_system_solves_only_its_own_friction_coefficients(workdir):
@@ -636,16 +638,11 @@ def test_a_system_solves_only_its_own_friction_coefficients(workdir):
     assert "/3d/" in r.stdout and not re.search(r"3d/N\d+/phi[\d.]+/seed\d+/forces_mu1\.h5", r.stdout)
     assert re.search(r"3d/N\d+/phi[\d.]+/seed\d+/forces_muinf\.h5", r.stdout)
     assert re.search(r"2d/N\d+/phi[\d.]+/seed\d+/forces_mu1\.h5", r.stdout)
-    scene["systems"]["3d"]["forces"] = {"mu": [0.5]}
-    path.write_text(yaml.safe_dump(scene))
-    r = snakemake(workdir, "-n", "--configfile", path)
-    assert r.returncode != 0 and "systems.3d.forces.mu has ['0.5'], not in forces.mu" in r.stderr + r.stdout
-    scene["systems"]["3d"]["forces"] = {"mu": [float("inf")]}
-    scene["figures"] = scene["figures"] + ["backbone"] if "backbone" not in scene["figures"] else scene["figures"]
-    scene["backbone"]["mu"] = [float("inf"), 1.0]
-    path.write_text(yaml.safe_dump(scene))
-    r = snakemake(workdir, "-n", "--configfile", path)   # the backbone figure needs BCM at its mu
-    assert r.returncode != 0 and "each must be in the 3d system's forces.mu ['inf']" in r.stderr + r.stdout
+    _assert_refused(workdir, {**scene, "scene": "ownmu_bad", "systems": {
+        **scene["systems"], "3d": {**scene["systems"]["3d"], "forces": {"mu": [0.5]}}}},
+        "systems.3d.forces.mu has ['0.5'], not in forces.mu")
+    _assert_refused(workdir, {**scene, "scene": "ownmu_backbone", "backbone": {**scene["backbone"], "mu": [float("inf"), 1.0]}},
+                    "each must be in the 3d system's forces.mu ['inf']")   # the backbone figure compares with BCM
 
 
 def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(workdir):
