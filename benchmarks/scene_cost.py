@@ -1,7 +1,8 @@
 """A scene's cost (core-hours) by rule and system size, from the measured cost model.
 
-    # 1. measure: the cost table from a finished scene's benchmark files
-    python benchmarks/scene_cost.py --measure results/claims --scene workflow/scenes/claims.yaml
+    # 1. measure: the cost table from a finished scene's benchmark files (--check: how
+    #    the requests it gives compare with those jobs' own times)
+    python benchmarks/scene_cost.py --measure results/claims --scene workflow/scenes/claims.yaml --check
     # 2. estimate: every job of a scene's DAG (its own dry run), priced by the table
     python benchmarks/scene_cost.py --target workflow/scenes/paper.yaml
 
@@ -65,6 +66,17 @@ def estimate(scene_file, model):
     return out, unpriced
 
 
+def check_requests(results, scene, model):
+    """{stage: (jobs, min, median, max of requested / used seconds, jobs over their
+    request)} for the jobs of a finished scene, each priced at its own N and density."""
+    out = defaultdict(list)
+    for stage, dim, N, phi, secs, _ in costs.benchmark_rows(results):
+        runtime, _ = costs.request(model, scene, stage, dim, N, phi)
+        if runtime is not None and secs > 0:
+            out[stage].append(runtime * 60 / secs)
+    return {k: (len(v), min(v), sorted(v)[len(v) // 2], max(v), sum(r < 1 for r in v)) for k, v in sorted(out.items())}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--measure", metavar="RESULTS", help="results/<scene> of a finished scene: write the table")
@@ -73,6 +85,8 @@ def main(argv=None):
     ap.add_argument("--table", default=str(costs.TABLE), help="the cost table (default workflow/costs.yaml)")
     ap.add_argument("--split", type=int, default=20000,
                     help="also total 3D plus 2D N <= this (default 20000, the paper scene's goal)")
+    ap.add_argument("--check", action="store_true",
+                    help="with --measure: print requested / used time per stage for its jobs")
     args = ap.parse_args(argv)
     if args.measure:
         if not args.scene:
@@ -86,6 +100,11 @@ def main(argv=None):
         tmp.write_text(header + yaml.safe_dump({"source": args.measure, "stages": table}, sort_keys=False))
         tmp.replace(args.table)
         print(f"wrote {args.table}: {sum(len(v) for v in table.values())} stage/system entries")
+        if args.check:
+            print(f"{'stage':<18}{'jobs':>6}{'requested / used: min':>24}{'median':>8}{'max':>8}{'over':>6}")
+            for stage, (n, lo, mid, hi, over) in check_requests(
+                    args.measure, yaml.safe_load(Path(args.scene).read_text()), costs.CostModel(table)).items():
+                print(f"{stage:<18}{n:>6}{lo:>24.2f}{mid:>8.2f}{hi:>8.2f}{over:>6}")
     if not args.target:
         return 0
     model = costs.CostModel.load(args.table)
