@@ -53,11 +53,12 @@ forces:                     # BCM every 10th step (2D: strain 0.01; 3D above: ev
   seeds: {2d: 3}            # the paper's 2D BCM curves: 5 configurations (15 at 0.80)
 rigidity:                   # every strain step, every 2D seed (the paper: 300 configurations)
   every: 1
-ensemble:                   # Fig. 3(a), S3, Table 1, S8: 8 solutions on the last frame (3D strain
-  strain_min: 0.5           # 1.0, 2D 0.6) of 3 seeds (the dense SVD of D_ns is O(C^3))
-  every: 2000
-  solutions: 8
+ensemble:                   # Fig. 3(a), Table 1, S8: 8 solutions on the last frame (3D strain
+  strain_min: 0.5           # 1.0, 2D 0.6) of 3 seeds.  No D_ns (S3): the dense SVD of M
+  every: 2000               # takes 456 s per 3D N = 2000 frame at phi 0.55 (1.4 GB) and
+  solutions: 8              # over 17 min at 0.61; the default scene has it at N = 256
   seeds: 3
+  null_space_dims: []
 distributions:
   windows: 4
 dem:                        # S2: BCM = DEM forces, on the last AQS frame of 1 seed per
