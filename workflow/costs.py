@@ -6,7 +6,7 @@ One job of stage s (a benchmark name: init, aqs, import, series, forces_muinf, r
     seconds = t_s(phi) * units * (N / N_ref) ** a_s         mem_mb = m0_s + m1_s * N
 
 - units: the job's work (strain steps, frames solved x solutions, MD steps; `units`).
-- t_s(phi): the slowest seconds per unit over the seeds measured at N_ref. It is taken at
+- t_s(phi): the slowest CPU seconds per unit over the seeds measured at N_ref. It is taken at
   the measured density nearest at or above phi, as the cost rises with phi (AQS at 3D
   phi 0.627 is ~3x phi 0.61), or the densest one measured.
 - a_s: measured between two sizes where a scene ran both, else the exponent the scaling
@@ -44,9 +44,11 @@ STAGE = {"lammps_init": "init", "lammps_aqs": "aqs", "import_network": "import",
          "forces_method": "forces_{method}", "rigidity": "rigidity", "backbone": "backbone_mu{mu}",
          "lammps_dem": "dem", "lammps_dem_shear": "dem_shear"}
 
-# The requests: twice the model's time (the slowest seed already), doubled again at each
+# The requests: 3x the model's CPU time (the slowest seed already; the rest is for I/O
+# waits, which CPU time leaves out: the network import of a 3D N = 2000 run read its
+# dumps for 104 s of wall time and 36 s of CPU time on shared cores), doubled again at each
 # retry (the profile's `retries`); 1.5x the memory; a floor for startup and the scheduler.
-RUNTIME_SAFETY = 2.0
+RUNTIME_SAFETY = 3.0
 MEMORY_SAFETY = 1.5
 MIN_RUNTIME_MIN = 5
 MIN_MEM_MB = 500
@@ -103,7 +105,7 @@ def units(scene, stage, dim):
 
 
 def benchmark_rows(results):
-    """[(stage, dim, N, phi, seconds, max_rss MB)] of every per-run benchmark file under a
+    """[(stage, dim, N, phi, CPU seconds, max_rss MB)] of every per-run benchmark file under a
     scene's results directory (results/<scene>/<dim>/N*/phi*/seed*/benchmarks/*.tsv)."""
     out = []
     for path in sorted(glob.glob(f"{results}/*/N*/phi*/seed*/benchmarks/*.tsv")):
@@ -111,7 +113,11 @@ def benchmark_rows(results):
         with open(p) as fh:
             row = next(csv.DictReader(fh, delimiter="\t"))
         rss = float(row["max_rss"]) if row.get("max_rss") not in (None, "", "-", "NA") else math.nan
-        out.append((p.stem, p.parts[-6], int(p.parts[-5][1:]), float(p.parts[-4][3:]), float(row["s"]), rss))
+        # CPU seconds where measured: the job's work, not the time it waited for a core (a
+        # run paused or sharing its cores counts the wait in its wall time `s`)
+        cpu = row.get("cpu_time")
+        secs = float(cpu) if cpu not in (None, "", "-", "NA") and float(cpu) > 0 else float(row["s"])
+        out.append((p.stem, p.parts[-6], int(p.parts[-5][1:]), float(p.parts[-4][3:]), secs, rss))
     return out
 
 
