@@ -8,8 +8,8 @@ jobs: 200
 latency-wait: 60
 rerun-incomplete: true
 # Each per-run job asks for its own runtime and memory (workflow/costs.py: the measured
-# cost model, table workflow/costs.yaml, scaled with the job's N, density and work: twice
-# the slowest measured seed, 1.5x its peak memory). A job killed for its time is retried
+# cost model, table workflow/costs.yaml, scaled with the job's N, density and work: 3x
+# the slowest measured seed's CPU time, 1.5x its peak memory). A job killed for its time is retried
 # with twice the time (retries). The defaults below are for the rest (figures,
 # percolation, the DEM imports) and for a stage the table has not measured.
 retries: 2
