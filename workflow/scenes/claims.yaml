@@ -18,10 +18,8 @@ systems:
 
     sizes:
       - {N: 256, seeds: 4}  # the paper's small 3D size: finite size of gamma_J and Z
-    forces:                 # BCM every 0.01 of strain: near gamma_J one N = 2000 solution
-      every: 20             # takes up to a minute (measured: 13-53 s at phi 0.61)
-      mu: [.inf]            # 3D mu = 1 is the default scene's (N = 256, 2 seeds): here it
-                            # would cost ~1.2 core-hours more (mu = 1 solves ~1.6x mu = inf)
+    forces: {every: 20}     # BCM every 0.01 of strain: near gamma_J one N = 2000 solution
+                            # takes up to a minute (measured: 13-53 s at phi 0.61)
   2d:
     N: 2000                 # the paper's 2D size for percolation (300 configurations there)
     phi: [0.79, 0.81, 0.82]   # the paper's 2D limits (mu = inf 0.79, mu = 1 0.81)
@@ -46,7 +44,9 @@ contacts:
   gap: 1.0e-5
 z_headline: z_all
 forces:                     # BCM every 10th step (2D: strain 0.01; 3D above: every 20th, 0.01)
-  mu: [.inf, 1.0]
+  mu: [.inf]                # mu = 1 is the default scene's (N = 256 / 1000, 2 seeds): at these
+                            # sizes it costs 1.6x (3D) to 3.4x (2D: 337 s per N = 2000 run)
+                            # the mu = inf solve, more than one sitting on 2 cores
   method: dual
   solutions: 1
   every: 10
