@@ -69,12 +69,18 @@ def estimate(scene_file, model):
 def check_requests(results, scene, model):
     """{stage: (jobs, min, median, max of requested / used seconds, jobs over their
     request)} for the jobs of a finished scene, each priced at its own N and density."""
-    out = defaultdict(list)
+    out, above = defaultdict(list), defaultdict(list)
     for stage, dim, N, phi, secs, _ in costs.benchmark_rows(results):
         runtime, _ = costs.request(model, scene, stage, dim, N, phi)
         if runtime is not None and secs > 0:
             out[stage].append(runtime * 60 / secs)
-    return {k: (len(v), min(v), sorted(v)[len(v) // 2], max(v), sum(r < 1 for r in v)) for k, v in sorted(out.items())}
+            if runtime > costs.MIN_RUNTIME_MIN:
+                above[stage].append(runtime * 60 / secs)
+
+    def median(v):
+        return sorted(v)[len(v) // 2] if v else float("nan")
+    return {k: (len(v), min(v), median(v), max(v), sum(r < 1 for r in v), len(above[k]), median(above[k]))
+            for k, v in sorted(out.items())}
 
 
 def main(argv=None):
@@ -101,10 +107,11 @@ def main(argv=None):
         tmp.replace(args.table)
         print(f"wrote {args.table}: {sum(len(v) for v in table.values())} stage/system entries")
         if args.check:
-            print(f"{'stage':<18}{'jobs':>6}{'requested / used: min':>24}{'median':>8}{'max':>8}{'over':>6}")
-            for stage, (n, lo, mid, hi, over) in check_requests(
+            print(f"{'stage':<18}{'jobs':>6}{'requested / used: min':>24}{'median':>8}{'max':>8}{'over':>6}"
+                  f"{'above the floor: jobs':>24}{'median':>8}")
+            for stage, (n, lo, mid, hi, over, n_above, mid_above) in check_requests(
                     args.measure, yaml.safe_load(Path(args.scene).read_text()), costs.CostModel(table)).items():
-                print(f"{stage:<18}{n:>6}{lo:>24.2f}{mid:>8.2f}{hi:>8.2f}{over:>6}")
+                print(f"{stage:<18}{n:>6}{lo:>24.2f}{mid:>8.2f}{hi:>8.2f}{over:>6}{n_above:>24}{mid_above:>8.2f}")
     if not args.target:
         return 0
     model = costs.CostModel.load(args.table)

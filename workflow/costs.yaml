@@ -5,37 +5,211 @@
 source: results/claims
 stages:
   aqs:
-    3d:
+    2d:
       N_ref: 2000
-      jobs: 1
+      jobs: 11
       exponent: 1.04
       exponent_measured: false
       seconds_per_unit:
-        0.58: 0.06716
+        0.79: 0.02255
+        0.81: 0.05136
+        0.82: 0.07238
       mem_mb:
-      - 31.8
-      - 0.01588
-  import:
+      - 31.7
+      - 0.01585
     3d:
+      N_ref: 2000
+      jobs: 20
+      exponent: 1.121
+      exponent_measured: true
+      seconds_per_unit:
+        0.55: 0.05041
+        0.58: 0.04783
+        0.61: 0.1152
+      mem_mb:
+      - 61.9
+      - 0.001422
+  dem:
+    2d:
+      N_ref: 2000
+      jobs: 3
+      exponent: 1.0
+      exponent_measured: false
+      seconds_per_unit:
+        0.79: 0.000359
+        0.81: 0.00053
+        0.82: 0.001079
+      mem_mb:
+      - 31.1
+      - 0.01554
+    3d:
+      N_ref: 2000
+      jobs: 3
+      exponent: 1.0
+      exponent_measured: false
+      seconds_per_unit:
+        0.55: 0.0005165
+        0.58: 0.0005125
+        0.61: 0.000717
+      mem_mb:
+      - 31.2
+      - 0.01559
+  ensemble:
+    2d:
+      N_ref: 2000
+      jobs: 6
+      exponent: 1.2
+      exponent_measured: false
+      seconds_per_unit:
+        0.79: 0.1487
+        0.81: 0.7188
+        0.82: 1.801
+      mem_mb:
+      - 43.8
+      - 0.02187
+    3d:
+      N_ref: 2000
+      jobs: 9
+      exponent: 1.2
+      exponent_measured: false
+      seconds_per_unit:
+        0.55: 0.22
+        0.58: 0.65
+        0.61: 3.735
+      mem_mb:
+      - 51.8
+      - 0.0259
+  forces_mu1:
+    2d:
       N_ref: 2000
       jobs: 1
-      exponent: 1.0
+      exponent: 1.2
       exponent_measured: false
       seconds_per_unit:
-        0.58: 0.05209
+        0.82: 4.944
       mem_mb:
-      - 540.3
-      - 0.2701
-  init:
+      - 59.5
+      - 0.02975
     3d:
       N_ref: 2000
-      jobs: 5
+      jobs: 2
+      exponent: 1.2
+      exponent_measured: false
+      seconds_per_unit:
+        0.58: 0.06194
+      mem_mb:
+      - 61.2
+      - 0.03062
+  forces_muinf:
+    2d:
+      N_ref: 2000
+      jobs: 6
+      exponent: 1.2
+      exponent_measured: false
+      seconds_per_unit:
+        0.79: 0.07803
+        0.81: 2.629
+        0.82: 1.511
+      mem_mb:
+      - 55.9
+      - 0.02794
+    3d:
+      N_ref: 2000
+      jobs: 18
+      exponent: 1.082
+      exponent_measured: true
+      seconds_per_unit:
+        0.55: 0.0698
+        0.58: 3.309
+        0.61: 2.751
+      mem_mb:
+      - 80.7
+      - 0.09713
+  import:
+    2d:
+      N_ref: 2000
+      jobs: 10
       exponent: 1.0
       exponent_measured: false
       seconds_per_unit:
-        0.55: 154.0
-        0.58: 170.4
-        0.61: 177.2
+        0.79: 0.01639
+        0.81: 0.01864
+        0.82: 0.01822
       mem_mb:
-      - 31.0
-      - 0.01551
+      - 203.0
+      - 0.1015
+    3d:
+      N_ref: 2000
+      jobs: 19
+      exponent: 0.778
+      exponent_measured: true
+      seconds_per_unit:
+        0.55: 0.02238
+        0.58: 0.02729
+        0.61: 0.03385
+      mem_mb:
+      - 103.8
+      - 0.7507
+  init:
+    2d:
+      N_ref: 2000
+      jobs: 12
+      exponent: 1.0
+      exponent_measured: false
+      seconds_per_unit:
+        0.79: 82.05
+        0.81: 98.49
+        0.82: 92.03
+      mem_mb:
+      - 30.9
+      - 0.01546
+    3d:
+      N_ref: 2000
+      jobs: 21
+      exponent: 1.036
+      exponent_measured: true
+      seconds_per_unit:
+        0.55: 114.6
+        0.58: 118.4
+        0.61: 120.0
+      mem_mb:
+      - 61.4
+      - 0.000367
+  rigidity:
+    2d:
+      N_ref: 2000
+      jobs: 9
+      exponent: 1.1
+      exponent_measured: false
+      seconds_per_unit:
+        0.79: 0.02403
+        0.81: 0.03667
+        0.82: 0.02454
+      mem_mb:
+      - 188.5
+      - 0.09424
+  series:
+    2d:
+      N_ref: 2000
+      jobs: 9
+      exponent: 1.0
+      exponent_measured: false
+      seconds_per_unit:
+        0.79: 0.009817
+        0.81: 0.008419
+        0.82: 0.009285
+      mem_mb:
+      - 91.1
+      - 0.04556
+    3d:
+      N_ref: 2000
+      jobs: 18
+      exponent: 0.037
+      exponent_measured: true
+      seconds_per_unit:
+        0.55: 0.005827
+        0.58: 0.006402
+        0.61: 0.005962
+      mem_mb:
+      - 129.7
+      - 0.2266
