@@ -165,12 +165,14 @@ def test_z_conventions_on_a_ring_and_a_core():
     assert zc.z_single_pass == pytest.approx((3 + 3 + 3 + 4) / 4)
 
 
-def _fluid_init(outdir, dim, N, phi, seed):
+def _fluid_init(outdir, dim, N, phi, seed, insertion="rsa", check=True):
     extra = ["-var", "phi_start", 0.35 if dim == 2 else 0.2] if dim else []
     r = run_lammps(outdir, ["init.data"], "-in", TEMPLATES / "init_fluid.lmp",
                    "-var", "minimize", TEMPLATES / "minimize.lmp", "-var", "dim", dim,
-                   "-var", "N", N, "-var", "phi", phi, "-var", "seed", seed,
+                   "-var", "N", N, "-var", "phi", phi, "-var", "seed", seed, "-var", "insertion", insertion,
                    "-var", "compress_steps", 20000, "-var", "hold_steps", 2000, *extra)
+    if not check:
+        return r
     assert r.returncode == 0, r.stderr
     return outdir / "init.data", (outdir / "log.txt").read_text()
 
@@ -188,9 +190,13 @@ def _data_positions(path, dim):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("insertion", ["rsa", "relax"])
 @pytest.mark.parametrize("dim, N, phi", [(3, 64, 0.58), (2, 64, 0.80)])
-def test_fluid_initial_state_is_unjammed_and_deterministic(tmp_path, dim, N, phi):
-    data, log = _fluid_init(tmp_path / "a", dim, N, phi, 3)
+def test_fluid_initial_state_is_unjammed_and_deterministic(tmp_path, dim, N, phi, insertion):
+    """Both insertions (random sequential addition; random points whose overlaps a
+    minimisation removes) end at the target density with no overlap beyond the
+    minimiser's residue, and the same seed gives the same file."""
+    data, log = _fluid_init(tmp_path / "a", dim, N, phi, 3, insertion)
     printed = log.split("SHEARJAM_INIT energy_per_particle")[-1].split()   # not the echoed command
     epp, fnorm = float(printed[0]), float(printed[2])
     assert epp < 1e-16 or fnorm < 1e-12                       # the stopping rule was met
@@ -204,10 +210,36 @@ def test_fluid_initial_state_is_unjammed_and_deterministic(tmp_path, dim, N, phi
     if len(contacts):                                           # what overlap is left is tiny
         reach = (diameter[contacts[:, 0]] + diameter[contacts[:, 1]]) / 2
         assert (1 - np.linalg.norm(branch, axis=1) / reach).max() < 1e-6
-    again, _ = _fluid_init(tmp_path / "b", dim, N, phi, 3)
+    again, _ = _fluid_init(tmp_path / "b", dim, N, phi, 3, insertion)
     assert again.read_text() == data.read_text()                # same seed, same state
-    other, _ = _fluid_init(tmp_path / "c", dim, N, phi, 4)
+    other, _ = _fluid_init(tmp_path / "c", dim, N, phi, 4, insertion)
     assert not np.allclose(_data_positions(other, dim)[0], pos)
+
+
+def test_fluid_insertion_relax_leaves_no_overlap_at_phi_start(tmp_path):
+    """The relax insertion at phi_start: random points overlap (2D, phi 0.4: ~1.6
+    neighbours within a diameter each), and the minimisation that follows takes the
+    energy to the stopping rule's epp_tol with no compression at all (phi = phi_start)."""
+    data, log = _fluid_init(tmp_path, 2, 400, 0.35, 5, "relax")
+    first = log.split("Energy initial, next-to-last, final =")[1].split()   # the insertion's minimisation
+    assert float(first[0]) > 1e-3                                # the random points overlapped
+    printed = log.split("SHEARJAM_INSERTION energy_per_particle")[-1].split()  # not the echoed command
+    epp, fnorm = float(printed[0]), float(printed[2])
+    assert epp < 1e-16 or fnorm < 1e-12                          # and the stopping rule was met
+    pos, diameter = _data_positions(data, 2)
+    box = [ln.split() for ln in data.read_text().splitlines() if ln.endswith(("xlo xhi", "ylo yhi"))]
+    lengths = np.array([float(b[1]) - float(b[0]) for b in box])
+    contacts, branch = gap_contacts(pos, diameter / 2, lengths, 0.0, 0.0)
+    if len(contacts):
+        reach = (diameter[contacts[:, 0]] + diameter[contacts[:, 1]]) / 2
+        assert (1 - np.linalg.norm(branch, axis=1) / reach).max() < 1e-6
+
+
+def test_fluid_insertion_unknown_is_refused(tmp_path):
+    r = _fluid_init(tmp_path, 2, 20, 0.5, 1, "grid", check=False)
+    assert r.returncode != 0
+    assert "insertion = grid: expected rsa or relax" in (tmp_path / "log.txt").read_text() + r.stdout + r.stderr
+    assert not (tmp_path / "init.data").exists()
 
 
 @pytest.mark.slow

@@ -443,7 +443,7 @@ def _check_accuracy_counts(cfg, counts):
     assert counts["figure_accuracy"] == 1 and "lammps_dem" not in counts
 
 
-STAGE_OF = {"init": "init", "temperature": "init", "compress_steps": "init", "hold_steps": "init",
+STAGE_OF = {"init": "init", "insertion": "init", "temperature": "init", "compress_steps": "init", "hold_steps": "init",
             "phi_start": "init", "dgamma": "aqs", "ftol": "aqs", "epp_tol": "aqs",
             "min_style": "aqs", "gap": "contacts", "overlap_min": "contacts", "every": "forces"}
 

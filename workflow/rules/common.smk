@@ -140,7 +140,7 @@ def fmt_phi(phi):
 # the keys of the stages before it, so a contacts-only variant reuses the scene's AQS
 # run, and a variant without init keys shares the scene's initial configurations.
 STAGES = ("init", "aqs", "contacts", "forces")
-VARIANT_KEYS = {"init": "init", "temperature": "init", "compress_steps": "init",
+VARIANT_KEYS = {"init": "init", "insertion": "init", "temperature": "init", "compress_steps": "init",
                 "hold_steps": "init", "phi_start": "init",
                 "dgamma": "aqs", "gamma_max": "aqs", "ftol": "aqs", "epp_tol": "aqs",
                 "min_style": "aqs", "maxiter": "aqs",
@@ -185,6 +185,9 @@ def stage_settings(scene_text, stage, dim=None):
     if stage == "init" and out["protocol"] not in ("quench", "fluid"):
         raise ValueError(f"run variant {scene_text!r}: init={out['protocol']!r}, expected "
                          f"quench or fluid")
+    if stage == "init" and out.get("insertion", "rsa") not in ("rsa", "relax"):
+        raise ValueError(f"run variant {scene_text!r}: insertion={out['insertion']!r}, expected "
+                         f"rsa or relax")
     return out
 
 
@@ -315,11 +318,24 @@ COSTS = cost_model.CostModel.load()
 UNMEASURED = {"runtime": 60, "mem_mb": 2000}
 
 
-def job_resources(rule, ranks=1):
-    """{runtime, mem_mb} of a per-run rule, as functions of each job's wildcards."""
+def lammps_ranks(w):
+    """MPI ranks of a LAMMPS job (wildcards ``w``): lammps.mpi_ranks, or one rank per
+    lammps.atoms_per_rank particles up to it (workflow/costs.py)."""
+    return cost_model.lammps_ranks(LAMMPS, w.N)
+
+
+def lammps_job(rule):
+    """{runtime, mem_mb, tasks} of a LAMMPS rule: its requests at its own rank count."""
+    return {**job_resources(rule, ranks=lammps_ranks), "tasks": lammps_ranks}
+
+
+def job_resources(rule, ranks=None):
+    """{runtime, mem_mb} of a per-run rule, as functions of each job's wildcards
+    (``ranks``: a function of the wildcards, for the LAMMPS rules)."""
     def _request(w, attempt):
         stage = cost_model.STAGE[rule].format(**w)
-        return cost_model.request(COSTS, config, stage, w.dim, w.N, w.phi, attempt, ranks)
+        return cost_model.request(COSTS, config, stage, w.dim, w.N, w.phi, attempt,
+                                  ranks(w) if ranks else 1)
 
     def runtime(wildcards, attempt):
         return _request(wildcards, attempt)[0] or UNMEASURED["runtime"] * attempt
@@ -330,8 +346,10 @@ def job_resources(rule, ranks=1):
     return {"runtime": runtime, "mem_mb": mem_mb}
 
 
-def lammps_launch(ranks):
-    """The command that starts LAMMPS: plain `lmp`, or under MPI with `ranks` ranks."""
+def lammps_launch(w):
+    """The command that starts a LAMMPS job (wildcards ``w``): plain `lmp`, or under MPI
+    with its ranks."""
+    ranks = lammps_ranks(w)
     if ranks <= 1:
         return "lmp"
     return LAMMPS.get("launcher", "mpirun -np {ranks}").format(ranks=ranks) + " lmp"

@@ -17,7 +17,8 @@ def _init_vars(wildcards):
     s = stage_settings(wildcards.scene, "init")
     if s["protocol"] == "quench":
         return ""
-    return (f"-var phi_start {s['phi_start'][wildcards.dim]} -var temperature {s['temperature']} "
+    return (f"-var insertion {s.get('insertion', 'rsa')} "
+            f"-var phi_start {s['phi_start'][wildcards.dim]} -var temperature {s['temperature']} "
             f"-var damping {s['damping']} -var timestep {s['timestep']} "
             f"-var compress_steps {s['compress_steps']} -var hold_steps {s['hold_steps']}")
 
@@ -38,11 +39,10 @@ rule lammps_init:
     params:
         vars=_aqs_vars,
         init_vars=_init_vars,
-        launch=lammps_launch(LAMMPS["mpi_ranks"]),
-    threads: LAMMPS["mpi_ranks"]
+        launch=lammps_launch,
+    threads: lammps_ranks
     resources:
-        **job_resources("lammps_init", ranks=LAMMPS["mpi_ranks"]),
-        tasks=LAMMPS["mpi_ranks"],
+        **lammps_job("lammps_init"),
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.data})"
         " --outputs init.data --launch '{params.launch}' --"
@@ -66,13 +66,12 @@ rule lammps_aqs:
         RUN + "/benchmarks/aqs.tsv"
     params:
         vars=_aqs_vars,
-        launch=lammps_launch(LAMMPS["mpi_ranks"]),
+        launch=lammps_launch,
         dgamma=lambda w: stage_settings(w.scene, "aqs", w.dim)["dgamma"],
         gamma_max=lambda w: stage_settings(w.scene, "aqs", w.dim)["gamma_max"],
-    threads: LAMMPS["mpi_ranks"]
+    threads: lammps_ranks
     resources:
-        **job_resources("lammps_aqs", ranks=LAMMPS["mpi_ranks"]),
-        tasks=LAMMPS["mpi_ranks"],
+        **lammps_job("lammps_aqs"),
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
         " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"

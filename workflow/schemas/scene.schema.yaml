@@ -50,13 +50,21 @@ properties:
     description: >
       the initial configuration of every run (results/.../init.data): quench = random
       points energy-minimised (lammps_inputs/init.lmp: an infinitely fast quench, contact
-      rich near phi_J); fluid = random sequential addition at phi_start, Langevin
-      compression to phi at a low temperature, energy minimisation
+      rich near phi_J); fluid = random non-overlapping positions at phi_start (insertion),
+      Langevin compression to phi at a low temperature, energy minimisation
       (lammps_inputs/init_fluid.lmp: unjammed below the protocol's jamming density)
     properties:
       protocol: {enum: [quench, fluid], default: quench}
+      insertion:
+        enum: [rsa, relax]
+        default: rsa
+        description: >
+          fluid - how the positions at phi_start are drawn: rsa = random sequential addition
+          (LAMMPS create_atoms ... overlap, O(N^2): 66 s at 2D N = 2 * 10^4, hours at 10^5);
+          relax = random points whose overlaps an energy minimisation at phi_start removes
+          (O(N); compared with rsa at 2D N = 2000 in docs/performance.md)
       phi_start:
-        description: fluid - packing fraction of the random sequential addition, one per system
+        description: fluid - packing fraction of the insertion, one per system
         type: object
         additionalProperties: false
         properties:
@@ -275,6 +283,7 @@ properties:
               items: {enum: ["2d", "3d"]}
               description: the systems this setting is run for (default all)
             init: {enum: [quench, fluid]}
+            insertion: {enum: [rsa, relax]}
             temperature: {type: number, exclusiveMinimum: 0}
             compress_steps: {type: integer, minimum: 1}
             hold_steps: {type: integer, minimum: 0}
@@ -366,7 +375,14 @@ properties:
     additionalProperties: false
     required: [mpi_ranks]
     properties:
-      mpi_ranks: {type: integer, minimum: 1, description: "MPI ranks per LAMMPS job"}
+      mpi_ranks: {type: integer, minimum: 1, description: "MPI ranks per LAMMPS job (with atoms_per_rank: the most)"}
+      atoms_per_rank:
+        type: integer
+        minimum: 1
+        description: >
+          one MPI rank per this many particles, at least 1 and at most mpi_ranks (e.g.
+          5000: N = 2000 on 1 rank, 20 000 on 4, 10^6 on mpi_ranks); default: every
+          LAMMPS job on mpi_ranks
       launcher:
         type: string
         default: "mpirun -np {ranks}"
