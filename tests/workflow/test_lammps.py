@@ -136,3 +136,35 @@ def test_allow_unconverged_keeps_and_flags_the_steps(tmp_path):
     assert [f.attrs["min_retry"] for f in net.frames] == [2, 2, 2]
     # the converged run of the same start: nothing flagged
     assert np.all(read_steps(start / "steps.txt")["fire_retry"] < 2)
+
+
+def test_a_template_edited_while_its_job_runs_does_not_reach_that_job(tmp_path):
+    """LAMMPS reads its input as it goes; the wrapper hands it a copy made at the start,
+    so a user's edit mid-run (here: the template cut to garbage, its include too) leaves
+    the running job to finish with the template it started with."""
+    import subprocess
+    import sys
+    import time
+
+    from tests.conftest import ROOT
+
+    template, included = tmp_path / "job.lmp", tmp_path / "part.lmp"
+    included.write_text('print "SHEARJAM_TEST included original"\n')
+    template.write_text('shell touch ${outdir}/started\nshell sleep 2\ninclude ${part}\n'
+                        'print "SHEARJAM_TEST template original"\nshell touch ${outdir}/done.txt\n')
+    out = tmp_path / "out"
+    job = subprocess.Popen([sys.executable, str(ROOT / "workflow/scripts/run_lammps.py"), "--log", str(out / "log.txt"),
+                            "--outdir", str(out), "--outputs", "done.txt", "--", "-in", str(template),
+                            "-var", "part", str(included)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while not list(out.glob(".lammps-*/started")) and time.time() < deadline:
+        time.sleep(0.05)
+    assert list(out.glob(".lammps-*/started")), "LAMMPS did not start"
+    template.write_text("no such command\n" * 50)               # the edit, while LAMMPS sleeps
+    included.write_text("nor this one\n")
+    _, err = job.communicate(timeout=120)
+    assert job.returncode == 0, err
+    log = (out / "log.txt").read_text()
+    assert "SHEARJAM_TEST included original" in log and "SHEARJAM_TEST template original" in log
+    assert str(template) in log.splitlines()[0]                 # the log names the user's own file
+    assert sorted(p.name for p in out.iterdir()) == ["done.txt", "log.txt"]

@@ -7,6 +7,14 @@ LAMMPS runs in a fresh temporary folder inside DIR (passed as -var outdir); the
 listed outputs are moved into DIR only when LAMMPS exits 0 and its log shows no
 ERROR.  On failure the log is kept at LOG, the temporary folder is removed, and
 the exit status is non-zero with the reason and the log path on one line.
+
+The input templates (-in FILE, and every -var whose value is a .lmp file, e.g. the
+included minimize.lmp) are copied into the folder first and LAMMPS reads the copies:
+LAMMPS reads its input as it goes (and `jump SELF` re-reads it), so a template edited
+while a long job runs would otherwise feed that job half of each version.  LAMMPS runs
+with OMP_NUM_THREADS=1: its parallelism here is MPI ranks, and a Snakemake job with
+`threads: R` exports OMP_NUM_THREADS=R, which would give each rank R more threads than
+cores (2D N = 10^5 MD, 2 ranks: 20.0 s against 17.0 s per 2000 steps; docs/performance.md).
 """
 
 import argparse
@@ -27,6 +35,21 @@ def reason_from_log(log_text):
         if line.startswith("ERROR"):
             return line.strip()
     return None
+
+
+def frozen_inputs(lammps_args, folder):
+    """``lammps_args`` with the input file (-in) and every .lmp file given as a -var value
+    replaced by a copy in ``folder`` (the job reads the templates as they were at its start)."""
+    out, k = list(lammps_args), 0
+    while k < len(out):
+        slot = k + 1 if out[k] in ("-in", "-i") else k + 2 if out[k] in ("-var", "-v") else None
+        if slot is not None and slot < len(out) and out[slot].endswith(".lmp") and Path(out[slot]).is_file():
+            folder.mkdir(exist_ok=True)
+            copy = folder / f"{k}_{Path(out[slot]).name}"
+            shutil.copyfile(out[slot], copy)
+            out[slot] = str(copy)
+        k += 1
+    return out
 
 
 def main():
@@ -50,12 +73,14 @@ def main():
         shutil.rmtree(stale, ignore_errors=True)
     tmp = Path(tempfile.mkdtemp(prefix=prefix, dir=outdir))
     tmp_log = tmp / "log.lammps"
-    cmd = shlex.split(args.launch) + lammps_args + [
-        "-var", "outdir", str(tmp), "-log", str(tmp_log), "-screen", "none"]
     try:
-        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        tail = ["-var", "outdir", str(tmp), "-log", str(tmp_log), "-screen", "none"]
+        cmd = shlex.split(args.launch) + frozen_inputs(lammps_args, tmp / "inputs") + tail
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              env={**os.environ, "OMP_NUM_THREADS": "1"})
         text = tmp_log.read_text() if tmp_log.exists() else ""
-        log.write_text(" ".join(shlex.quote(c) for c in cmd) + "\n" + text + proc.stdout)
+        asked = shlex.split(args.launch) + lammps_args + tail        # the templates' own paths
+        log.write_text(" ".join(shlex.quote(c) for c in asked) + "\n" + text + proc.stdout)
         reason = reason_from_log(text + proc.stdout)
         missing = [name for name in args.outputs if not (tmp / name).exists()]
         if proc.returncode != 0 or reason or missing:
