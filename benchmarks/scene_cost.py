@@ -48,7 +48,7 @@ def dag_jobs(scene_file):
 def estimate(scene_file, model):
     """{(rule, dim, N): [jobs, core-hours, extrapolated?]} and the jobs the model cannot price."""
     scene = yaml.safe_load(Path(scene_file).read_text())
-    ranks = scene.get("lammps", {}).get("mpi_ranks", 1)
+    lammps = scene.get("lammps", {"mpi_ranks": 1})
     out, unpriced = defaultdict(lambda: [0, 0.0, False]), defaultdict(int)
     for rule, w in dag_jobs(scene_file):
         if rule not in costs.STAGE or "N" not in w:
@@ -60,8 +60,8 @@ def estimate(scene_file, model):
         if secs is None:
             unpriced[key] += 1
             continue
-        lammps = rule.startswith("lammps_")
-        out[key][1] += secs * (ranks if lammps else 1) / 3600     # core-hours: ranks x wall
+        ranks = costs.lammps_ranks(lammps, w["N"]) if rule.startswith("lammps_") else 1
+        out[key][1] += costs.core_seconds(secs, ranks) / 3600     # core-hours: ranks x wall
         out[key][2] |= int(w["N"]) > model.entry(stage, w["dim"])["N_ref"]
     return out, unpriced
 
@@ -87,6 +87,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--measure", metavar="RESULTS", help="results/<scene> of a finished scene: write the table")
     ap.add_argument("--scene", help="the scene file that produced RESULTS (with --measure)")
+    ap.add_argument("--exponents", nargs=2, metavar=("RESULTS", "SCENE"),
+                    help="with --measure: the N exponents from another finished scene that ran "
+                         "several sizes (e.g. results/finite_size workflow/scenes/finite_size.yaml)")
     ap.add_argument("--target", help="the scene to estimate")
     ap.add_argument("--table", default=str(costs.TABLE), help="the cost table (default workflow/costs.yaml)")
     ap.add_argument("--split", type=int, default=20000,
@@ -97,9 +100,13 @@ def main(argv=None):
     if args.measure:
         if not args.scene:
             ap.error("--measure needs --scene")
-        table = costs.measure(args.measure, yaml.safe_load(Path(args.scene).read_text()))
+        exponents = None
+        if args.exponents:
+            exponents = costs.size_exponents(args.exponents[0], yaml.safe_load(Path(args.exponents[1]).read_text()))
+        table = costs.measure(args.measure, yaml.safe_load(Path(args.scene).read_text()), exponents)
+        also = f" --exponents {' '.join(args.exponents)}" if args.exponents else ""
         header = (f"# The measured cost model (workflow/costs.py), written by\n"
-                  f"#   python benchmarks/scene_cost.py --measure {args.measure} --scene {args.scene}\n"
+                  f"#   python benchmarks/scene_cost.py --measure {args.measure} --scene {args.scene}{also}\n"
                   f"# seconds_per_unit: the slowest seed per density at N_ref, on one core of the\n"
                   f"# machine that ran it; mem_mb: [m0, m1], peak memory m0 + m1 N.\n")
         tmp = Path(args.table).with_suffix(".yaml.tmp")

@@ -5,7 +5,8 @@ One job of stage s (a benchmark name: init, aqs, import, series, forces_muinf, r
 
     seconds = t_s(phi) * units * (N / N_ref) ** a_s         mem_mb = m0_s + m1_s * N
 
-- units: the job's work (strain steps, frames solved x solutions, MD steps; `units`).
+- units: the job's work (strain steps, frames solved x solutions, the fluid's MD steps;
+  `units`).
 - t_s(phi): the slowest CPU seconds per unit over the seeds measured at N_ref. It is taken at
   the measured density nearest at or above phi, as the cost rises with phi (AQS at 3D
   phi 0.627 is ~3x phi 0.61), or the densest one measured.
@@ -56,6 +57,23 @@ MIN_MEM_MB = 500
 MPI_EFFICIENCY = 0.5
 
 
+def lammps_ranks(lammps, N):
+    """MPI ranks of one LAMMPS job of N particles: the scene's lammps.mpi_ranks, or with
+    lammps.atoms_per_rank, ceil(N / atoms_per_rank) ranks, at least 1 and at most
+    mpi_ranks (a small system on many ranks spends its time in communication)."""
+    most = int(lammps["mpi_ranks"])
+    per = lammps.get("atoms_per_rank")
+    if not per:
+        return most
+    return max(1, min(most, math.ceil(int(N) / int(per))))
+
+
+def core_seconds(secs, ranks):
+    """Core-seconds of a job that takes ``secs`` CPU seconds on one core, run on
+    ``ranks`` MPI ranks (ranks x wall time, at MPI_EFFICIENCY)."""
+    return secs if ranks <= 1 else secs / MPI_EFFICIENCY
+
+
 def stage_aqs(scene, dim):
     """The scene's aqs section with the system's own keys over it (systems.<dim>.aqs)."""
     return {**scene["aqs"], **scene["systems"].get(dim, {}).get("aqs", {})}
@@ -78,11 +96,14 @@ def units(scene, stage, dim):
     """Work units of one job of ``stage`` in ``scene`` (None: the scene has no such job)."""
     n = n_frames(scene, dim)
     dg = stage_aqs(scene, dim)["dgamma"]
-    f = scene.get("forces") or {}
+    f = {**(scene.get("forces") or {}), **scene["systems"].get(dim, {}).get("forces", {})}
     e = {"strain_min": 0.5, "every": 100, "solutions": 8, "null_space_dims": ["3d"], **(scene.get("ensemble") or {})}
     m = {"strain_min": 0.5, "every": 250, **(scene.get("methods") or {})}
     figs = scene["figures"]
-    if stage == "init":
+    if stage == "init":     # the fluid's MD steps (its cost; the quench: one minimisation)
+        i = scene.get("init") or {}
+        if i.get("protocol", "quench") == "fluid":
+            return i.get("compress_steps", 400000) + i.get("hold_steps", 50000)
         return 1
     if stage in ("aqs", "import", "series"):
         return n
@@ -121,13 +142,39 @@ def benchmark_rows(results):
     return out
 
 
-def measure(results, scene):
-    """The cost table (the content of workflow/costs.yaml) from a finished scene."""
+def _per_unit(results, scene):
+    """{(stage, dim): [(N, phi, CPU seconds per unit, max_rss MB)]} of a finished scene."""
     groups = defaultdict(list)
     for stage, dim, N, phi, secs, rss in benchmark_rows(results):
         u = units(scene, stage, dim) if dim in scene["systems"] else None
         if u:
             groups[(stage, dim)].append((N, phi, secs / u, rss))
+    return groups
+
+
+def size_exponents(results, scene):
+    """{(stage, dim): (a, smallest N, largest N)} where a finished scene ran a stage at
+    two or more sizes: t ~ N^a between the slowest seed per unit at its smallest and its
+    largest N, at the densities both have (a finite-size series: one density)."""
+    out = {}
+    for key, rows in _per_unit(results, scene).items():
+        sizes = sorted({N for N, _, _, _ in rows})
+        if len(sizes) < 2:
+            continue
+        lo, hi = sizes[0], sizes[-1]
+        common = {p for N, p, _, _ in rows if N == lo} & {p for N, p, _, _ in rows if N == hi}
+        t_lo = max((t for N, p, t, _ in rows if N == lo and p in common), default=0)
+        t_hi = max((t for N, p, t, _ in rows if N == hi and p in common), default=0)
+        if t_lo > 0 and t_hi > 0:
+            out[key] = (round(math.log(t_hi / t_lo) / math.log(hi / lo), 3), lo, hi)
+    return out
+
+
+def measure(results, scene, exponents=None):
+    """The cost table (the content of workflow/costs.yaml) from a finished scene; with
+    ``exponents`` ({(stage, dim): (a, N_lo, N_hi)} of `size_exponents`: another scene's
+    series of sizes), those exponents replace the one-size defaults and are so marked."""
+    groups = _per_unit(results, scene)
     table = {}
     for (stage, dim), rows in sorted(groups.items()):
         sizes = sorted({N for N, _, _, _ in rows})
@@ -148,8 +195,12 @@ def measure(results, scene):
             m0 = peak[ref] - m1 * ref
         else:
             m0, m1 = peak[ref] / 2, peak[ref] / 2 / ref
+        entry = {"N_ref": ref, "jobs": len(rows), "exponent": round(a, 3), "exponent_measured": measured_a}
+        if not measured_a and exponents and (stage, dim) in exponents:
+            a, lo, hi = exponents[(stage, dim)]
+            entry.update(exponent=a, exponent_measured=True, exponent_sizes=[lo, hi])
         table.setdefault(stage, {})[dim] = {
-            "N_ref": ref, "jobs": len(rows), "exponent": round(a, 3), "exponent_measured": measured_a,
+            **entry,
             "seconds_per_unit": {float(p): float(f"{t:.4g}") for p, t in sorted(per_phi.items())},
             "mem_mb": [round(m0, 1), float(f"{m1:.4g}")]}
     return table
@@ -192,8 +243,7 @@ def request(model, scene, stage, dim, N, phi, attempt=1, ranks=1):
     mem = model.mem_mb(stage, dim, N)
     runtime = None
     if secs is not None:
-        if ranks > 1:
-            secs /= ranks * MPI_EFFICIENCY
+        secs = core_seconds(secs, ranks) / ranks          # wall time
         runtime = max(MIN_RUNTIME_MIN, math.ceil(RUNTIME_SAFETY * secs / 60 * 2 ** (attempt - 1)))
     if mem is not None and ranks > 1:           # each rank carries the base, the particles split
         m0, _ = model.entry(stage, dim)["mem_mb"]

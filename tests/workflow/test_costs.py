@@ -23,6 +23,10 @@ def test_units_count_the_work_of_a_job():
     assert costs.units(SCENE, "aqs", "3d") == 101                  # strain steps 0 ... 1.0
     assert costs.units(SCENE, "forces_muinf", "3d") == 11 * 2      # every 10th frame, 2 solutions
     assert costs.n_selected(101, 10) == 11 and costs.n_selected(101, 30) == 5   # + the last frame
+    own = {**SCENE, "systems": {"3d": {**SCENE["systems"]["3d"], "forces": {"every": 50}}}}
+    assert costs.units(own, "forces_muinf", "3d") == 3 * 2          # the system's own every: 0, 50, 100
+    fluid = {**SCENE, "init": {"protocol": "fluid", "compress_steps": 25000, "hold_steps": 5000}}
+    assert costs.units(fluid, "init", "3d") == 30000 and costs.units(SCENE, "init", "3d") == 1
 
 
 def test_seconds_scale_with_the_exponent_and_take_the_density_at_or_above():
@@ -62,6 +66,29 @@ def test_measure_fits_the_exponent_between_two_sizes(tmp_path):
     assert entry["seconds_per_unit"] == {0.6: pytest.approx(161.6 / 101)}
 
 
+def test_exponents_of_a_size_series_replace_the_defaults_of_a_one_size_table(tmp_path):
+    """A one-size scene (the table's per-density times) and a size series at one density
+    (its exponent): the table keeps the first's times and takes the second's exponent,
+    marked measured, with the sizes it came from."""
+    def bench(root, N, phi, secs):
+        d = root / f"3d/N{N}/phi{phi:.3f}/seed1/benchmarks"
+        d.mkdir(parents=True)
+        (d / "aqs.tsv").write_text("s\th:m:s\tmax_rss\n" f"{secs}\t0:00:10\t50\n")
+    one = {**SCENE, "systems": {"3d": {"N": 100, "phi": [0.55, 0.6], "seeds": 1}}}
+    bench(tmp_path / "one", 100, 0.55, 10.1)
+    bench(tmp_path / "one", 100, 0.6, 20.2)
+    series = {**SCENE, "systems": {"3d": {"N": 100, "phi": [0.6], "seeds": 1, "sizes": [{"N": 10000, "seeds": 1}]}}}
+    bench(tmp_path / "series", 100, 0.6, 30.3)
+    bench(tmp_path / "series", 10000, 0.6, 30.3 * 100 ** 1.25)
+    exps = costs.size_exponents(tmp_path / "series", series)
+    assert exps[("aqs", "3d")] == (pytest.approx(1.25, abs=1e-3), 100, 10000)
+    entry = costs.measure(tmp_path / "one", one, exps)["aqs"]["3d"]
+    assert entry["exponent"] == pytest.approx(1.25, abs=1e-3) and entry["exponent_measured"]
+    assert entry["exponent_sizes"] == [100, 10000] and entry["N_ref"] == 100
+    assert entry["seconds_per_unit"] == {0.55: pytest.approx(0.1), 0.6: pytest.approx(0.2)}
+    assert costs.measure(tmp_path / "one", one)["aqs"]["3d"]["exponent_measured"] is False
+
+
 def _jobs(stdout):
     """[(rule, wildcards, resources)] of a dry run's job blocks."""
     out = []
@@ -83,21 +110,36 @@ def test_every_per_run_job_of_the_slurm_profile_asks_what_the_model_says(tmp_pat
     scene = yaml.safe_load((ROOT / "workflow/scenes/test.yaml").read_text())
     scene["scene"] = "costcheck"
     scene["systems"]["3d"]["N"] = 2000000
+    scene["lammps"] = {"mpi_ranks": 4, "atoms_per_rank": 5000}  # 2D small on 1 rank, 3D on 4
     path = tmp_path / "costcheck.yaml"
     path.write_text(yaml.safe_dump(scene))
-    r = subprocess.run(["snakemake", "-n", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path)],
+    r = subprocess.run(["snakemake", "-n", "-p", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path)],
                        cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
-    model, checked = costs.CostModel.load(), 0
+    model, checked, rank_counts = costs.CostModel.load(), 0, set()
     for rule, w, res in _jobs(r.stdout):
         if rule not in costs.STAGE:
             continue
         stage = costs.STAGE[rule].format(**w)
-        ranks = scene["lammps"]["mpi_ranks"] if rule.startswith("lammps_") else 1
+        ranks = 1
+        if rule.startswith("lammps_"):
+            ranks = -(-int(w["N"]) // 5000) if int(w["N"]) < 20000 else 4   # ceil(N / 5000), at most 4
+            assert int(res["tasks"]) == ranks, (rule, w)
+            rank_counts.add(ranks)
         want = costs.request(model, scene, stage, w["dim"], w["N"], w["phi"], 1, ranks)
         assert int(res["runtime"]) == (want[0] or 60), (rule, w)
         assert int(res["mem_mb"]) == (want[1] or 2000), (rule, w)
         checked += 1
         if rule == "lammps_aqs" and w["N"] == "2000000" and model.entry("aqs", "3d"):
             assert int(res["runtime"]) > costs.MIN_RUNTIME_MIN
-    assert checked >= 10
+    assert checked >= 10 and rank_counts == {1, 4}
+    assert "mpirun -np 4 lmp" in r.stdout and "-np 1 " not in r.stdout   # one rank: plain lmp
+
+
+def test_ranks_follow_atoms_per_rank_within_one_and_mpi_ranks():
+    lammps = {"mpi_ranks": 8, "atoms_per_rank": 5000}
+    assert [costs.lammps_ranks(lammps, N) for N in (256, 2000, 5001, 20000, 10 ** 6)] == [1, 1, 2, 4, 8]
+    assert costs.lammps_ranks({"mpi_ranks": 8}, 256) == 8       # without it: every job on mpi_ranks
+    # a job on one rank costs its CPU time; on several, ranks x wall at the assumed efficiency
+    assert costs.core_seconds(100.0, 1) == 100.0
+    assert costs.core_seconds(100.0, 4) == pytest.approx(100.0 / costs.MPI_EFFICIENCY)
