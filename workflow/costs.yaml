@@ -7,7 +7,7 @@ stages:
   aqs:
     2d:
       N_ref: 2000
-      jobs: 11
+      jobs: 12
       exponent: 1.04
       exponent_measured: false
       seconds_per_unit:
@@ -19,7 +19,7 @@ stages:
       - 0.01585
     3d:
       N_ref: 2000
-      jobs: 20
+      jobs: 21
       exponent: 1.121
       exponent_measured: true
       seconds_per_unit:
@@ -57,16 +57,16 @@ stages:
   ensemble:
     2d:
       N_ref: 2000
-      jobs: 6
+      jobs: 9
       exponent: 1.2
       exponent_measured: false
       seconds_per_unit:
         0.79: 0.1487
         0.81: 0.7188
-        0.82: 1.801
+        0.82: 5.168
       mem_mb:
-      - 43.8
-      - 0.02187
+      - 47.3
+      - 0.02363
     3d:
       N_ref: 2000
       jobs: 9
@@ -96,14 +96,14 @@ stages:
       exponent: 1.2
       exponent_measured: false
       seconds_per_unit:
-        0.58: 0.06194
+        0.58: 0.1233
       mem_mb:
       - 61.2
       - 0.03062
   forces_muinf:
     2d:
       N_ref: 2000
-      jobs: 6
+      jobs: 9
       exponent: 1.2
       exponent_measured: false
       seconds_per_unit:
@@ -115,32 +115,32 @@ stages:
       - 0.02794
     3d:
       N_ref: 2000
-      jobs: 18
-      exponent: 1.082
+      jobs: 21
+      exponent: 0.961
       exponent_measured: true
       seconds_per_unit:
-        0.55: 0.0698
-        0.58: 3.309
-        0.61: 2.751
+        0.55: 0.1389
+        0.58: 6.585
+        0.61: 5.474
       mem_mb:
       - 80.7
       - 0.09713
   import:
     2d:
       N_ref: 2000
-      jobs: 10
+      jobs: 12
       exponent: 1.0
       exponent_measured: false
       seconds_per_unit:
         0.79: 0.01639
         0.81: 0.01864
-        0.82: 0.01822
+        0.82: 0.02025
       mem_mb:
       - 203.0
       - 0.1015
     3d:
       N_ref: 2000
-      jobs: 19
+      jobs: 21
       exponent: 0.778
       exponent_measured: true
       seconds_per_unit:
@@ -148,8 +148,8 @@ stages:
         0.58: 0.02729
         0.61: 0.03385
       mem_mb:
-      - 103.8
-      - 0.7507
+      - 112.1
+      - 0.7465
   init:
     2d:
       N_ref: 2000
@@ -157,9 +157,9 @@ stages:
       exponent: 1.0
       exponent_measured: false
       seconds_per_unit:
-        0.79: 82.05
-        0.81: 98.49
-        0.82: 92.03
+        0.79: 0.0001823
+        0.81: 0.0002189
+        0.82: 0.0002045
       mem_mb:
       - 30.9
       - 0.01546
@@ -169,16 +169,16 @@ stages:
       exponent: 1.036
       exponent_measured: true
       seconds_per_unit:
-        0.55: 114.6
-        0.58: 118.4
-        0.61: 120.0
+        0.55: 0.0002547
+        0.58: 0.0002632
+        0.61: 0.0002666
       mem_mb:
       - 61.4
       - 0.000367
   rigidity:
     2d:
       N_ref: 2000
-      jobs: 9
+      jobs: 12
       exponent: 1.1
       exponent_measured: false
       seconds_per_unit:
@@ -191,19 +191,19 @@ stages:
   series:
     2d:
       N_ref: 2000
-      jobs: 9
+      jobs: 12
       exponent: 1.0
       exponent_measured: false
       seconds_per_unit:
         0.79: 0.009817
-        0.81: 0.008419
+        0.81: 0.008469
         0.82: 0.009285
       mem_mb:
       - 91.1
       - 0.04556
     3d:
       N_ref: 2000
-      jobs: 18
+      jobs: 21
       exponent: 0.037
       exponent_measured: true
       seconds_per_unit:
