@@ -21,11 +21,10 @@ rule lammps_dem:
         RUN + "/benchmarks/dem.tsv"
     params:
         dem=lambda w: " ".join(f"-var {k} {v}" for k, v in DEM.items()),
-        launch=lammps_launch(LAMMPS["mpi_ranks"]),
-    threads: LAMMPS["mpi_ranks"]
+        launch=lammps_launch,
+    threads: lammps_ranks
     resources:
-        **job_resources("lammps_dem", ranks=LAMMPS["mpi_ranks"]),
-        tasks=LAMMPS["mpi_ranks"],
+        **lammps_job("lammps_dem"),
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
         " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"
@@ -97,11 +96,10 @@ rule lammps_dem_shear:
         dem=lambda w: " ".join(f"-var {k} {v}" for k, v in DEM.items()      # the contact model
                                if k not in ("relax", "gamma_dem") and k not in DEM_SHEAR),
         shear=lambda w: " ".join(f"-var {k} {v}" for k, v in DEM_SHEAR.items()),
-        launch=lammps_launch(LAMMPS["mpi_ranks"]),
-    threads: LAMMPS["mpi_ranks"]
+        launch=lammps_launch,
+    threads: lammps_ranks
     resources:
-        **job_resources("lammps_dem_shear", ranks=LAMMPS["mpi_ranks"]),
-        tasks=LAMMPS["mpi_ranks"],
+        **lammps_job("lammps_dem_shear"),
     shell:
         "python workflow/scripts/run_lammps.py --log {log} --outdir $(dirname {output.atoms})"
         " --outputs atoms.dump contacts.dump steps.txt --launch '{params.launch}' --"
