@@ -433,7 +433,26 @@ def cmd_backbone(args):
 
 PERCOLATION_OUTPUTS = ("percolation_strain.csv", "percolation_z.csv", "cluster_sizes.csv",
                        "cluster_sizes_dz.csv", "critical_z.json", "thresholds.json",
-                       "periodic_correction.json")
+                       "periodic_correction.json", "percolation_z_conventions.csv")
+# P against Z in every Z convention of series.csv (which one the paper's Z_c match)
+CONVENTION_FLAGS = ("percolates_rigid_all", "percolates_stressed_all")
+
+
+def write_conventions_table(path, frames_per_run, z_per_run):
+    """P(rigid, all) and P(rigid + stress, all) against Z in each convention: for each
+    convention c the columns c, c_frames, c_p_rigid_all, c_p_stressed_all (bins of its
+    own; shorter columns padded with NaN)."""
+    from analysis.io.table import write_rows
+    from analysis.rigidity.percolation_stats import percolation_by_convention
+
+    per = percolation_by_convention(frames_per_run, z_per_run, CONVENTION_FLAGS)
+    header, cols = [], []
+    for c, (centres, count, p_z, _) in per.items():
+        header += [c, f"{c}_frames", f"{c}_p_rigid_all", f"{c}_p_stressed_all"]
+        cols += [centres, count, p_z[:, 0], p_z[:, 1]]
+    n = max(len(v) for v in cols)
+    padded = [np.concatenate([np.asarray(v, float), np.full(n - len(v), np.nan)]) for v in cols]
+    write_rows(path, header, ([f"{x:.10g}" for x in row] for row in zip(*padded)))
 
 
 def cmd_percolation(args):
@@ -449,12 +468,17 @@ def cmd_percolation(args):
     check_inputs(*args.rigidity, *args.series)
     out = Path(args.output_dir)
     if out.exists() and not out.is_dir():
-        raise OptionError("-o", str(out), "a directory (the seven tables are written into it)")
+        raise OptionError("-o", str(out), "a directory (the eight tables are written into it)")
     check_outputs([out / name for name in PERCOLATION_OUTPUTS], [*args.rigidity, *args.series])
-    runs = []
+    runs, by_convention = [], {c: [] for c in Z_CONVENTIONS}
     for rpath, spath in zip(args.rigidity, args.series):
         frames = read_rigidity(rpath).frames
         series = read_table(spath)
+        for c in Z_CONVENTIONS:
+            if by_convention.get(c) is not None and c in series.columns:
+                by_convention[c].append(series[c])
+            else:
+                by_convention[c] = None             # a series without it: left out
         if args.z_column not in series.columns:
             raise NetworkFormatError(f"{spath}: no column {args.z_column!r}")
         z = series[args.z_column]
@@ -497,6 +521,8 @@ def cmd_percolation(args):
         tmp.write_text(json.dumps(st.thresholds, indent=1))
     with atomic_path(out / "periodic_correction.json") as tmp:
         tmp.write_text(json.dumps(st.periodic_changes, indent=1))
+    write_conventions_table(out / "percolation_z_conventions.csv", [fr for fr, _ in runs],
+                            {c: zs for c, zs in by_convention.items() if zs})
     t = st.thresholds
     changed = st.periodic_changes.get("percolates_rigid_all", 0.0)
     print(f"{out}: wrapping correction changes 'rigid, all' in {100 * changed:.1f} % of frames")

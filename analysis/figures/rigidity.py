@@ -12,14 +12,19 @@ FLAGS = (("rigid", "all", "-"), ("rigid", "one", ":"), ("stressed", "all", "--")
 
 def percolation_figure(by_phi, showcase, png, table):
     """``by_phi``: {phi: dict(strain=Table-like columns of percolation_strain.csv,
-    z=..., sizes=..., sizes_dz=... (optional: cluster_sizes_dz.csv))}; ``showcase``: the
-    density whose P(Z) gets the phase shading and whose n(s) is drawn per dZ (the middle
-    density when it is not among them)."""
+    z=..., sizes=..., sizes_dz=... (optional: cluster_sizes_dz.csv), conventions=...
+    (optional: percolation_z_conventions.csv))}; ``showcase``: the density whose P(Z) gets
+    the phase shading and whose n(s) is drawn per dZ (the middle density when it is not
+    among them).  With the conventions tables, a third row: P against Z in each Z
+    convention (showcase density) and each convention's Z at P = 1/2 against phi, beside
+    the paper's Z_c."""
     if showcase not in by_phi:
         showcase = sorted(by_phi)[len(by_phi) // 2]
     plt = pyplot()
-    fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
-    (ax_r, ax_s), (ax_z, ax_n) = axes
+    with_conventions = all(v.get("conventions") is not None for v in by_phi.values())
+    fig, axes = plt.subplots(3 if with_conventions else 2, 2, figsize=(12, 13.5 if with_conventions else 9),
+                             constrained_layout=True)
+    (ax_r, ax_s), (ax_z, ax_n) = axes[:2]
     phis = sorted(by_phi)
     colors = dict(zip(phis, plt.cm.viridis(np.linspace(0, 0.9, len(phis)))))
     rows = []
@@ -81,9 +86,53 @@ def percolation_figure(by_phi, showcase, png, table):
     ax_n.set_title("circles: near the rigid threshold, per density\nsquares (Fig. 5(d)): rigid+stress "
                    "clusters at dZ = Z_c - Z below each configuration's Z_c", fontsize=7)
     ax_n.legend(fontsize=5)
+    if with_conventions:
+        rows += _convention_panels(plt, axes[2], by_phi, showcase)
     fig.suptitle("2D rigidity percolation over seeds, extended (3 x 3 Lees-Edwards copies) definition;"
                  " 'all' = x and y, 'one' = x or y")
     save_figure(plt, fig, png, table, ["phi", "axis", "flag", "x", "probability"], rows)
+
+
+def _convention_panels(plt, axes, by_phi, showcase):
+    """Which Z convention the paper's Z_c correspond to: P(rigid, all) and P(rigid +
+    stress, all) against Z in each convention for the showcase density (left), and each
+    convention's Z at P = 1/2 against phi (right), with the paper's 2.89 and 3.0."""
+    from analysis.figures.common import Z_LABELS
+    from analysis.observables.claims import PAPER
+
+    ax_p, ax_c = axes
+    rows, phis = [], sorted(by_phi)
+    colors = dict(zip(Z_LABELS, plt.cm.tab10(np.arange(len(Z_LABELS)))))
+    for conv in Z_LABELS:
+        for phi in phis:
+            t = by_phi[phi]["conventions"]
+            if conv not in t:
+                continue
+            z = t[conv]
+            ok = np.isfinite(z)
+            for flag, ls, marker in (("rigid_all", "-", "o"), ("stressed_all", "--", "s")):
+                p = t[f"{conv}_p_{flag}"]
+                if phi == showcase:
+                    ax_p.plot(z[ok], p[ok], ls, color=colors[conv],
+                              label=Z_LABELS[conv] if flag == "rigid_all" else None)
+                ax_c.plot(phi + (0.001 if ls == "--" else 0.0), _crossing(z[ok], p[ok]), marker, color=colors[conv],
+                          mfc="none" if ls == "--" else colors[conv],
+                          label=Z_LABELS[conv] if flag == "rigid_all" and phi == phis[0] else None)
+                rows += [[phi, conv, f"percolates_{flag}", x, q] for x, q in zip(z[ok], p[ok])]
+    for key, ls in (("z_c_rigid", "-"), ("z_c_stressed", "--")):
+        value = PAPER[key][0]
+        for ax in (ax_p, ax_c):
+            (ax.axvline if ax is ax_p else ax.axhline)(value, color="k", ls=ls, lw=0.8)
+    ax_p.axhline(0.5, color="maroon", lw=0.8)
+    ax_p.set(xlabel="Z in each convention", ylabel="P (solid rigid, dashed rigid + stress; 'all')")
+    ax_p.set_title(f"$\\phi$ = {showcase:.3f}: which Z has the paper's thresholds "
+                   f"(black: {PAPER['z_c_rigid'][0]} rigid, {PAPER['z_c_stressed'][0]} rigid + stress)", fontsize=8)
+    ax_p.legend(fontsize=6)
+    ax_c.set(xlabel=r"packing fraction $\phi$", ylabel="Z at P = 1/2 (filled rigid, open rigid + stress)")
+    ax_c.set_title("the thresholds per convention against the paper's (black lines; open points\n"
+                   "shifted by +0.001 in phi)", fontsize=8)
+    ax_c.legend(fontsize=6)
+    return rows
 
 
 def _crossing(x, p):
@@ -142,6 +191,7 @@ def finite_size_figure(percolation, thresholds, phi, png, table):
     (left, middle) and the thresholds in Z against N at every density (right; the
     paper's 2.89 and 3.0 dotted).  ``percolation``: {N: {phi: (P vs strain, P vs Z, n)}};
     ``thresholds``: [SizeThreshold] (`finite_size.size_thresholds`)."""
+    from analysis.observables.claims import PAPER
     from analysis.observables.finite_size import KINDS, ROW_HEADER
 
     plt = pyplot()
@@ -159,7 +209,7 @@ def finite_size_figure(percolation, thresholds, phi, png, table):
     phis = sorted({t.phi for t in thresholds})
     shades = dict(zip(phis, plt.cm.viridis(np.linspace(0, 0.9, len(phis)))))
     for t_phi in phis:
-        for kind, marker, paper in (("rigid", "o-", 2.89), ("rigid + stress", "s--", 3.0)):
+        for kind, marker, paper in (("rigid", "o-", PAPER["z_c_rigid"][0]), ("rigid + stress", "s--", PAPER["z_c_stressed"][0])):
             ts = [t for t in thresholds if t.phi == t_phi and t.kind == kind]
             ax_n.errorbar([t.N for t in ts], [t.z.value for t in ts], yerr=[t.z.error for t in ts], fmt=marker,
                           color=shades[t_phi], capsize=3,

@@ -72,6 +72,40 @@ DZ_VALUES = (0.0, 0.02, 0.05, 0.1, 0.2)
 CRITICAL_FLAG = "percolates_stressed_one"
 
 
+def binned_by_z(z, value, z_bin=0.02):
+    """Percolation probabilities pooled over configurations and frames in bins of Z:
+    ``z`` (configurations, frames), ``value`` (configurations, frames, flags) of 0/1;
+    (bin centres, frames per bin, probability per bin and flag; NaN in empty bins)."""
+    zz = np.asarray(z, float).ravel()
+    vv = np.asarray(value, float).reshape(zz.size, -1)
+    lo = np.floor(zz.min() / z_bin) * z_bin
+    edges = np.arange(lo, zz.max() + z_bin, z_bin)
+    if edges.size < 2:
+        edges = np.array([lo, lo + z_bin])
+    which = np.clip(np.digitize(zz, edges) - 1, 0, len(edges) - 2)
+    count = np.bincount(which, minlength=len(edges) - 1)
+    p_z = np.array([vv[which == b].mean(axis=0) if count[b] else np.full(vv.shape[1], np.nan)
+                    for b in range(len(edges) - 1)])
+    return 0.5 * (edges[1:] + edges[:-1]), count, p_z
+
+
+def percolation_by_convention(frames_per_run, z_per_run, flags, z_bin=0.02):
+    """P against Z in each Z convention: ``frames_per_run`` the rigidity frames of each
+    configuration, ``z_per_run`` {convention: [Z per network frame, one per configuration]},
+    ``flags`` the percolates_* attributes to pool. {convention: (bin centres, frames per
+    bin, P per bin and flag, the Z where each flag's P first reaches 1/2)}."""
+    n_frames = min(len(f) for f in frames_per_run)
+    value = np.array([[[bool(fr[k].attrs[name]) for name in flags] for k in range(n_frames)]
+                      for fr in frames_per_run], float)
+    out = {}
+    for conv, zs in z_per_run.items():
+        z = np.array([[zc[fr[k].network_frame] for k in range(n_frames)] for fr, zc in zip(frames_per_run, zs)])
+        centres, count, p_z = binned_by_z(z, value, z_bin)
+        filled = count > 0
+        out[conv] = (centres, count, p_z, [first_crossing(centres[filled], p_z[filled, i]) for i in range(len(flags))])
+    return out
+
+
 def percolation_statistics(runs, z_bin=0.02, dz=0.05, dz_values=DZ_VALUES):
     """``runs``: list of (rigidity frames, Z per network frame)."""
     if not runs:
@@ -87,18 +121,7 @@ def percolation_statistics(runs, z_bin=0.02, dz=0.05, dz_values=DZ_VALUES):
             value[a, k] = [bool(f.attrs[name]) for name in flags]
             z[a, k] = zs[f.network_frame]
     p_strain = value.mean(axis=0)
-    # pooled in Z bins
-    zz = z.ravel()
-    vv = value.reshape(-1, len(flags))
-    lo = np.floor(zz.min() / z_bin) * z_bin
-    edges = np.arange(lo, zz.max() + z_bin, z_bin)
-    if edges.size < 2:
-        edges = np.array([lo, lo + z_bin])
-    which = np.clip(np.digitize(zz, edges) - 1, 0, len(edges) - 2)
-    count = np.bincount(which, minlength=len(edges) - 1)
-    p_z = np.array([vv[which == b].mean(axis=0) if count[b] else np.full(len(flags), np.nan)
-                    for b in range(len(edges) - 1)])
-    centres = 0.5 * (edges[1:] + edges[:-1])
+    centres, count, p_z = binned_by_z(z, value, z_bin)
     filled = count > 0
     thresholds = {name: {"strain": first_crossing(strain, p_strain[:, i]),
                          "z": first_crossing(centres[filled], p_z[filled, i])}

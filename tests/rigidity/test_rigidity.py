@@ -7,6 +7,7 @@ import pytest
 
 from analysis.io.network import Network, write_network
 from analysis.io.rigidity_file import read_rigidity
+from analysis.io.table import read_table
 from analysis.rigidity.clusters import rigidity
 from analysis.rigidity.pebble_game import pebble_game
 from tests.conftest import run_cli
@@ -223,5 +224,16 @@ def test_percolation_probability_across_configurations(tmp_path):
     assert [f"n_s_dz{d:g}" for d in critical["dz"]] == list(dz_rows[0])[2:]
     if critical["n_found"]:      # at Z_c itself an over-constrained group exists
         assert sum(float(row["n_s_dz0"]) for row in dz_rows) > 0
+    # P against Z in every convention: each pools the same frames into its own bins, so
+    # frames x P summed over the bins is the number of percolating frames in each
+    conv = read_table(out / "percolation_z_conventions.csv")
+    percolating = sum(bool(f.attrs["percolates_rigid_all"]) for rp in rig for f in read_rigidity(rp).frames)
+    for c in ("z", "z_single_pass", "z_core2", "z_all"):
+        ok = np.isfinite(conv[c])
+        assert conv[f"{c}_frames"][ok].sum() == 3 * len(keeps)
+        assert np.nansum(conv[f"{c}_frames"][ok] * conv[f"{c}_p_rigid_all"][ok]) == pytest.approx(percolating)
+    with open(out / "percolation_z.csv") as fh:                # z_all: the same bins as P(Z)
+        pz = list(csv.DictReader(fh))
+    assert [float(row["z"]) for row in pz] == pytest.approx(list(conv["z_all"][np.isfinite(conv["z_all"])]))
     r = run_cli("percolation", *rig, "--series", ser[0], "-o", out)
     assert r.returncode == 2 and "--series" in r.stderr

@@ -183,6 +183,7 @@ rule figure_percolation:
         z=lambda w: [d + "percolation_z.csv" for d in _percolation_dir(w)],
         sizes=lambda w: [d + "cluster_sizes.csv" for d in _percolation_dir(w)],
         sizes_dz=lambda w: [d + "cluster_sizes_dz.csv" for d in _percolation_dir(w)],
+        conventions=lambda w: [d + "percolation_z_conventions.csv" for d in _percolation_dir(w)],
     output:
         png=fig_report("percolation"),
         csv=FIG + "percolation_{dim}.csv",

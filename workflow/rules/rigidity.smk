@@ -63,6 +63,7 @@ rule percolation:
         critical="results/{scene}/2d/N{N}/phi{phi}/percolation/critical_z.json",
         thresholds="results/{scene}/2d/N{N}/phi{phi}/percolation/thresholds.json",
         periodic="results/{scene}/2d/N{N}/phi{phi}/percolation/periodic_correction.json",
+        conventions="results/{scene}/2d/N{N}/phi{phi}/percolation/percolation_z_conventions.csv",
     log:
         "results/{scene}/2d/N{N}/phi{phi}/logs/percolation.log",
     params:
