@@ -101,7 +101,7 @@ def units(scene, stage, dim):
     m = {"strain_min": 0.5, "every": 250, **(scene.get("methods") or {})}
     figs = scene["figures"]
     if stage == "init":     # the fluid's MD steps (its cost; the quench: one minimisation)
-        i = scene.get("init") or {}
+        i = {**(scene.get("init") or {}), **scene["systems"].get(dim, {}).get("init", {})}
         if i.get("protocol", "quench") == "fluid":
             return i.get("compress_steps", 400000) + i.get("hold_steps", 50000)
         return 1

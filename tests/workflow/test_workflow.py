@@ -645,6 +645,30 @@ def test_a_system_solves_only_its_own_friction_coefficients(workdir):
                     "each must be in the 3d system's forces.mu ['inf']")   # the backbone figure compares with BCM
 
 
+def test_a_system_makes_its_initial_states_with_its_own_init_keys(workdir):
+    """systems.2d.init over the scene's fluid protocol: the 2D initial states run with the
+    O(N) insertion and their own compression, the 3D ones with the scene's; a value the
+    schema does not know is refused."""
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene["scene"] = "owninit"
+    scene["init"] = {"protocol": "fluid", "phi_start": {"3d": 0.25, "2d": 0.4}, "compress_steps": 4000,
+                     "hold_steps": 400}
+    scene["systems"]["2d"]["init"] = {"insertion": "relax", "compress_steps": 2000}
+    path = workdir / "owninit.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "-p", "--forceall", "--configfile", path)
+    assert r.returncode == 0, r.stderr[-2000:]
+    inits = [line for line in r.stdout.splitlines() if "init_fluid.lmp" in line and "-var N" in line]
+    two = [line for line in inits if "-var dim 2" in line]
+    three = [line for line in inits if "-var dim 3" in line]
+    assert two and three and len(two) + len(three) == len(inits)
+    assert all("-var insertion relax" in x and "-var compress_steps 2000 -var hold_steps 400" in x for x in two)
+    assert all("-var insertion rsa" in x and "-var compress_steps 4000 -var hold_steps 400" in x for x in three)
+    bad = {**scene, "scene": "owninit_bad",
+           "systems": {**scene["systems"], "2d": {**scene["systems"]["2d"], "init": {"insertion": "grid"}}}}
+    _assert_refused(workdir, bad, "grid")
+
+
 def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(workdir):
     scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
     scene["scene"] = "badmethod"

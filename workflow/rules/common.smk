@@ -164,10 +164,10 @@ def parse_variant(scene_text):
 
 def stage_settings(scene_text, stage, dim=None):
     """The scene's section for a stage (init, aqs, contacts, forces) with the variant's
-    keys (the init variant key ``init`` names the protocol); for the aqs and forces stages
-    of system ``dim``, with that system's own keys over the scene's."""
+    keys (the init variant key ``init`` names the protocol); for the init, aqs and forces
+    stages of system ``dim``, with that system's own keys over the scene's."""
     section = {"init": INIT, "aqs": AQS, "contacts": CONTACTS, "forces": FORCES or {}}[stage]
-    if stage in ("aqs", "forces") and dim is not None:
+    if stage in ("init", "aqs", "forces") and dim is not None:
         section = {**section, **SYSTEMS.get(dim, {}).get(stage, {})}
     _, items = parse_variant(scene_text)
     extra = {("protocol" if k == "init" else k): _value(v) for k, v in items

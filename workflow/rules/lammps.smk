@@ -14,7 +14,7 @@ _INIT_KEYS = "|".join(k for k, stage in VARIANT_KEYS.items() if stage == "init")
 
 
 def _init_vars(wildcards):
-    s = stage_settings(wildcards.scene, "init")
+    s = stage_settings(wildcards.scene, "init", wildcards.dim)
     if s["protocol"] == "quench":
         return ""
     return (f"-var insertion {s.get('insertion', 'rsa')} "
@@ -28,7 +28,7 @@ rule lammps_init:
         # only init keys: other variants share the initial configurations of their scene
         scene=rf"[A-Za-z0-9_-]+(@({_INIT_KEYS})=[^/@,]+(,({_INIT_KEYS})=[^/@,]+)*)?",
     input:
-        template=lambda w: INIT_TEMPLATES[stage_settings(w.scene, "init")["protocol"]],
+        template=lambda w: INIT_TEMPLATES[stage_settings(w.scene, "init", w.dim)["protocol"]],
         minimize="lammps_inputs/minimize.lmp",
     output:
         data=RUN + "/init.data",

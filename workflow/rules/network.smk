@@ -25,7 +25,7 @@ rule import_network:
                         f"--meta init_protocol={i['protocol']} "
                         f"--meta dgamma={a['dgamma']} --meta min_style={a['min_style']} "
                         f"--meta ftol={a['ftol']} --meta epp_tol={a['epp_tol']}")(
-                            stage_settings(w.scene, "aqs", w.dim), stage_settings(w.scene, "init")),
+                            stage_settings(w.scene, "aqs", w.dim), stage_settings(w.scene, "init", w.dim)),
     resources:
         **job_resources("import_network"),
     shell:
