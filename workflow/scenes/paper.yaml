@@ -5,6 +5,12 @@
 # 2D: N = 2000, 20 000, 10^5, 10^6 with 300, 75, 10, 10 configurations for rigidity and
 #   percolation (Fig. 5, S11); BCM on 15 of the N = 2000 ones (S9: 5 configurations, 15 at
 #   phi 0.80), DEM on 3; the larger sizes have percolation only.
+# Where it is cut from the paper's own protocol, each with its reason beside it: 2D AQS
+#   to strain 0.6 in steps of 1e-3 (the claims scene's), BCM every 0.01 of strain (3D
+#   every 20th step, 2D every 10th), 2D initial states with the O(N) insertion and a
+#   shorter compression. LAMMPS on one rank per 5000 particles (up to 16).
+# Estimate (python benchmarks/scene_cost.py --target workflow/scenes/paper.yaml):
+#   docs/results.md, "The paper scene's cost".
 scene: paper
 description: The paper's design - 3D N=2000 and 256 (10 seeds), 2D N=2000/20000/1e5/1e6 (300/75/10/10 seeds for percolation, BCM on 15 at N=2000).
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
@@ -16,6 +22,7 @@ systems:
     seeds: 10
     sizes:
       - {N: 256, seeds: 10}
+    forces: {every: 20}         # BCM every 0.01 of strain, as the claims scene
   2d:
     N: 2000
     phi: [0.79, 0.80, 0.81, 0.82, 0.83, 0.835]
@@ -24,7 +31,15 @@ systems:
       - {N: 20000, seeds: 75, forces: 0}
       - {N: 100000, seeds: 10, forces: 0}
       - {N: 1000000, seeds: 10, forces: 0}
-init:              # as the default scene: a slowly compressed fluid
+    init:                       # the O(N) insertion and a 16x shorter compression (the
+      insertion: relax          # overlap-checked insertion is O(N^2): ~45 h at 10^6),
+      compress_steps: 25000     # checked against the slow protocol at N = 2000 (the
+      hold_steps: 5000          # finite_size scene; docs/results.md)
+    aqs:                        # as the claims scene: 2D Z_all is flat from ~0.3 and its
+      dgamma: 0.001             # percolation thresholds lie below 0.5 at phi >= 0.79
+      gamma_max: 0.6
+    forces: {every: 10}         # BCM every 0.01 of strain
+init:              # as the default scene: a slowly compressed fluid (2D: its own, above)
   protocol: fluid
   phi_start: {3d: 0.25, 2d: 0.40}
   temperature: 1.0e-5
@@ -44,7 +59,7 @@ forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   mu: [.inf, 1.0]
   method: dual
   solutions: 10
-  every: 5
+  every: 5          # (both systems set their own: every 10)
   seeds: {2d: 15}  # S9: the 2D BCM curves average 5 configurations (15 at phi 0.80)
 rigidity:
   every: 1
@@ -70,8 +85,9 @@ dem_shear:
   gamma_max: 0.3
   dgamma_out: 0.005
   seeds: 3
-lammps:
-  mpi_ranks: 4
+lammps:            # one rank per 5000 particles, up to 16: N = 2000 on 1, 20 000 on 4
+  mpi_ranks: 16
+  atoms_per_rank: 5000
   launcher: "srun -n {ranks}"
 # the dumps are deleted once imported (the network files hold every frame)
 storage:
