@@ -153,9 +153,10 @@ def _per_unit(results, scene):
 
 
 def size_exponents(results, scene):
-    """{(stage, dim): (a, smallest N, largest N)} where a finished scene ran a stage at
-    two or more sizes: t ~ N^a between the slowest seed per unit at its smallest and its
-    largest N, at the densities both have (a finite-size series: one density)."""
+    """{(stage, dim): (a, smallest N, largest N, [m0, m1])} where a finished scene ran a
+    stage at two or more sizes: t ~ N^a between the slowest seed per unit at its smallest
+    and its largest N, at the densities both have (a finite-size series: one density), and
+    the peak memory's line m0 + m1 N through those two sizes."""
     out = {}
     for key, rows in _per_unit(results, scene).items():
         sizes = sorted({N for N, _, _, _ in rows})
@@ -166,14 +167,19 @@ def size_exponents(results, scene):
         t_lo = max((t for N, p, t, _ in rows if N == lo and p in common), default=0)
         t_hi = max((t for N, p, t, _ in rows if N == hi and p in common), default=0)
         if t_lo > 0 and t_hi > 0:
-            out[key] = (round(math.log(t_hi / t_lo) / math.log(hi / lo), 3), lo, hi)
+            peak_lo = max(r for N, _, _, r in rows if N == lo)
+            peak_hi = max(r for N, _, _, r in rows if N == hi)
+            m1 = max((peak_hi - peak_lo) / (hi - lo), 0.0)
+            out[key] = (round(math.log(t_hi / t_lo) / math.log(hi / lo), 3), lo, hi,
+                        [round(max(peak_hi - m1 * hi, 0.0), 1), float(f"{m1:.4g}")])
     return out
 
 
 def measure(results, scene, exponents=None):
     """The cost table (the content of workflow/costs.yaml) from a finished scene; with
-    ``exponents`` ({(stage, dim): (a, N_lo, N_hi)} of `size_exponents`: another scene's
-    series of sizes), those exponents replace the one-size defaults and are so marked."""
+    ``exponents`` ({(stage, dim): (a, N_lo, N_hi, [m0, m1])} of `size_exponents`: another
+    scene's series of sizes), those exponents and memory lines replace the one-size
+    defaults, and the entry says so (exponent_sizes)."""
     groups = _per_unit(results, scene)
     table = {}
     for (stage, dim), rows in sorted(groups.items()):
@@ -196,8 +202,8 @@ def measure(results, scene, exponents=None):
         else:
             m0, m1 = peak[ref] / 2, peak[ref] / 2 / ref
         entry = {"N_ref": ref, "jobs": len(rows), "exponent": round(a, 3), "exponent_measured": measured_a}
-        if not measured_a and exponents and (stage, dim) in exponents:
-            a, lo, hi = exponents[(stage, dim)]
+        if not measured_a and exponents and (stage, dim) in exponents:   # and its memory line
+            a, lo, hi, (m0, m1) = exponents[(stage, dim)]
             entry.update(exponent=a, exponent_measured=True, exponent_sizes=[lo, hi])
         table.setdefault(stage, {})[dim] = {
             **entry,

@@ -81,10 +81,11 @@ def test_exponents_of_a_size_series_replace_the_defaults_of_a_one_size_table(tmp
     bench(tmp_path / "series", 100, 0.6, 30.3)
     bench(tmp_path / "series", 10000, 0.6, 30.3 * 100 ** 1.25)
     exps = costs.size_exponents(tmp_path / "series", series)
-    assert exps[("aqs", "3d")] == (pytest.approx(1.25, abs=1e-3), 100, 10000)
+    assert exps[("aqs", "3d")][:3] == (pytest.approx(1.25, abs=1e-3), 100, 10000)
     entry = costs.measure(tmp_path / "one", one, exps)["aqs"]["3d"]
     assert entry["exponent"] == pytest.approx(1.25, abs=1e-3) and entry["exponent_measured"]
     assert entry["exponent_sizes"] == [100, 10000] and entry["N_ref"] == 100
+    assert entry["mem_mb"] == pytest.approx([50.0, 0.0])      # the same 50 MB at both sizes
     assert entry["seconds_per_unit"] == {0.55: pytest.approx(0.1), 0.6: pytest.approx(0.2)}
     assert costs.measure(tmp_path / "one", one)["aqs"]["3d"]["exponent_measured"] is False
 
