@@ -1,5 +1,5 @@
 # The measured cost model (workflow/costs.py), written by
-#   python benchmarks/scene_cost.py --measure results/claims --scene workflow/scenes/claims.yaml
+#   python benchmarks/scene_cost.py --measure results/claims --scene workflow/scenes/claims.yaml --exponents results/finite_size workflow/scenes/finite_size.yaml
 # seconds_per_unit: the slowest seed per density at N_ref, on one core of the
 # machine that ran it; mem_mb: [m0, m1], peak memory m0 + m1 N.
 source: results/claims
@@ -8,15 +8,18 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 1.04
-      exponent_measured: false
+      exponent: 1.178
+      exponent_measured: true
+      exponent_sizes:
+      - 2000
+      - 100000
       seconds_per_unit:
         0.79: 0.02255
         0.81: 0.05136
         0.82: 0.07238
       mem_mb:
-      - 31.7
-      - 0.01585
+      - 119.6
+      - 0.0006959
     3d:
       N_ref: 2000
       jobs: 21
@@ -129,15 +132,18 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 1.0
-      exponent_measured: false
+      exponent: 0.637
+      exponent_measured: true
+      exponent_sizes:
+      - 2000
+      - 100000
       seconds_per_unit:
         0.79: 0.01639
         0.81: 0.01864
         0.82: 0.02025
       mem_mb:
-      - 203.0
-      - 0.1015
+      - 156.5
+      - 0.04442
     3d:
       N_ref: 2000
       jobs: 21
@@ -154,15 +160,18 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 1.0
-      exponent_measured: false
+      exponent: 0.823
+      exponent_measured: true
+      exponent_sizes:
+      - 2000
+      - 100000
       seconds_per_unit:
         0.79: 0.0001823
         0.81: 0.0002189
         0.82: 0.0002045
       mem_mb:
-      - 30.9
-      - 0.01546
+      - 118.0
+      - 0.0003411
     3d:
       N_ref: 2000
       jobs: 21
@@ -179,28 +188,34 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 1.1
-      exponent_measured: false
+      exponent: 0.706
+      exponent_measured: true
+      exponent_sizes:
+      - 2000
+      - 100000
       seconds_per_unit:
         0.79: 0.02403
         0.81: 0.03667
         0.82: 0.02454
       mem_mb:
-      - 188.5
-      - 0.09424
+      - 244.2
+      - 0.02838
   series:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 1.0
-      exponent_measured: false
+      exponent: 0.777
+      exponent_measured: true
+      exponent_sizes:
+      - 2000
+      - 100000
       seconds_per_unit:
         0.79: 0.009817
         0.81: 0.008469
         0.82: 0.009285
       mem_mb:
-      - 91.1
-      - 0.04556
+      - 86.9
+      - 0.01765
     3d:
       N_ref: 2000
       jobs: 21

@@ -4,14 +4,17 @@
 # 0.082 +- 0.009 rigid, 0.087 +- 0.010 rigid + stress), no force balance.  Runs on one
 # machine; the 10^5 disc run dominates (docs/results.md has the measured wall time):
 #   snakemake --cores 2 --configfile workflow/scenes/finite_size.yaml
-# The initial state is the compressed fluid with the O(N) insertion (relax) and a 16x
-# faster compression than the other scenes (LAMMPS's overlap-checked insertion is O(N^2):
-# hours at 10^5).  The same protocol at every N; at N = 2000 it is compared with the
-# other scenes' (rsa, 400 000 + 50 000 steps) on the same 20 seeds by
-#   snakemake --cores 2 \
-#     results/finite_size@insertion=rsa,compress_steps=400000,hold_steps=50000/2d/N2000/phi0.820/percolation/thresholds.json \
+# The initial state is the other scenes' compressed fluid (400 000 + 50 000 MD steps)
+# with the O(N) insertion (relax; LAMMPS's overlap-checked insertion is O(N^2): hours at
+# 10^5). A first run here with a 16x shorter compression (25 000 + 5 000) was rejected by
+# its own check against the slow protocol at N = 2000 (20 seeds): Z_all = 3.37 at strain
+# 0 against 0.20, so every N percolated from the first frame (docs/results.md, "The
+# finite-size scene"). Not yet rerun with the slow compression (~4 h on 2 cores, most of
+# it the 10^5 disc initial state). The insertion's own check, on the same seeds:
+#   snakemake --cores 2 results/finite_size@insertion=rsa/2d/N2000/phi0.820/percolation/thresholds.json \
 #     --configfile workflow/scenes/finite_size.yaml
-# (docs/results.md, "The finite-size scene").
+#   python benchmarks/compare_protocols.py results/finite_size@insertion=rsa/2d/N2000/phi0.820 \
+#     results/finite_size/2d/N2000/phi0.820
 scene: finite_size
 description: 2D rigidity percolation against N at phi 0.82 - N = 2000 x 20, 20 000 x 4, 10^5 x 1, and the finite_size figure.
 figures: [percolation, finite_size]
@@ -23,13 +26,13 @@ systems:
     sizes:
       - {N: 20000, seeds: 4}
       - {N: 100000, seeds: 1}
-init:                       # a compressed fluid, O(N) insertion, 16x faster compression
+init:                       # the other scenes' slow compression, with the O(N) insertion
   protocol: fluid
   insertion: relax
   phi_start: {2d: 0.40}
   temperature: 1.0e-5
-  compress_steps: 25000
-  hold_steps: 5000
+  compress_steps: 400000
+  hold_steps: 50000
 aqs:
   dgamma: 0.001             # the claims scene's 2D step
   gamma_max: 0.25

@@ -7,8 +7,8 @@
 #   phi 0.80), DEM on 3; the larger sizes have percolation only.
 # Where it is cut from the paper's own protocol, each with its reason beside it: 2D AQS
 #   to strain 0.6 in steps of 1e-3 (the claims scene's), BCM every 0.01 of strain (3D
-#   every 20th step, 2D every 10th), 2D initial states with the O(N) insertion and a
-#   shorter compression. LAMMPS on one rank per 5000 particles (up to 16).
+#   every 20th step, 2D every 10th), 2D initial states with the O(N) insertion. LAMMPS on
+#   one rank per 20 000 particles (up to 16).
 # Estimate (python benchmarks/scene_cost.py --target workflow/scenes/paper.yaml):
 #   docs/results.md, "The paper scene's cost".
 scene: paper
@@ -31,10 +31,9 @@ systems:
       - {N: 20000, seeds: 75, forces: 0}
       - {N: 100000, seeds: 10, forces: 0}
       - {N: 1000000, seeds: 10, forces: 0}
-    init:                       # the O(N) insertion and a 16x shorter compression (the
-      insertion: relax          # overlap-checked insertion is O(N^2): ~45 h at 10^6),
-      compress_steps: 25000     # checked against the slow protocol at N = 2000 (the
-      hold_steps: 5000          # finite_size scene; docs/results.md)
+    init:                       # the O(N) insertion (the overlap-checked one is O(N^2):
+      insertion: relax          # ~45 h at 10^6); the compression stays the slow one (16x
+                                # faster gives Z_all = 3.4 at strain 0: docs/results.md)
     aqs:                        # as the claims scene: 2D Z_all is flat from ~0.3 and its
       dgamma: 0.001             # percolation thresholds lie below 0.5 at phi >= 0.79
       gamma_max: 0.6
@@ -85,9 +84,9 @@ dem_shear:
   gamma_max: 0.3
   dgamma_out: 0.005
   seeds: 3
-lammps:            # one rank per 5000 particles, up to 16: N = 2000 on 1, 20 000 on 4
-  mpi_ranks: 16
-  atoms_per_rank: 5000
+lammps:            # one rank per 20 000 particles, up to 16: N <= 20 000 on 1 (a one-core
+  mpi_ranks: 16    # job pays no MPI overhead; the longest, AQS at 20 000, ~20 min),
+  atoms_per_rank: 20000   # 10^5 on 5, 10^6 on 16
   launcher: "srun -n {ranks}"
 # the dumps are deleted once imported (the network files hold every frame)
 storage:

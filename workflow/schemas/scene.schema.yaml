@@ -62,7 +62,7 @@ properties:
           fluid - how the positions at phi_start are drawn: rsa = random sequential addition
           (LAMMPS create_atoms ... overlap, O(N^2): 66 s at 2D N = 2 * 10^4, hours at 10^5);
           relax = random points whose overlaps an energy minimisation at phi_start removes
-          (O(N); compared with rsa at 2D N = 2000 in docs/results.md, "The finite-size scene")
+          (O(N); its check against rsa: docs/results.md, "The finite-size scene")
       phi_start:
         description: fluid - packing fraction of the insertion, one per system
         type: object
@@ -446,7 +446,7 @@ definitions:
       init:
         description: >
           this system's own initial-state keys over the scene's init section (the paper
-          scene: 2D with the O(N) insertion and a shorter compression for its 10^5 and
+          scene: 2D with the O(N) insertion for its 10^5 and
           10^6 discs, 3D as the other scenes)
         type: object
         additionalProperties: false
