@@ -31,6 +31,11 @@ def summary(folder):
     series = [read_table(p) for p in sorted(glob.glob(str(folder / "seed*/series.csv")))]
     if not series:
         raise SystemExit(f"compare_protocols: no seed*/series.csv under {folder}")
+    missing = [name for name in ("percolation_strain.csv", "percolation_z.csv")
+               if not (folder / "percolation" / name).is_file()]
+    if missing:
+        raise SystemExit(f"compare_protocols: {folder}/percolation/ lacks {', '.join(missing)} "
+                         f"(run the percolation rule for this density first)")
     by_strain = read_table(folder / "percolation/percolation_strain.csv")
     by_z = read_table(folder / "percolation/percolation_z.csv")
     n = len(series)
