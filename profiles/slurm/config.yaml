@@ -2,7 +2,8 @@
 #   snakemake --workflow-profile slurm --configfile workflow/scenes/paper.yaml
 # (Snakemake finds profiles/slurm beside the Snakefile; it then ignores profiles/default.)
 # Set your account and partition here (not in the rules).  The `paper` scene runs
-# LAMMPS with 4 MPI ranks per job through `srun -n 4` (lammps.launcher in the scene).
+# LAMMPS through `srun -n <ranks>` (lammps.launcher), one rank per 20 000 particles up
+# to 16 (lammps.atoms_per_rank); each LAMMPS job asks SLURM for that many tasks.
 executor: slurm
 jobs: 200
 latency-wait: 60
@@ -23,8 +24,8 @@ default-resources:
 # ignores them): each run's initial state and AQS in one (both LAMMPS, the same ranks, in
 # series); the chain of short analysis jobs of 5 runs in one (network import, series,
 # force balance, ensembles, the paper's methods, rigidity, backbone); the DEM runs' imports and
-# forces 20 runs at a time, their shear series 100 at a time.  Paper scene: 24 829 jobs
-# in 6 223 submissions (docs/running.md).
+# forces 20 runs at a time, their shear series 100 at a time.  Paper scene: 13 653 jobs
+# in 3 231 submissions (docs/running.md).
 groups:
   - lammps_init=aqs
   - lammps_aqs=aqs

@@ -48,6 +48,7 @@ rigidity:
 finite_size:
   phi: 0.82
 lammps:
-  mpi_ranks: 2              # every LAMMPS job on 2 ranks (the 10^5 disc run needs them)
+  mpi_ranks: 2              # the 10^5 disc runs on both cores ...
+  atoms_per_rank: 50000     # ... N <= 20 000 on one rank each, two jobs side by side
 storage:
   keep_aqs_dumps: false
