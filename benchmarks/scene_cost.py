@@ -124,12 +124,13 @@ def main(argv=None):
     model = costs.CostModel.load(args.table)
     rows, unpriced = estimate(args.target, model)
     total = small = 0.0
-    print(f"{'rule':<18}{'system':<12}{'jobs':>8}{'core-h':>10}  note")
+    width = max([len("rule")] + [len(rule) for rule, _, _ in rows]) + 2
+    print(f"{'rule':<{width}}{'system':<12}{'jobs':>8}{'core-h':>10}  note")
     for (rule, dim, N), (jobs, hours, extra) in sorted(rows.items()):
         note = "extrapolated in N" if extra else ""
         if unpriced.get((rule, dim, N)):
             note = f"{unpriced[(rule, dim, N)]} jobs not priced (no measurement)"
-        print(f"{rule:<18}{dim + ' N' + str(N):<12}{jobs:>8}{hours:>10.1f}  {note}")
+        print(f"{rule:<{width}}{dim + ' N' + str(N):<12}{jobs:>8}{hours:>10.1f}  {note}")
         total += hours
         small += hours if (dim == "3d" or N <= args.split) else 0.0
     print(f"total (per-run rules; figures and percolation are minutes): {total:.0f} core-hours")

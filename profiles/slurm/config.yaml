@@ -30,6 +30,7 @@ groups:
   - lammps_init=aqs
   - lammps_aqs=aqs
   - import_network=run
+  - import_network_transient=run
   - strain_series=run
   - forces=run
   - forces_ensemble=run

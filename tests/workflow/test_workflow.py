@@ -253,6 +253,14 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
     # the percolation-only 2D size (forces: 0) has its percolation rows and no force file
     assert any("2D N = 32" in row["statement"] for row in rows if row["key"] == "z_c_rigid")
     assert not list((workdir / "results/test_claims/2d/N32").glob("phi*/seed*/forces_mu*.h5"))
+    # ... and keep_networks: false: its network files are gone once read, its rigidity
+    # files and series stay; the sizes that keep theirs (2D N = 64, 3D N = 32) have them
+    small = sorted((workdir / "results/test_claims/2d/N32").glob("phi*/seed*"))
+    assert len(small) == 4
+    for run in small:
+        assert not (run / "network.h5").exists() and (run / "rigidity.h5").is_file() and (run / "series.csv").is_file()
+    for kept in ("2d/N64", "3d/N32"):
+        assert len(list((workdir / "results/test_claims" / kept).glob("phi*/seed*/network.h5"))) >= 4
     with open(out / "finite_size_2d.csv") as fh:
         sizes = list(csv.DictReader(fh))
     assert {(row["N"], row["kind"]) for row in sizes} == {(N, k) for N in ("32", "64") for k in ("rigid", "rigid + stress")}

@@ -93,6 +93,18 @@ def _apply_overrides(cfg):
 
 SCENE = config["scene"]
 SYSTEMS = _apply_overrides(config)
+
+
+def _transient_network_n():
+    """Regex of the N wildcard of the runs whose network file is temporary (a further size
+    with keep_networks: false).  Each alternative looks behind at "<dim>/N" in the run's
+    path, so the pair (dim, N) decides and not N alone; "(?!)" matches nothing."""
+    alternatives = [f"(?<={dim}/N){size['N']}" for dim, s in SYSTEMS.items()
+                    for size in s.get("sizes", []) if not size.get("keep_networks", True)]
+    return "|".join(alternatives) or "(?!)"
+
+
+TRANSIENT_NETWORK_N = _transient_network_n()
 INIT = {"protocol": "quench", "temperature": 1.0e-5, "damping": 1.0, "timestep": 0.05,
         "compress_steps": 400000, "hold_steps": 50000, **config.get("init", {})}
 INIT["phi_start"] = {"3d": 0.25, "2d": 0.40, **INIT.get("phi_start", {})}

@@ -34,6 +34,18 @@ rule import_network:
         " -o {output} > {log} 2>&1"
 
 
+# The same import for a size with keep_networks: false: its network file is temporary,
+# deleted once the series, the pebble game and any force balance have read it.
+use rule import_network as import_network_transient with:
+    output:
+        temp(RUN + "/network.h5"),
+    wildcard_constraints:
+        N=TRANSIENT_NETWORK_N,
+
+
+ruleorder: import_network_transient > import_network
+
+
 rule strain_series:
     input:
         RUN + "/network.h5",

@@ -27,10 +27,11 @@ systems:
     N: 2000
     phi: [0.79, 0.80, 0.81, 0.82, 0.83, 0.835]
     seeds: 300
-    sizes:                      # S11's finite-size series: the pebble game and percolation only
-      - {N: 20000, seeds: 75, forces: 0}
-      - {N: 100000, seeds: 10, forces: 0}
-      - {N: 1000000, seeds: 10, forces: 0}
+    sizes:                      # S11's finite-size series: the pebble game and percolation only;
+                                # the network files are deleted once read (3.1 TB of 5.5)
+      - {N: 20000, seeds: 75, forces: 0, keep_networks: false}
+      - {N: 100000, seeds: 10, forces: 0, keep_networks: false}
+      - {N: 1000000, seeds: 10, forces: 0, keep_networks: false}
     init:                       # the O(N) insertion (the overlap-checked one is O(N^2):
       insertion: relax          # ~45 h at 10^6); the compression stays the slow one (16x
                                 # faster gives Z_all = 3.4 at strain 0: docs/results.md)

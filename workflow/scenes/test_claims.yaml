@@ -15,7 +15,7 @@ systems:
     phi: [0.80, 0.84]
     seeds: 3
     sizes:
-      - {N: 32, seeds: 2, forces: 0}   # percolation only, as the paper's larger 2D sizes
+      - {N: 32, seeds: 2, forces: 0, keep_networks: false}   # percolation only, as the paper's larger 2D sizes
     aqs: {dgamma: 0.04, gamma_max: 0.4}
 aqs:
   dgamma: 0.05

@@ -504,3 +504,12 @@ definitions:
                 - {type: integer, minimum: 1}
             forces: {$ref: "#/definitions/size_seeds"}
             rigidity: {$ref: "#/definitions/size_seeds"}
+            keep_networks:
+              type: boolean
+              default: true
+              description: >
+                keep this size's network files (network.h5); false marks them temporary,
+                so Snakemake deletes each once every job that reads it (series, pebble
+                game, force balance) is done: the sizes with percolation only then keep
+                their rigidity file and series (the paper scene's 10^6 discs: ~40 GB of
+                network files per run); snakemake --notemp keeps them
