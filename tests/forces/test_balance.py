@@ -164,14 +164,17 @@ def test_no_solution_at_mu_01_but_one_at_mu_1():
     assert_valid(ForceBalance(basis, mu=1.0).solve(guess), basis, 1.0)
 
 
+@pytest.mark.filterwarnings("error::RuntimeWarning")
 @pytest.mark.parametrize("frame", [ring(3), ring(8), pair()], ids=["triangle", "ring8", "pair"])
 def test_clusters_that_do_not_wrap_the_box_carry_no_force(frame):
     """Virial theorem: for a balanced cluster that does not wrap the box,
-    sum_c f_n |b| = sum_i x_i . F_i = 0, so repulsive forces vanish at any mu."""
+    sum_c f_n |b| = sum_i x_i . F_i = 0, so repulsive forces vanish at any mu.  The
+    paper's direct minimisation reaches that exact minimum too (its L-BFGS-B steps past
+    it are not finite: no warning, no numerical failure)."""
     basis = contact_basis(frame)
     for method in ("dual", "cone", "nullspace", "direct"):
         sol = ForceBalance(basis, mu=10.0, method=method).solve(random_guess(basis, 10.0, np.random.default_rng(1)))
-        assert sol.status in ("unjammed",) + (("numerical-failure",) if method == "direct" else ()), (method, sol.message)
+        assert sol.status == "unjammed", (method, sol.message)
         assert sol.F is None or np.all(sol.F == 0)
 
 

@@ -47,11 +47,26 @@ def null_space_dimension(M):
 
 
 def lbfgsb(fun, x0, bounds=None, max_iter=20000):
+    """L-BFGS-B run to its iteration limit (no tolerance: the residual decides); returns
+    the lowest-energy point it evaluated.  At an exact minimum (zero energy and gradient,
+    e.g. a cluster that carries no force) its update divides 0 by 0 and its trial points
+    stop being finite: those are not evaluated (infinite energy), and the minimum found
+    before them is the answer."""
     from scipy.optimize import minimize
-    res = minimize(fun, x0, jac=True, method="L-BFGS-B", bounds=bounds,
+    best = {"e": np.inf, "x": np.asarray(x0, float)}
+
+    def guarded(x):
+        if not np.all(np.isfinite(x)):
+            return np.inf, np.zeros_like(x)
+        e, g = fun(x)
+        if e < best["e"]:
+            best["e"], best["x"] = e, x.copy()
+        return e, g
+
+    res = minimize(guarded, x0, jac=True, method="L-BFGS-B", bounds=bounds,
                    options={"maxiter": max_iter, "maxfun": 4 * max_iter, "ftol": 0.0,
                             "gtol": 0.0, "maxcor": 30})
-    return res.x, f"L-BFGS-B: {res.message}", int(res.nit)
+    return best["x"], f"L-BFGS-B: {res.message}", int(res.nit)
 
 
 def solve_nullspace(ns, F0, friction, C):
