@@ -90,6 +90,24 @@ def lammps(outdir, outputs, template, minimize, *args):
             "-var", "allow_unconverged", "0", *map(str, args)]
 
 
+def last_frame(out):
+    """(positions by id, set of contacts) of a run's last AQS frame, the contacts by the
+    scenes' gap rule (h_c = 1e-5: below jamming which pairs overlap is where the
+    minimiser stopped, and the gap rule is what the analysis reads)."""
+    from analysis.io.lammps_dump import import_lammps
+    frame = import_lammps(out / "atoms.dump", out / "contacts.dump", out / "steps.txt", 2, gap=1e-5).frames[-1]
+    return frame.position, {tuple(sorted(c)) for c in frame.contacts.tolist()}
+
+
+def drift(run, base):
+    """How far a run's last frame is from the templates' run: the median and largest
+    displacement between them (in small-disc diameters; the box is the same, the affine
+    steps being the same) and the fraction of contacts in one and not the other."""
+    (x, c), (x0, c0) = run, base
+    d = np.linalg.norm(x - x0, axis=1)
+    return float(np.median(d)), float(d.max()), len(c ^ c0) / max(len(c | c0), 1)
+
+
 def neighbour_builds(log):
     return sum(int(line.split("=")[1]) for line in Path(log).read_text().splitlines()
                if line.startswith("Neighbor list builds ="))
@@ -113,6 +131,7 @@ def main(argv=None):
                    "-var", "phi_start", 0.4, "-var", "temperature", 1e-5, "-var", "damping", 1.0,
                    "-var", "timestep", 0.05, "-var", "compress_steps", args.md_steps - hold, "-var", "hold_steps", hold,
                    "-var", "N", args.N, "-var", "phi", args.phi, "-var", "seed", 1), init / "init.log")
+        base = next(iter(VARIANTS))                   # the templates as they are, first in each round
         templates = {name: patched(work / f"templates{i}", changes) for i, (name, changes) in enumerate(VARIANTS.items())}
         cpu = {name: [] for name in VARIANTS}          # CPU seconds per iteration, per round
         cpu_step = {name: [] for name in VARIANTS}     # ... per strain step
@@ -129,30 +148,30 @@ def main(argv=None):
                 iterations = int(steps[:, 12].sum())
                 cpu[name].append(secs / iterations)
                 cpu_step[name].append(secs / args.steps)
+                frame = last_frame(out)
+                if name == base:
+                    base_frame = frame
+                median_dx, max_dx, contacts_differ = drift(frame, base_frame)
                 last[name] = {"iterations_per_step": float(steps[1:, 12].mean()),
                               "neighbour_builds": neighbour_builds(out / "lammps.log"),
-                              "energy": float(steps[-1, 4]), "shear_stress": float(steps[-1, 8])}
+                              "median_displacement": median_dx, "max_displacement": max_dx,
+                              "contacts_differ": contacts_differ}
                 print(json.dumps({"variant": name, "round": r, "cpu_s": round(secs, 2), "iterations": iterations}),
                       flush=True)
-    base = next(iter(VARIANTS))
-    b = last[base]
     rows = []
     print(f"\nN = {args.N}, phi = {args.phi}, {args.steps} AQS steps of 1e-3, {args.repeats} rounds, 1 rank")
     print(f"{'variant':<28}{'ms CPU/iteration':>17}{'ratio':>7}{'s CPU/step':>11}{'ratio':>7}{'iter/step':>10}{'nbr builds':>11}"
-          f"{'d energy':>10}{'d stress':>10}")
+          f"{'median dx':>10}{'max dx':>9}{'contacts differ':>16}")
     for name in VARIANTS:
         per = statistics.median(cpu[name]) * 1e3
         ratio = per / (statistics.median(cpu[base]) * 1e3)
         v = last[name]
-        de = abs(v["energy"] - b["energy"]) / abs(b["energy"])
-        ds = abs(v["shear_stress"] - b["shear_stress"]) / abs(b["shear_stress"])
         per_step = statistics.median(cpu_step[name])
         step_ratio = per_step / statistics.median(cpu_step[base])
         rows.append({"variant": name, "ms_cpu_per_iteration": per, "ratio": ratio, "s_cpu_per_step": per_step,
-                     "step_ratio": step_ratio, **v,
-                     "rel_energy_difference": de, "rel_stress_difference": ds})
+                     "step_ratio": step_ratio, **v})
         print(f"{name:<28}{per:>17.3f}{ratio:>7.2f}{per_step:>11.2f}{step_ratio:>7.2f}{v['iterations_per_step']:>10.0f}{v['neighbour_builds']:>11d}"
-              f"{de:>10.1e}{ds:>10.1e}")
+              f"{v['median_displacement']:>10.1e}{v['max_displacement']:>9.1e}{v['contacts_differ']:>16.1e}")
     if args.json:
         Path(args.json).write_text(json.dumps({"args": vars(args), "rows": rows}, indent=1))
     return 0

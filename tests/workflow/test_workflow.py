@@ -404,7 +404,12 @@ def _check_design_counts(cfg, counts):
     main = {d: phis[d] * _seed_count(s["seeds"]) for d, s in systems.items()}
     sizes = {d: phis[d] * sum(_seed_count(x["seeds"]) for x in s.get("sizes", [])) for d, s in systems.items()}
     n_runs = sum(main.values()) + sum(sizes.values())
-    assert counts["lammps_init"] == counts["lammps_aqs"] == counts["import_network"] == n_runs
+    # a size with keep_networks: false imports through the rule whose output is temporary
+    transient = sum(phis[d] * sum(_seed_count(x["seeds"]) for x in s.get("sizes", [])
+                                  if not x.get("keep_networks", True)) for d, s in systems.items())
+    assert counts.get("import_network_transient", 0) == transient
+    imports = counts.get("import_network", 0) + counts.get("import_network_transient", 0)
+    assert counts["lammps_init"] == counts["lammps_aqs"] == imports == n_runs
     assert counts["strain_series"] == n_runs
 
     def at(section, dims=systems):
