@@ -96,15 +96,16 @@ def last_frame(out):
     minimiser stopped, and the gap rule is what the analysis reads)."""
     from analysis.io.lammps_dump import import_lammps
     frame = import_lammps(out / "atoms.dump", out / "contacts.dump", out / "steps.txt", 2, gap=1e-5).frames[-1]
-    return frame.position, {tuple(sorted(c)) for c in frame.contacts.tolist()}
+    return frame, {tuple(sorted(c)) for c in frame.contacts.tolist()}
 
 
 def drift(run, base):
     """How far a run's last frame is from the templates' run: the median and largest
     displacement between them (in small-disc diameters; the box is the same, the affine
     steps being the same) and the fraction of contacts in one and not the other."""
-    (x, c), (x0, c0) = run, base
-    d = np.linalg.norm(x - x0, axis=1)
+    from analysis.io.geometry import minimum_image
+    (f, c), (f0, c0) = run, base
+    d = np.linalg.norm(minimum_image(f.position - f0.position, f0.box_lengths, f0.box_tilt), axis=1)
     return float(np.median(d)), float(d.max()), len(c ^ c0) / max(len(c | c0), 1)
 
 
