@@ -82,9 +82,10 @@ def run(cmd, log):
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
-def lammps(outdir, outputs, template, minimize, *args):
+def lammps(outdir, outputs, template, minimize, *args, ranks=1):
+    launch = "lmp" if ranks <= 1 else f"mpirun -np {ranks} lmp"
     return [sys.executable, str(WRAP), "--log", str(outdir / "lammps.log"), "--outdir", str(outdir),
-            "--outputs", *outputs, "--launch", "lmp", "--", "-in", str(template),
+            "--outputs", *outputs, "--launch", launch, "--", "-in", str(template),
             "-var", "minimize", str(minimize), "-var", "dim", "2", "-var", "min_style", "cg",
             "-var", "ftol", "1e-12", "-var", "epp_tol", "1e-16", "-var", "maxiter", "1000000",
             "-var", "allow_unconverged", "0", *map(str, args)]

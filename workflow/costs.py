@@ -54,7 +54,10 @@ RUNTIME_SAFETY = 3.0
 MEMORY_SAFETY = 1.5
 MIN_RUNTIME_MIN = 5
 MIN_MEM_MB = 500
-# Not measured yet: LAMMPS jobs under MPI are assumed to run at half of ideal speed-up.
+# LAMMPS jobs under MPI are charged as if they ran at half of ideal speed-up.  Measured
+# at 2 ranks (benchmarks/mpi_efficiency.py, 2D phi 0.82): 0.92-0.99 at N = 2 * 10^4 and
+# 1.13-1.19 at 10^5; the paper scene's 5 and 16 ranks are not measured, so the 0.5 stays
+# (an upper estimate of MPI jobs' core-hours, up to 2x; a safe SLURM time request).
 MPI_EFFICIENCY = 0.5
 
 
