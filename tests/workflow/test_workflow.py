@@ -418,8 +418,9 @@ def _check_design_counts(cfg, counts):
     def at_sizes(section, d):
         return phis[d] * sum(_size_seeds(x, section) for x in systems[d].get("sizes", []))
 
-    n_mu = len(cfg["forces"]["mu"]) if "forces" in cfg else 0
-    assert counts.get("forces", 0) == n_mu * (at("forces") + sum(at_sizes("forces", d) for d in systems))
+    def n_mu(d):       # a system may solve a subset of forces.mu (systems.<dim>.forces.mu)
+        return len(systems[d].get("forces", {}).get("mu", cfg["forces"]["mu"])) if "forces" in cfg else 0
+    assert counts.get("forces", 0) == sum(n_mu(d) * (at("forces", [d]) + at_sizes("forces", d)) for d in systems)
     ensembles = {"ensemble", "force_distributions", "stress_correlation"} & set(cfg["figures"])
     assert counts.get("forces_ensemble", 0) == (at("ensemble") if ensembles else 0)
     assert counts.get("lammps_dem", 0) == (at("dem") if "dem" in cfg["figures"] else 0)
