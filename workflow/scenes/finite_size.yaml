@@ -10,8 +10,10 @@
 # its own check against the slow protocol at N = 2000 (20 seeds): Z_all = 3.37 at strain
 # 0 against 0.20, so every N percolated from the first frame (docs/results.md, "The
 # finite-size scene"). Rerun with the slow compression: N = 2000 in 25 min, 2 * 10^4 in
-# 69 min; 10^5 (~2 h for its initial state on 2 ranks, ~30 min AQS) not yet. The
-# insertion's own check, on the same seeds (relax and rsa agree within 2 sigma):
+# 69 min, 10^5 in 1 h 36 min (2 ranks, idle machine). At 10^5 percolation has not
+# settled by strain 0.25; the run variant results/finite_size@gamma_max=0.5/... takes its
+# AQS further from the same initial state (docs/results.md). The insertion's own check,
+# on the same seeds (relax and rsa agree within 2 sigma):
 #   snakemake --cores 2 results/finite_size@insertion=rsa/2d/N2000/phi0.820/percolation/thresholds.json \
 #     --configfile workflow/scenes/finite_size.yaml
 #   python benchmarks/compare_protocols.py results/finite_size@insertion=rsa/2d/N2000/phi0.820 \
