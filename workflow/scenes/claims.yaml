@@ -18,10 +18,8 @@ systems:
 
     sizes:
       - {N: 256, seeds: 4}  # the paper's small 3D size: finite size of gamma_J and Z
-    forces: {every: 20, mu: [.inf]}   # BCM every 0.01 of strain: near gamma_J one N = 2000
-                            # solution takes up to a minute (measured: 13-53 s at phi 0.61);
-                            # mu = 1 (1.6x that) is not in this sitting: the default scene
-                            # has it at N = 256
+    forces: {every: 20}     # BCM every 0.01 of strain: near gamma_J one N = 2000
+                            # solution takes up to a minute (measured: 13-53 s at phi 0.61)
   2d:
     N: 2000                 # the paper's 2D size for percolation (300 configurations there)
     phi: [0.79, 0.81, 0.82]   # the paper's 2D limits (mu = inf 0.79, mu = 1 0.81)
@@ -46,8 +44,7 @@ contacts:
   gap: 1.0e-5
 z_headline: z_all
 forces:                     # BCM every 10th step (2D: strain 0.01; 3D above: every 20th, 0.01)
-  mu: [.inf, 1.0]           # mu = 1 in 2D only (3D: above): 337 s per 2D N = 2000 run,
-                            # 3.4x the mu = inf solve
+  mu: [.inf, 1.0]           # mu = 1 (2D: 337 s per N = 2000 run, 3.4x the mu = inf solve)
   method: dual
   solutions: 1
   every: 10
