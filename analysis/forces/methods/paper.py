@@ -54,18 +54,24 @@ def lbfgsb(fun, x0, bounds=None, max_iter=20000):
     before them is the answer."""
     from scipy.optimize import minimize
     best = {"e": np.inf, "x": np.asarray(x0, float)}
+    caller = np.geterr()
 
     def guarded(x):
         if not np.all(np.isfinite(x)):
             return np.inf, np.zeros_like(x)
-        e, g = fun(x)
+        with np.errstate(**caller):                 # the energy keeps the caller's settings
+            e, g = fun(x)
         if e < best["e"]:
             best["e"], best["x"] = e, x.copy()
         return e, g
 
-    res = minimize(guarded, x0, jac=True, method="L-BFGS-B", bounds=bounds,
-                   options={"maxiter": max_iter, "maxfun": 4 * max_iter, "ftol": 0.0,
-                            "gtol": 0.0, "maxcor": 30})
+    # Near that exact minimum the steps s and gradient changes y shrink to ~1e-157, and
+    # scipy's inverse-Hessian operator (res.hess_inv, not used here) takes 1 / (s . y):
+    # an overflow warning (scipy 1.17) about a result we discard.
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        res = minimize(guarded, x0, jac=True, method="L-BFGS-B", bounds=bounds,
+                       options={"maxiter": max_iter, "maxfun": 4 * max_iter, "ftol": 0.0,
+                                "gtol": 0.0, "maxcor": 30})
     return best["x"], f"L-BFGS-B: {res.message}", int(res.nit)
 
 
