@@ -3,6 +3,9 @@
     # 1. measure: the cost table from a finished scene's benchmark files (--check: how
     #    the requests it gives compare with those jobs' own times)
     python benchmarks/scene_cost.py --measure results/claims --scene workflow/scenes/claims.yaml --check
+    # 1b. re-measure the table's N exponents against runs at a larger N (a finite-size
+    #    scene, a variant's directory counts the variant's work); the rest is kept
+    python benchmarks/scene_cost.py --rescale workflow/scenes/finite_size.yaml results/finite_size results/finite_size@gamma_max=0.5
     # 2. estimate: every job of a scene's DAG (its own dry run), priced by the table
     python benchmarks/scene_cost.py --target workflow/scenes/paper.yaml
 
@@ -90,6 +93,9 @@ def main(argv=None):
     ap.add_argument("--exponents", nargs=2, metavar=("RESULTS", "SCENE"),
                     help="with --measure: the N exponents from another finished scene that ran "
                          "several sizes (e.g. results/finite_size workflow/scenes/finite_size.yaml)")
+    ap.add_argument("--rescale", nargs="+", metavar=("SCENE", "RESULTS"),
+                    help="re-measure the table's N exponents and memory lines against the finished "
+                         "runs of SCENE in the RESULTS directories (at N above the table's N_ref)")
     ap.add_argument("--target", help="the scene to estimate")
     ap.add_argument("--table", default=str(costs.TABLE), help="the cost table (default workflow/costs.yaml)")
     ap.add_argument("--split", type=int, default=20000,
@@ -119,6 +125,25 @@ def main(argv=None):
             for stage, (n, lo, mid, hi, over, n_above, mid_above) in check_requests(
                     args.measure, yaml.safe_load(Path(args.scene).read_text()), costs.CostModel(table)).items():
                 print(f"{stage:<18}{n:>6}{lo:>24.2f}{mid:>8.2f}{hi:>8.2f}{over:>6}{n_above:>24}{mid_above:>8.2f}")
+    if args.rescale:
+        if len(args.rescale) < 2:
+            ap.error("--rescale needs a scene file and at least one results directory")
+        scene = yaml.safe_load(Path(args.rescale[0]).read_text())
+        text = Path(args.table).read_text()
+        written = yaml.safe_load(text)
+        table, changed = costs.rescale(written["stages"], [(r, scene) for r in args.rescale[1:]])
+        if not changed:
+            print(f"{args.table}: no stage of the table was measured at a larger N in {args.rescale[1:]}",
+                  file=sys.stderr)
+            return 1
+        header = "".join(line + "\n" for line in text.splitlines() if line.startswith("#"))
+        header += (f"# N exponents of {', '.join(f'{s} {d}' for s, d in changed)} re-measured by\n"
+                   f"#   python benchmarks/scene_cost.py --rescale {' '.join(args.rescale)}\n")
+        tmp = Path(args.table).with_suffix(".yaml.tmp")
+        tmp.write_text(header + yaml.safe_dump({**written, "stages": table}, sort_keys=False))
+        tmp.replace(args.table)
+        for (stage, dim), (old, new, N) in changed.items():
+            print(f"{stage:<12}{dim:<4} exponent {old} -> {new} (N_ref -> {N})")
     if not args.target:
         return 0
     model = costs.CostModel.load(args.table)

@@ -29,6 +29,9 @@ from pathlib import Path
 
 import yaml
 
+from analysis.cli import _parse_value           # KEY=VALUE text -> int, float or str
+from variants import VARIANT_KEYS, parse_variant
+
 TABLE = Path(__file__).with_name("costs.yaml")
 
 # The scaling benchmarks' exponents (docs/performance.md), used where no scene measured
@@ -214,6 +217,61 @@ def measure(results, scene, exponents=None):
             "seconds_per_unit": {float(p): float(f"{t:.4g}") for p, t in sorted(per_phi.items())},
             "mem_mb": [round(m0, 1), float(f"{m1:.4g}")]}
     return table
+
+
+def scene_of_run(scene, results):
+    """The scene as run in ``results`` (results/<scene>[@KEY=VALUE,...]): the variant's init,
+    aqs and forces keys over the scene's and each system's own (as the workflow applies them),
+    so that `units` counts the work of that run's jobs."""
+    _, items = parse_variant(Path(results).name)
+    out = {**scene, "systems": {d: dict(s) for d, s in scene["systems"].items()}}
+    for key, text in items:
+        stage = VARIANT_KEYS[key]
+        if stage == "contacts":
+            continue                                  # no unit depends on the contact rule
+        key, value = ("protocol" if key == "init" else key), _parse_value(text)
+        out[stage] = {**(out.get(stage) or {}), key: value}
+        for system in out["systems"].values():
+            if stage in system:
+                system[stage] = {**system[stage], key: value}
+    return out
+
+
+def rescale(table, runs):
+    """The cost table with its N exponents and memory lines re-measured against runs at a
+    larger N: ``runs`` [(results directory, scene dict)] of finished runs (a variant's
+    directory counts the variant's work). For each stage and system the runs have above the
+    table's N_ref, at a density the table measured, a = log(t / t_ref) / log(N / N_ref)
+    between the table's time per unit and the runs' slowest at their largest N, and the
+    memory line goes through the table's m(N_ref) and the runs' peak there. The rest of
+    the table is kept. Returns (table, {(stage, dim): (old exponent, new exponent, N)})."""
+    out = {stage: {dim: dict(e) for dim, e in by_dim.items()} for stage, by_dim in table.items()}
+    groups = defaultdict(list)
+    for results, scene in runs:
+        for key, rows in _per_unit(results, scene_of_run(scene, results)).items():
+            groups[key].extend(rows)
+    changed = {}
+    for (stage, dim), rows in sorted(groups.items()):
+        e = out.get(stage, {}).get(dim)
+        if e is None:
+            continue
+        ref_phis = {round(float(p), 4): t for p, t in e["seconds_per_unit"].items()}
+        rows = [r for r in rows if r[0] > e["N_ref"] and round(r[1], 4) in ref_phis]
+        if not rows:
+            continue
+        N = max(r[0] for r in rows)
+        at = [(phi, t, rss) for n, phi, t, rss in rows if n == N]
+        phi = max(p for p, _, _ in at)                # one density: a size series has one
+        t = max(t for p, t, _ in at if p == phi)
+        a = round(math.log(t / ref_phis[round(phi, 4)]) / math.log(N / e["N_ref"]), 3)
+        m0, m1 = e["mem_mb"]
+        m_ref, peak = m0 + m1 * e["N_ref"], max(r for _, _, r in at)
+        if math.isfinite(peak):
+            m1 = max((peak - m_ref) / (N - e["N_ref"]), 0.0)
+            e["mem_mb"] = [round(max(peak - m1 * N, 0.0), 1), float(f"{m1:.4g}")]
+        changed[(stage, dim)] = (e["exponent"], a, N)
+        e.update(exponent=a, exponent_measured=True, exponent_sizes=[e["N_ref"], N])
+    return out, changed
 
 
 class CostModel:

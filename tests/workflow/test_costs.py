@@ -90,6 +90,32 @@ def test_exponents_of_a_size_series_replace_the_defaults_of_a_one_size_table(tmp
     assert costs.measure(tmp_path / "one", one)["aqs"]["3d"]["exponent_measured"] is False
 
 
+def test_rescale_measures_the_exponent_against_a_larger_run_of_a_variant(tmp_path):
+    """A table measured at N_ref = 100 and a run at N = 10^4 in a variant's directory
+    (gamma_max 0.5 over the scene's 1.0 and the system's own aqs keys): the exponent is the
+    ratio per unit of the variant's work (51 steps, not 101), the memory line goes through
+    the table's m(N_ref) and the run's peak, and what the run did not measure is kept."""
+    table = {"aqs": {"2d": {"N_ref": 100, "jobs": 4, "exponent": 1.0, "exponent_measured": False,
+                            "seconds_per_unit": {0.6: 0.2}, "mem_mb": [50.0, 0.5]}},
+             "rigidity": {"2d": {"N_ref": 100, "jobs": 4, "exponent": 1.1, "exponent_measured": False,
+                                 "seconds_per_unit": {0.6: 0.1}, "mem_mb": [10.0, 0.1]}}}
+    scene = {**SCENE, "systems": {"2d": {"N": 100, "phi": [0.6], "seeds": 1, "aqs": {"dgamma": 0.01},
+                                         "sizes": [{"N": 10000, "seeds": 1}]}}}
+    run = tmp_path / "fs@gamma_max=0.5"
+    assert costs.units(costs.scene_of_run(scene, run), "aqs", "2d") == 51
+    for N, secs, rss in ((100, 1e6, 1e6), (10000, 0.2 * 51 * 100 ** 1.25, 5050.0)):   # N_ref: ignored
+        d = run / f"2d/N{N}/phi0.600/seed1/benchmarks"
+        d.mkdir(parents=True)
+        (d / "aqs.tsv").write_text("s\th:m:s\tmax_rss\n" f"{secs}\t0:00:10\t{rss}\n")
+    new, changed = costs.rescale(table, [(run, scene)])
+    assert changed == {("aqs", "2d"): (1.0, pytest.approx(1.25, abs=1e-3), 10000)}
+    aqs = new["aqs"]["2d"]
+    assert aqs["exponent_measured"] and aqs["exponent_sizes"] == [100, 10000]
+    assert aqs["seconds_per_unit"] == {0.6: 0.2} and aqs["N_ref"] == 100
+    assert aqs["mem_mb"] == pytest.approx([50.0, 0.5])      # 100 MB at 100, 5050 MB at 10^4
+    assert new["rigidity"] == table["rigidity"] and table["aqs"]["2d"]["exponent"] == 1.0
+
+
 def _jobs(stdout):
     """[(rule, wildcards, resources)] of a dry run's job blocks."""
     out = []
