@@ -1,7 +1,9 @@
 # The measured cost model (workflow/costs.py), written by
 #   python benchmarks/scene_cost.py --measure results/claims --scene workflow/scenes/claims.yaml --exponents results/finite_size workflow/scenes/finite_size.yaml
 # seconds_per_unit: the slowest seed per density at N_ref, on one core of the
-# machine that ran it; mem_mb: [m0, m1], peak memory m0 + m1 N.
+# machine that ran it; mem_mb: [m0, m1], peak memory m0 + m1 N. An entry with
+# hand_entered was typed in from documented job times (it says which); the next
+# --measure replaces it.
 source: results/claims
 stages:
   aqs:
@@ -85,21 +87,32 @@ stages:
   forces_mu1:
     2d:
       N_ref: 2000
-      jobs: 1
+      jobs: 9
       exponent: 1.2
       exponent_measured: false
+      hand_entered: the claims scene's 2D mu = 1 runs of 2026-12-17 (9 jobs), from the CPU
+        seconds per run in docs/results.md (slowest 3, 8, 389 s at phi 0.79, 0.81, 0.82)
+        over 61 frames; their benchmark files were lost before they were measured in
       seconds_per_unit:
-        0.82: 4.944
+        0.79: 0.04918
+        0.81: 0.1311
+        0.82: 6.377
       mem_mb:
       - 59.5
       - 0.02975
     3d:
       N_ref: 2000
-      jobs: 2
+      jobs: 21
       exponent: 1.2
       exponent_measured: false
+      hand_entered: the claims scene's 3D mu = 1 runs of 2026-12-17 (21 jobs, 9 at N = 2000),
+        from the CPU seconds per N = 2000 run in docs/results.md (slowest 5 and 964 s at phi
+        0.55 and 0.61) over 101 frames; 0.58 is the earlier measured 2 jobs' (above the
+        documented 9 s); the benchmark files were lost before they were measured in
       seconds_per_unit:
+        0.55: 0.0495
         0.58: 0.1233
+        0.61: 9.545
       mem_mb:
       - 61.2
       - 0.03062
