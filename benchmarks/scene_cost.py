@@ -48,11 +48,23 @@ def dag_jobs(scene_file):
     return jobs
 
 
+SIZE_NOTE = {0: "", 1: "measured at this N", 2: "interpolated in N", 3: "extrapolated in N"}
+
+
+def size_status(entry, N):
+    """How a table entry prices size N (SIZE_NOTE): at or below N_ref (0), at a size its
+    exponent was measured at (1), between those sizes (2), above them (3)."""
+    sizes = [entry["N_ref"]] + list(entry.get("exponent_sizes", []))
+    if N <= entry["N_ref"]:
+        return 0
+    return 1 if N in sizes else 2 if N < max(sizes) else 3
+
+
 def estimate(scene_file, model):
-    """{(rule, dim, N): [jobs, core-hours, extrapolated?]} and the jobs the model cannot price."""
+    """{(rule, dim, N): [jobs, core-hours, size status]} and the jobs the model cannot price."""
     scene = yaml.safe_load(Path(scene_file).read_text())
     lammps = scene.get("lammps", {"mpi_ranks": 1})
-    out, unpriced = defaultdict(lambda: [0, 0.0, False]), defaultdict(int)
+    out, unpriced = defaultdict(lambda: [0, 0.0, 0]), defaultdict(int)
     for rule, w in dag_jobs(scene_file):
         if rule not in costs.STAGE or "N" not in w:
             continue
@@ -65,7 +77,7 @@ def estimate(scene_file, model):
             continue
         ranks = costs.lammps_ranks(lammps, w["N"]) if rule.startswith("lammps_") else 1
         out[key][1] += costs.core_seconds(secs, ranks) / 3600     # core-hours: ranks x wall
-        out[key][2] |= int(w["N"]) > model.entry(stage, w["dim"])["N_ref"]
+        out[key][2] = max(out[key][2], size_status(model.entry(stage, w["dim"]), int(w["N"])))
     return out, unpriced
 
 
@@ -143,7 +155,7 @@ def main(argv=None):
         tmp.write_text(header + yaml.safe_dump({**written, "stages": table}, sort_keys=False))
         tmp.replace(args.table)
         for (stage, dim), (old, new, N) in changed.items():
-            print(f"{stage:<12}{dim:<4} exponent {old} -> {new} (N_ref -> {N})")
+            print(f"{stage:<12}{dim:<4} exponent {old} -> {new} (from N_ref to N = {N})")
     if not args.target:
         return 0
     model = costs.CostModel.load(args.table)
@@ -152,7 +164,7 @@ def main(argv=None):
     width = max([len("rule")] + [len(rule) for rule, _, _ in rows]) + 2
     print(f"{'rule':<{width}}{'system':<12}{'jobs':>8}{'core-h':>10}  note")
     for (rule, dim, N), (jobs, hours, extra) in sorted(rows.items()):
-        note = "extrapolated in N" if extra else ""
+        note = SIZE_NOTE[extra]
         if unpriced.get((rule, dim, N)):
             note = f"{unpriced[(rule, dim, N)]} jobs not priced (no measurement)"
         print(f"{rule:<{width}}{dim + ' N' + str(N):<12}{jobs:>8}{hours:>10.1f}  {note}")

@@ -170,3 +170,17 @@ def test_ranks_follow_atoms_per_rank_within_one_and_mpi_ranks():
     # a job on one rank costs its CPU time; on several, ranks x wall at the assumed efficiency
     assert costs.core_seconds(100.0, 1) == 100.0
     assert costs.core_seconds(100.0, 4) == pytest.approx(100.0 / costs.MPI_EFFICIENCY)
+
+
+def test_a_size_is_priced_as_measured_interpolated_or_extrapolated():
+    """scene_cost's note per size: a table entry measured at N_ref = 2000 with its exponent
+    measured between 2000 and 10^5 prices 10^5 as measured, 2 * 10^4 between, 10^6 above."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("scene_cost", ROOT / "benchmarks" / "scene_cost.py")
+    scene_cost = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(scene_cost)
+    entry = {"N_ref": 2000, "exponent_sizes": [2000, 100000]}
+    status = {N: scene_cost.SIZE_NOTE[scene_cost.size_status(entry, N)] for N in (256, 2000, 20000, 100000, 10**6)}
+    assert status == {256: "", 2000: "", 20000: "interpolated in N", 100000: "measured at this N",
+                      10**6: "extrapolated in N"}
+    assert scene_cost.size_status({"N_ref": 2000}, 20000) == 3        # no second size: extrapolated
