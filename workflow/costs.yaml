@@ -4,13 +4,15 @@
 # machine that ran it; mem_mb: [m0, m1], peak memory m0 + m1 N. An entry with
 # hand_entered was typed in from documented job times (it says which); the next
 # --measure replaces it.
+# N exponents of aqs 2d, import 2d, init 2d, rigidity 2d, series 2d re-measured by
+#   python benchmarks/scene_cost.py --rescale workflow/scenes/finite_size.yaml results/finite_size results/finite_size@gamma_max=0.5
 source: results/claims
 stages:
   aqs:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 1.178
+      exponent: 1.125
       exponent_measured: true
       exponent_sizes:
       - 2000
@@ -20,8 +22,8 @@ stages:
         0.81: 0.05136
         0.82: 0.07238
       mem_mb:
-      - 119.6
-      - 0.0006959
+      - 118.9
+      - 0.001039
     3d:
       N_ref: 2000
       jobs: 21
@@ -90,9 +92,10 @@ stages:
       jobs: 9
       exponent: 1.2
       exponent_measured: false
-      hand_entered: the claims scene's 2D mu = 1 runs of 2026-12-17 (9 jobs), from the CPU
-        seconds per run in docs/results.md (slowest 3, 8, 389 s at phi 0.79, 0.81, 0.82)
-        over 61 frames; their benchmark files were lost before they were measured in
+      hand_entered: the claims scene's 2D mu = 1 runs of 2026-12-17 (9 jobs), from
+        the CPU seconds per run in docs/results.md (slowest 3, 8, 389 s at phi 0.79,
+        0.81, 0.82) over 61 frames; their benchmark files were lost before they were
+        measured in
       seconds_per_unit:
         0.79: 0.04918
         0.81: 0.1311
@@ -105,10 +108,11 @@ stages:
       jobs: 21
       exponent: 1.2
       exponent_measured: false
-      hand_entered: the claims scene's 3D mu = 1 runs of 2026-12-17 (21 jobs, 9 at N = 2000),
-        from the CPU seconds per N = 2000 run in docs/results.md (slowest 5 and 964 s at phi
-        0.55 and 0.61) over 101 frames; 0.58 is the earlier measured 2 jobs' (above the
-        documented 9 s); the benchmark files were lost before they were measured in
+      hand_entered: the claims scene's 3D mu = 1 runs of 2026-12-17 (21 jobs, 9 at
+        N = 2000), from the CPU seconds per N = 2000 run in docs/results.md (slowest
+        5 and 964 s at phi 0.55 and 0.61) over 101 frames; 0.58 is the earlier measured
+        2 jobs' (above the documented 9 s); the benchmark files were lost before they
+        were measured in
       seconds_per_unit:
         0.55: 0.0495
         0.58: 0.1233
@@ -145,7 +149,7 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 0.637
+      exponent: 0.852
       exponent_measured: true
       exponent_sizes:
       - 2000
@@ -155,8 +159,8 @@ stages:
         0.81: 0.01864
         0.82: 0.02025
       mem_mb:
-      - 156.5
-      - 0.04442
+      - 75.8
+      - 0.08479
     3d:
       N_ref: 2000
       jobs: 21
@@ -173,7 +177,7 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 0.823
+      exponent: 1.133
       exponent_measured: true
       exponent_sizes:
       - 2000
@@ -183,8 +187,8 @@ stages:
         0.81: 0.0002189
         0.82: 0.0002045
       mem_mb:
-      - 118.0
-      - 0.0003411
+      - 117.4
+      - 0.0006478
     3d:
       N_ref: 2000
       jobs: 21
@@ -201,7 +205,7 @@ stages:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 0.706
+      exponent: 0.827
       exponent_measured: true
       exponent_sizes:
       - 2000
@@ -211,13 +215,13 @@ stages:
         0.81: 0.03667
         0.82: 0.02454
       mem_mb:
-      - 244.2
-      - 0.02838
+      - 193.6
+      - 0.05366
   series:
     2d:
       N_ref: 2000
       jobs: 12
-      exponent: 0.777
+      exponent: 0.79
       exponent_measured: true
       exponent_sizes:
       - 2000
@@ -227,8 +231,8 @@ stages:
         0.81: 0.008469
         0.82: 0.009285
       mem_mb:
-      - 86.9
-      - 0.01765
+      - 54.8
+      - 0.03369
     3d:
       N_ref: 2000
       jobs: 21
