@@ -140,10 +140,16 @@ def main(argv=None):
     if args.rescale:
         if len(args.rescale) < 2:
             ap.error("--rescale needs a scene file and at least one results directory")
-        scene = yaml.safe_load(Path(args.rescale[0]).read_text())
-        text = Path(args.table).read_text()
-        written = yaml.safe_load(text)
-        table, changed = costs.rescale(written["stages"], [(r, scene) for r in args.rescale[1:]])
+        missing = [r for r in args.rescale[1:] if not Path(r).is_dir()]
+        if missing:
+            ap.exit(2, f"scene_cost: --rescale: {missing[0]}: no such results directory\n")
+        try:
+            scene = yaml.safe_load(Path(args.rescale[0]).read_text())
+            text = Path(args.table).read_text()
+            written = yaml.safe_load(text)
+            table, changed = costs.rescale(written["stages"], [(r, scene) for r in args.rescale[1:]])
+        except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError) as err:
+            ap.exit(2, f"scene_cost: --rescale {args.rescale[0]} (table {args.table}): {err}\n")
         if not changed:
             print(f"{args.table}: no stage of the table was measured at a larger N in {args.rescale[1:]}",
                   file=sys.stderr)

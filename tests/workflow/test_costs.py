@@ -184,3 +184,19 @@ def test_a_size_is_priced_as_measured_interpolated_or_extrapolated():
     assert status == {256: "", 2000: "", 20000: "interpolated in N", 100000: "measured at this N",
                       10**6: "extrapolated in N"}
     assert scene_cost.size_status({"N_ref": 2000}, 20000) == 3        # no second size: extrapolated
+
+
+def test_rescale_refuses_a_bad_variant_or_a_missing_directory_in_one_line(tmp_path):
+    """scene_cost --rescale: a results directory that is not there, or whose variant is not
+    KEY=VALUE of known keys, is one line on stderr and exit 2; the table is not rewritten."""
+    table = tmp_path / "costs.yaml"
+    table.write_text(yaml.safe_dump({"source": "x", "stages": TABLE}))
+    before = table.read_text()
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump(SCENE))
+    (tmp_path / "run@bogus=1").mkdir()
+    for results in (tmp_path / "absent", tmp_path / "run@bogus=1"):
+        r = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "scene_cost.py"), "--table", str(table),
+                            "--rescale", str(scene), str(results)], capture_output=True, text=True)
+        assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+        assert "Traceback" not in r.stderr and table.read_text() == before
