@@ -263,6 +263,8 @@ def rescale(table, runs):
         at = [(phi, t, rss) for n, phi, t, rss in rows if n == N]
         phi = max(p for p, _, _ in at)                # one density: a size series has one
         t = max(t for p, t, _ in at if p == phi)
+        if not (t > 0 and ref_phis[round(phi, 4)] > 0):
+            continue                                  # a zero time has no exponent
         a = round(math.log(t / ref_phis[round(phi, 4)]) / math.log(N / e["N_ref"]), 3)
         m0, m1 = e["mem_mb"]
         m_ref, peak = m0 + m1 * e["N_ref"], max(r for _, _, r in at)
