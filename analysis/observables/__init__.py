@@ -23,4 +23,5 @@ __getattr__, __dir__, __all__ = lazy_api(__name__, {
     "stability": ["marginal_strain", "table_row"],
     "ensemble_stats": ["null_space_zero", "random_angle_baseline"],
     "dem_compare": ["compare_dem", "lost_contacts"],
+    "solution_spread": ["spread_components", "SpreadComponents", "frame_values"],
 })

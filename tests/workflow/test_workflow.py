@@ -426,7 +426,9 @@ def _check_design_counts(cfg, counts):
     assert counts.get("lammps_dem", 0) == (at("dem") if "dem" in cfg["figures"] else 0)
     assert counts.get("lammps_dem_shear", 0) == (at("dem_shear") if "dem_shear" in cfg["figures"] else 0)
     assert counts.get("forces_method", 0) == (2 * at("methods", ["3d"]) if "methods" in cfg["figures"] else 0)
-    if "2d" in systems:
+    if "2d" not in systems or "rigidity" not in cfg:        # no pebble game asked for: none runs
+        assert "rigidity" not in counts and "percolation" not in counts
+    else:
         two = systems["2d"]
         assert counts["rigidity"] == phis["2d"] * _section_seeds(cfg, "rigidity", "2d") + at_sizes("rigidity", "2d")
         percolating = 1 + sum(_size_seeds(x, "rigidity") > 0 for x in two.get("sizes", []))
