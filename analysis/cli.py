@@ -80,8 +80,8 @@ def check_outputs(outputs, inputs):
 
 
 def cmd_import_lammps(args):
-    from analysis.io.lammps_dump import import_lammps, read_dump
-    from analysis.io.network import write_network
+    from analysis.io.lammps_dump import iter_dump, stream_lammps
+    from analysis.io.network import write_network_frames
 
     meta = _meta(args.meta)
     if args.gap is not None and args.overlap_min is not None:
@@ -92,13 +92,14 @@ def cmd_import_lammps(args):
     check_outputs([args.output], [args.atoms, args.contacts, steps])
     dim = args.dim
     if dim is None:  # a 2D run (fix enforce2d) has z = 0 for every atom in every frame
-        first = read_dump(args.atoms)[0]
+        first = next(iter_dump(args.atoms))
         z = first["data"][:, first["columns"].index("z")] if "z" in first["columns"] else None
         dim = 2 if z is not None and not np.any(z) else 3
-    net = import_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min or 0.0,
-                        gap=args.gap, attrs=meta)
-    write_network(args.output, net)
-    print(f"{args.output}: dim {dim}, N {net.frames[0].n_particles}, {len(net.frames)} frames")
+    # frames streamed from the dumps into the file: the memory of a few frames, at any N
+    attrs, frames = stream_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min or 0.0,
+                                  gap=args.gap, attrs=meta)
+    n = write_network_frames(args.output, dim, attrs, frames)
+    print(f"{args.output}: dim {dim}, N {attrs['N']}, {n} frames")
 
 
 def cmd_import(args):

@@ -154,25 +154,32 @@ stages:
       exponent_sizes:
       - 2000
       - 100000
+      hand_entered: mem_mb, from benchmarks/import_memory.py after the import began to
+        stream its frames (2026-12-18); peak 114 MB at N = 2000 (350 frames), 227 MB at
+        10^5 (160 frames, +0.26 MB per further frame), so 350 MB at 10^5 for 600 frames;
+        the measured line before (8.6 GB at 10^5) held every frame in memory
       seconds_per_unit:
         0.79: 0.01639
         0.81: 0.01864
         0.82: 0.02025
       mem_mb:
-      - 75.8
-      - 0.08479
+      - 109.2
+      - 0.00241
     3d:
       N_ref: 2000
       jobs: 21
       exponent: 0.778
       exponent_measured: true
+      hand_entered: mem_mb, from benchmarks/import_memory.py after the import began to
+        stream its frames (2026-12-18); peak 125 MB at N = 256 and 128 MB at 2000, 700
+        frames each (130 MB for a real N = 2000 run of 701 frames, 608 MB before)
       seconds_per_unit:
         0.55: 0.02238
         0.58: 0.02729
         0.61: 0.03385
       mem_mb:
-      - 112.1
-      - 0.7465
+      - 124.3
+      - 0.00287
   init:
     2d:
       N_ref: 2000

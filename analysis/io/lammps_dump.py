@@ -13,6 +13,7 @@ float32, which would destroy the ~1e-14 overlaps that define contacts below jamm
 (the test suite uses it as an independent check of the box and positions).
 """
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -35,59 +36,98 @@ def read_dump(path):
 
     Returns a list of dicts with keys ``timestep``, ``columns`` (names), ``data``
     (float64 array, one row per atom/entry), and for atom dumps ``box_lo``,
-    ``box_lengths`` (3,), ``tilt`` (xy, xz, yz).
+    ``box_lengths`` (3,), ``tilt`` (xy, xz, yz).  ``iter_dump`` yields the same frames
+    one at a time.
     """
+    return list(iter_dump(path))
+
+
+def iter_dump(path):
+    """The frames of ``read_dump``, read one at a time: the memory is one frame's, so a
+    run of 10^6 particles over hundreds of steps imports in the memory of a few frames."""
     path = Path(path)
     try:
-        lines = path.read_text().splitlines()
+        fh = open(path, encoding="utf-8")
     except OSError as err:
         _fail(path, f"cannot read ({err.strerror})")
-    except UnicodeDecodeError:
-        _fail(path, "not a text file (a LAMMPS dump is text)")
-    frames, pos = [], 0
-    while pos < len(lines):
-        if not lines[pos].strip():
-            pos += 1
-            continue
-        if lines[pos].strip() != "ITEM: TIMESTEP":
-            _fail(path, f"line {pos + 1}: expected 'ITEM: TIMESTEP', found {lines[pos][:40]!r}")
-        try:
-            frame = {"timestep": int(lines[pos + 1])}
-            if not lines[pos + 2].startswith(("ITEM: NUMBER OF ATOMS", "ITEM: NUMBER OF ENTRIES")):
-                _fail(path, f"line {pos + 3}: expected 'ITEM: NUMBER OF ATOMS/ENTRIES'")
-            n = int(lines[pos + 3])
-            pos += 4
-            header = lines[pos]
-            if not header.startswith("ITEM: BOX BOUNDS"):
-                _fail(path, f"line {pos + 1}: expected 'ITEM: BOX BOUNDS'")
-            triclinic = "xy" in header.split()
-            bounds = np.array([lines[pos + 1 + a].split() for a in range(3)], dtype=float)
-            pos += 4
-            header = lines[pos].split()
-            if header[:2] not in (["ITEM:", "ATOMS"], ["ITEM:", "ENTRIES"]):
-                _fail(path, f"line {pos + 1}: expected 'ITEM: ATOMS' or 'ITEM: ENTRIES'")
-            frame["columns"] = header[2:]
-            block = lines[pos + 1: pos + 1 + n]
-            if len(block) < n:
-                _fail(path, f"frame at timestep {frame['timestep']} is truncated "
-                            f"({len(block)} of {n} rows)")
-            data = np.array(" ".join(block).split(), dtype=float) if n else np.zeros(0)
-            if data.size != n * len(frame["columns"]):
-                _fail(path, f"frame at timestep {frame['timestep']}: rows do not have "
-                            f"{len(frame['columns'])} columns")
-            frame["data"] = data.reshape(n, len(frame["columns"]))
-            pos += 1 + n
-        except (IndexError, ValueError) as err:
-            _fail(path, f"near line {pos + 1}: malformed dump ({err})")
-        tilt = bounds[:, 2] if triclinic else np.zeros(3)
-        xy, xz, yz = tilt
-        lo = bounds[:, 0] - [min(0, xy, xz, xy + xz), min(0, yz), 0]
-        hi = bounds[:, 1] - [max(0, xy, xz, xy + xz), max(0, yz), 0]
-        frame.update(box_lo=lo, box_lengths=hi - lo, tilt=tilt)
-        frames.append(frame)
-    if not frames:
+    with fh:
+        reader = _Lines(fh, path)
+        n_frames = 0
+        while (line := reader.next_nonblank()) is not None:
+            if line.strip() != "ITEM: TIMESTEP":
+                _fail(path, f"line {reader.number}: expected 'ITEM: TIMESTEP', found {line[:40]!r}")
+            yield _read_frame(reader, path)
+            n_frames += 1
+    if not n_frames:
         _fail(path, "holds no frame")
-    return frames
+
+
+class _Lines:
+    """The lines of an open text file with their numbers; a file that is not text fails
+    with the dump's message."""
+
+    def __init__(self, fh, path):
+        self.fh, self.path, self.number = fh, path, 0
+
+    def take(self, n, raw=False):
+        """The next n lines (fewer at the end of the file), without their newlines unless
+        ``raw``."""
+        try:
+            out = list(itertools.islice(self.fh, n))
+            if not raw:
+                out = [line.rstrip("\n") for line in out]
+        except UnicodeDecodeError:
+            _fail(self.path, "not a text file (a LAMMPS dump is text)")
+        except OSError as err:
+            _fail(self.path, f"cannot read ({err.strerror})")
+        self.number += len(out)
+        return out
+
+    def next_nonblank(self):
+        while (line := self.take(1)) and not line[0].strip():
+            pass
+        return line[0] if line else None
+
+
+def _read_frame(reader, path):
+    """One frame after its 'ITEM: TIMESTEP' line."""
+    start = reader.number
+    try:
+        head = reader.take(2)
+        frame = {"timestep": int(head[0])}
+        if len(head) < 2 or not head[1].startswith(("ITEM: NUMBER OF ATOMS", "ITEM: NUMBER OF ENTRIES")):
+            _fail(path, f"line {start + 2}: expected 'ITEM: NUMBER OF ATOMS/ENTRIES'")
+        n = int(reader.take(1)[0])
+        header = reader.take(1)
+        if not header or not header[0].startswith("ITEM: BOX BOUNDS"):
+            _fail(path, f"line {start + 4}: expected 'ITEM: BOX BOUNDS'")
+        triclinic = "xy" in header[0].split()
+        bounds = np.array([line.split() for line in reader.take(3)], dtype=float)
+        if bounds.shape[0] != 3:
+            raise IndexError("the box has fewer than 3 lines")
+        header = (reader.take(1) or [""])[0].split()
+        if header[:2] not in (["ITEM:", "ATOMS"], ["ITEM:", "ENTRIES"]):
+            _fail(path, f"line {start + 8}: expected 'ITEM: ATOMS' or 'ITEM: ENTRIES'")
+        frame["columns"] = header[2:]
+        block = reader.take(n, raw=True)
+        if len(block) < n:
+            _fail(path, f"frame at timestep {frame['timestep']} is truncated "
+                        f"({len(block)} of {n} rows)")
+        data = np.array("".join(block).split(), dtype=float) if n else np.zeros(0)
+        if data.size != n * len(frame["columns"]):
+            _fail(path, f"frame at timestep {frame['timestep']}: rows do not have "
+                        f"{len(frame['columns'])} columns")
+        frame["data"] = data.reshape(n, len(frame["columns"]))
+    except (IndexError, ValueError) as err:
+        if isinstance(err, DumpFormatError):
+            raise
+        _fail(path, f"near line {start + 1}: malformed dump ({err})")
+    tilt = bounds[:, 2] if triclinic else np.zeros(3)
+    xy, xz, yz = tilt
+    lo = bounds[:, 0] - [min(0, xy, xz, xy + xz), min(0, yz), 0]
+    hi = bounds[:, 1] - [max(0, xy, xz, xy + xz), max(0, yz), 0]
+    frame.update(box_lo=lo, box_lengths=hi - lo, tilt=tilt)
+    return frame
 
 
 def read_steps(path):
@@ -115,10 +155,32 @@ def _column(frame, name, path):
                     f"(have {frame['columns']})")
 
 
-def _by_timestep(frames):
-    # The first minimisation also dumps its starting state at timestep 0; a later
-    # frame with the same timestep is the converged one.
-    return {f["timestep"]: f for f in frames}
+def _at_timesteps(frames, timesteps, path, steps):
+    """The dump's frame at each of ``timesteps`` (increasing), read as a stream: frames at
+    other timesteps are skipped, and of consecutive frames with the same timestep the last
+    counts (the first minimisation also dumps its starting state at timestep 0; the later
+    frame is the converged one)."""
+    frames = iter(frames)
+    pending = next(frames, None)
+    last_timestep, found = None, None
+    for row, ts in enumerate(timesteps):
+        if found is not None and found["timestep"] == ts:
+            while pending is not None and pending["timestep"] == ts:   # a step that did not
+                found, pending = pending, next(frames, None)           # advance the clock
+            yield found
+            continue
+        found = None
+        while pending is not None and pending["timestep"] <= ts:
+            if last_timestep is not None and pending["timestep"] < last_timestep:
+                _fail(path, f"timestep {pending['timestep']} follows {last_timestep}: the frames "
+                            f"must be in timestep order, as LAMMPS writes them")
+            last_timestep = pending["timestep"]
+            if pending["timestep"] == ts:
+                found = pending
+            pending = next(frames, None)
+        if found is None:
+            _fail(path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
+        yield found
 
 
 STEP_COLUMNS = ("k", "timestep", "strain", "tilt", "energy", "pxx", "pyy", "pzz",
@@ -139,6 +201,14 @@ def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, g
     The rule and its parameter are recorded in the root attributes ``contact_rule``
     ("overlap" | "gap"), ``contact_overlap_min`` and ``contact_gap``.
     """
+    attrs, frames = stream_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min, gap, attrs)
+    return Network(dim=dim, frames=list(frames), attrs=attrs)
+
+
+def stream_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, gap=None, attrs=None):
+    """``import_lammps`` as a stream: (the network's root attributes, an iterator of its
+    frames) with only the first frame read; ``write_network_frames`` writes the rest as
+    they come, in the memory of a few frames at any N and any number of steps."""
     checks.choice(dim, "dim", (2, 3))
     overlap_min = checks.gap(overlap_min, "overlap_min")
     if gap is not None:
@@ -147,26 +217,34 @@ def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, g
     missing = [c for c in STEP_COLUMNS if c not in steps]
     if missing:
         _fail(steps_path, f"missing columns {missing}")
-    atoms = _by_timestep(read_dump(atoms_path))
-    pairs = _by_timestep(read_dump(contacts_path))
-    tilt_axis = {2: 0, 3: 1}[dim]  # dump tilt order (xy, xz, yz): 2D xy, 3D xz
-    frames = []
-    for row in range(len(steps["k"])):
-        ts = int(steps["timestep"][row])
-        if ts not in atoms:
-            _fail(atoms_path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
-        if ts not in pairs:
-            _fail(contacts_path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
-        frames.append(_frame(atoms[ts], pairs[ts], steps, row, dim, tilt_axis, overlap_min,
-                             gap, atoms_path, contacts_path))
+    frames = iter_lammps_frames(atoms_path, contacts_path, steps, dim, overlap_min, gap, steps_path)
+    first = next(frames)
     if gap is None:
         meta = {"source": "LAMMPS", "contact_rule": "overlap",
                 "contact_overlap_min": float(overlap_min)}
     else:
         meta = {"source": "LAMMPS", "contact_rule": "gap", "contact_gap": float(gap)}
     meta.update(attrs or {})
-    meta["N"] = frames[0].n_particles
-    return Network(dim=dim, frames=frames, attrs=meta)
+    meta["N"] = first.n_particles
+    return meta, itertools.chain([first], frames)
+
+
+def iter_lammps_frames(atoms_path, contacts_path, steps, dim, overlap_min=0.0, gap=None,
+                       steps_path="steps table"):
+    """The Frames of ``import_lammps`` one at a time (``steps``: the table of
+    ``read_steps``), reading both dumps as streams."""
+    tilt_axis = {2: 0, 3: 1}[dim]  # dump tilt order (xy, xz, yz): 2D xy, 3D xz
+    timesteps = [int(t) for t in steps["timestep"]]
+    back = [k + 1 for k, (a, b) in enumerate(zip(timesteps, timesteps[1:])) if b < a]
+    if back:
+        k = back[0]
+        _fail(steps_path, f"row {k + 1}: timestep {timesteps[k]} is before the previous row's "
+                          f"{timesteps[k - 1]}: the strain steps must be in timestep order")
+    atoms = _at_timesteps(iter_dump(atoms_path), timesteps, atoms_path, steps)
+    pairs = _at_timesteps(iter_dump(contacts_path), timesteps, contacts_path, steps)
+    for row, (atom_frame, pair_frame) in enumerate(zip(atoms, pairs)):
+        yield _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap,
+                     atoms_path, contacts_path)
 
 
 def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap, atoms_path,

@@ -386,29 +386,55 @@ def _wrap(frame, where, dim):
 def write_network(path, net):
     """Validate and write ``net``; the file appears only when complete."""
     validate_network(net, str(path))
+    write_network_frames(path, net.dim, net.attrs, net.frames)
+
+
+def write_network_frames(path, dim, attrs, frames):
+    """Write a network from an iterable of frames, each validated as it comes and written
+    before the next is read (an importer's stream: the memory of one frame); the file
+    appears only when every frame is in, and a bad frame leaves nothing at ``path``.
+    Returns the number of frames."""
+    where = str(path)
+    if dim not in (2, 3):
+        _fail(where, f"attribute 'dim' = {dim!r}, expected 2 or 3")
+    gap = contact_gap(attrs, where)
+    n = 0
     with atomic_path(path) as tmp:
         with h5py.File(tmp, "w") as h5:
             h5.attrs["format"] = FORMAT
             h5.attrs["version"] = VERSION
-            h5.attrs["dim"] = net.dim
-            for k, v in net.attrs.items():
+            h5.attrs["dim"] = dim
+            for k, v in attrs.items():
                 if k not in ("format", "version", "dim"):
                     h5.attrs[k] = v
-            frames = h5.create_group("frames")
-            for k, f in enumerate(net.frames):
-                g = frames.create_group(str(k))
-                g.attrs["strain"] = float(f.strain)
-                g.attrs["box_lengths"] = np.asarray(f.box_lengths, float)
-                g.attrs["box_tilt"] = float(f.box_tilt)
-                g.attrs["energy"] = float(f.energy)
-                for a, v in f.attrs.items():
-                    g.attrs[a] = v
-                g.create_dataset("position", data=wrap_positions(np.asarray(f.position, np.float64),
-                                                                 f.box_lengths, f.box_tilt))
-                g.create_dataset("radius", data=np.asarray(f.radius, np.float64))
-                g.create_dataset("contacts", data=np.asarray(f.contacts, np.int64).reshape(-1, 2))
-                g.create_dataset("branch", data=np.asarray(f.branch, np.float64).reshape(-1, net.dim))
-                for name in _FRAME_OPTIONAL:
-                    value = getattr(f, name)
-                    if value is not None:
-                        g.create_dataset(name, data=np.asarray(value, np.float64))
+            group = h5.create_group("frames")
+            previous = None
+            for k, f in enumerate(frames):
+                validate_frame(f, dim, f"{where}: /frames/{k}", gap)
+                if previous is not None and f.strain < previous:
+                    _fail(where, f"/frames/{k}: strain {f.strain} is smaller than the previous "
+                                 f"frame's ({previous}): frames must be in strain order")
+                previous = f.strain
+                _write_frame(group.create_group(str(k)), f, dim)
+                n += 1
+            if not n:
+                _fail(where, "no frames")
+    return n
+
+
+def _write_frame(g, f, dim):
+    g.attrs["strain"] = float(f.strain)
+    g.attrs["box_lengths"] = np.asarray(f.box_lengths, float)
+    g.attrs["box_tilt"] = float(f.box_tilt)
+    g.attrs["energy"] = float(f.energy)
+    for a, v in f.attrs.items():
+        g.attrs[a] = v
+    g.create_dataset("position", data=wrap_positions(np.asarray(f.position, np.float64),
+                                                     f.box_lengths, f.box_tilt))
+    g.create_dataset("radius", data=np.asarray(f.radius, np.float64))
+    g.create_dataset("contacts", data=np.asarray(f.contacts, np.int64).reshape(-1, 2))
+    g.create_dataset("branch", data=np.asarray(f.branch, np.float64).reshape(-1, dim))
+    for name in _FRAME_OPTIONAL:
+        value = getattr(f, name)
+        if value is not None:
+            g.create_dataset(name, data=np.asarray(value, np.float64))

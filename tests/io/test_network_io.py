@@ -150,3 +150,47 @@ def test_info_describes_every_file_kind_the_package_writes(tmp_path):
         h5.attrs["format"] = "someone-else"
     r = run_cli("info", tmp_path / "other.h5")
     assert r.returncode == 2 and "someone-else" in r.stderr
+
+
+def _frames_of(text):
+    """The dump's frames as text blocks (each from its 'ITEM: TIMESTEP' line)."""
+    parts = text.split("ITEM: TIMESTEP\n")
+    return ["ITEM: TIMESTEP\n" + p for p in parts[1:]]
+
+
+def test_the_streamed_import_is_the_in_memory_one_and_a_bad_late_frame_leaves_nothing(lammps_runs, tmp_path):
+    """import-lammps streams the dumps into the file (the memory of a few frames): its file
+    holds exactly the frames of import_lammps; a dump that goes bad after its first frames
+    (a truncated last frame, frames out of timestep order) stops it with the file and the
+    place named, and nothing is left at -o, not even a temporary file."""
+    from analysis.io.lammps_dump import DumpFormatError, import_lammps, iter_dump, read_dump
+    run = lammps_runs[(2, 1)]
+    out = tmp_path / "out"
+    out.mkdir()
+    r = run_cli("import-lammps", run / "atoms.dump", run / "contacts.dump", "-o", out / "net.h5")
+    assert r.returncode == 0, r.stderr
+    streamed = read_network(out / "net.h5")
+    whole = import_lammps(run / "atoms.dump", run / "contacts.dump", run / "steps.txt", 2)
+    assert len(streamed.frames) == len(whole.frames) > 5 and streamed.attrs["N"] == whole.attrs["N"]
+    for f, g in zip(streamed.frames, whole.frames):
+        assert f.strain == g.strain and np.array_equal(f.contacts, g.contacts)
+        np.testing.assert_array_equal(f.branch, g.branch)
+    (out / "net.h5").unlink()
+
+    frames = _frames_of((run / "contacts.dump").read_text())
+    broken = tmp_path / "contacts.dump"
+    broken.write_text("".join(frames[:-1]) + frames[-1][: len(frames[-1]) // 2].rsplit("\n", 1)[0] + "\n")
+    # read as a stream, the first frame comes out before the damage is reached
+    np.testing.assert_array_equal(next(iter_dump(broken))["data"], read_dump(run / "contacts.dump")[0]["data"])
+    with pytest.raises(DumpFormatError, match="truncated"):
+        read_dump(broken)
+    r = run_cli("import-lammps", run / "atoms.dump", broken, "--steps", run / "steps.txt", "-o", out / "net.h5")
+    assert r.returncode == 2 and str(broken) in r.stderr and "truncated" in r.stderr, r.stderr
+    assert r.stderr.count("\n") == 1 and not list(out.iterdir())
+
+    atoms = _frames_of((run / "atoms.dump").read_text())
+    swapped = tmp_path / "atoms.dump"
+    swapped.write_text("".join(atoms[:3] + [atoms[4], atoms[3]] + atoms[5:]))
+    r = run_cli("import-lammps", swapped, run / "contacts.dump", "--steps", run / "steps.txt", "-o", out / "net.h5")
+    assert r.returncode == 2 and str(swapped) in r.stderr and "timestep order" in r.stderr, r.stderr
+    assert not list(out.iterdir())
