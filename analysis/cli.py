@@ -261,12 +261,13 @@ def _info_network(path):
 
 
 def cmd_series(args):
-    from analysis.io.network import read_network
+    from analysis.io.network import Network, iter_network, read_strains
     from analysis.observables.strain_series import strain_series
 
     check_inputs(args.network)
     check_outputs([args.output], [args.network])
-    series = strain_series(read_network(args.network))
+    dim, attrs, _ = read_strains(args.network)      # the root and the strain order first
+    series = strain_series(Network(dim=dim, frames=iter_network(args.network), attrs=attrs))
     series.write_csv(args.output)
     z = series["z"]
     print(f"{args.output}: {len(z)} frames, Z (rattlers removed) {z.min():.4g} .. {z.max():.4g}")
@@ -348,9 +349,9 @@ def cmd_forces(args):
 
 def cmd_rigidity(args):
     from analysis.io.force_file import read_forces
-    from analysis.io.network import read_network, read_strains
+    from analysis.io.network import read_strains
     from analysis.io.rigidity_file import write_rigidity
-    from analysis.rigidity.clusters import load_compiled, rigidity, sliding_contacts
+    from analysis.rigidity.clusters import load_compiled
 
     check_inputs(args.network, args.forces)
     check_outputs([args.output], [args.network, args.forces])
@@ -361,7 +362,6 @@ def cmd_rigidity(args):
     if dim != 2:
         raise NetworkFormatError(f"{args.network}: dim = {dim}; the (3,3) pebble game is for 2D networks")
     indices = _parse_frames(args.frames, len(strains), args.network)
-    net = read_network(args.network, frames=indices)     # only the frames asked for
     forces = {}
     if args.forces:
         force_file = read_forces(args.forces)
@@ -376,8 +376,20 @@ def cmd_rigidity(args):
                               f"({args.forces}); leave --mu out to use it")
         forces = {f.network_frame: f for f in fframes}
     load_s = load_compiled()          # apart from the per-frame timers
-    results = []
-    for index, frame in zip(indices, net.frames):
+    n_written = write_rigidity(args.output, _rigidity_frames(args, indices, forces),
+                               {"network": str(args.network), "forces": str(args.forces or ""),
+                                "mu": float(args.mu) if args.mu is not None else float("nan"),
+                                "load_compiled_s": load_s})
+    print(f"{args.output}: {n_written} frames (compiled code loaded in {load_s:.2f} s)")
+
+
+def _rigidity_frames(args, indices, forces):
+    """The pebble game on the frames asked for, one network frame read at a time and its
+    result written before the next (only the frames asked for are read)."""
+    from analysis.io.network import iter_network
+    from analysis.rigidity.clusters import rigidity, sliding_contacts
+
+    for index, frame in zip(indices, iter_network(args.network, indices)):
         sliding = np.zeros(frame.n_contacts, bool)
         if args.forces:
             f = forces.get(index)
@@ -393,11 +405,7 @@ def cmd_rigidity(args):
               f"redundant {r.n_redundant:>7} clusters {r.n_clusters:>6} largest "
               f"{int(r.cluster_sizes.max()) if r.n_clusters else 0:>7} percolates rigid/stressed (all): "
               f"{flags['percolates_rigid_all']}/{flags['percolates_stressed_all']}")
-        results.append((index, frame.strain, frame.contacts, r, sliding))
-    write_rigidity(args.output, results, {"network": str(args.network), "forces": str(args.forces or ""),
-                                          "mu": float(args.mu) if args.mu is not None else float("nan"),
-                                          "load_compiled_s": load_s})
-    print(f"{args.output}: {len(results)} frames (compiled code loaded in {load_s:.2f} s)")
+        yield index, frame.strain, frame.contacts, r, sliding
 
 
 def cmd_backbone(args):

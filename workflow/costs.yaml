@@ -217,13 +217,17 @@ stages:
       exponent_sizes:
       - 2000
       - 100000
+      hand_entered: mem_mb, measured after the pebble game began to read one network
+        frame at a time (2026-12-18); peak 268 MB at N = 2000 (351 frames), 376 / 453 MB
+        at 10^5 (51 / 251 frames), so ~590 MB at 10^5 for 600 frames (5.6 GB for 501
+        before)
       seconds_per_unit:
         0.79: 0.02403
         0.81: 0.03667
         0.82: 0.02454
       mem_mb:
-      - 193.6
-      - 0.05366
+      - 261.4
+      - 0.00329
   series:
     2d:
       N_ref: 2000
@@ -233,22 +237,27 @@ stages:
       exponent_sizes:
       - 2000
       - 100000
+      hand_entered: mem_mb, measured after the series began to read one network frame at
+        a time (2026-12-18); peak 88 MB at N = 2000 (351 frames), 133 MB at 10^5 (501
+        frames; 3.5 GB before)
       seconds_per_unit:
         0.79: 0.009817
         0.81: 0.008469
         0.82: 0.009285
       mem_mb:
-      - 54.8
-      - 0.03369
+      - 87.1
+      - 0.00046
     3d:
       N_ref: 2000
       jobs: 21
       exponent: 0.037
       exponent_measured: true
+      hand_entered: mem_mb, measured after the series began to read one network frame at
+        a time (2026-12-18); peak 101 MB at N = 256 and 103 MB at 2000, 701 frames each
       seconds_per_unit:
         0.55: 0.005827
         0.58: 0.006402
         0.61: 0.005962
       mem_mb:
-      - 129.7
-      - 0.2266
+      - 100.9
+      - 0.00082

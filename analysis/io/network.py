@@ -311,18 +311,26 @@ def read_network(path, frames=None):
     h5, where = _open(path)
     with h5:
         attrs, dim, n = _root(h5, where)
-        gap = contact_gap(attrs, where)
-        wanted = range(n) if frames is None else frames
-        out = []
-        for k in wanted:
-            if not 0 <= k < n:
-                _fail(where, f"frame {k} requested; the file has frames 0..{n-1}")
-            out.append(_read_frame(h5[f"frames/{k}"], f"{where}: /frames/{k}", dim))
-    for k, frame in zip(wanted, out):
-        validate_frame(frame, dim, f"{where}: /frames/{k}", gap)
+    out = list(iter_network(path, frames))
     if frames is None:
         _check_strain_order([f.strain for f in out], where)
     return Network(dim=dim, frames=out, attrs=attrs)
+
+
+def iter_network(path, frames=None):
+    """The frames of ``read_network`` one at a time, each validated as it is read: a
+    command that handles frames in turn holds one (the pebble game of 10^6 discs over
+    hundreds of frames).  The strain order is ``read_strains``'s check."""
+    h5, where = _open(path)
+    with h5:
+        attrs, dim, n = _root(h5, where)
+        gap = contact_gap(attrs, where)
+        for k in range(n) if frames is None else frames:
+            if not 0 <= k < n:
+                _fail(where, f"frame {k} requested; the file has frames 0..{n-1}")
+            frame = _read_frame(h5[f"frames/{k}"], f"{where}: /frames/{k}", dim)
+            validate_frame(frame, dim, f"{where}: /frames/{k}", gap)
+            yield frame
 
 
 def _number_attr(attrs, name, where):

@@ -18,8 +18,11 @@ from analysis.io.network import NetworkFormatError
 
 
 def write_frames_file(path, fmt, version, attrs, frames, group, fill):
-    """Write ``frames`` (items (network_frame_index, strain, *rest)) under a temporary name:
-    root attrs, then per frame its group, filled by ``fill(h5_group, *rest)``."""
+    """Write ``frames`` (items (network_frame_index, strain, *rest); any iterable, read
+    once: a generator's frames are written as they come) under a temporary name: root
+    attrs, then per frame its group, filled by ``fill(h5_group, *rest)``.  Returns the
+    number of frames."""
+    n = 0
     with atomic_path(path) as tmp:
         with h5py.File(tmp, "w") as h5:
             h5.attrs.update({"format": fmt, "version": version, **attrs})
@@ -29,6 +32,8 @@ def write_frames_file(path, fmt, version, attrs, frames, group, fill):
                 g.attrs["strain"] = float(strain)
                 g.attrs["network_frame"] = int(index)
                 fill(g.create_group(group), *rest)
+                n = k + 1
+    return n
 
 
 def _value(v):

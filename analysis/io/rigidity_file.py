@@ -51,8 +51,9 @@ class RigidityFrame(ResultFrame):
 
 
 def write_rigidity(path, frames, attrs):
-    """``frames``: list of (network_frame_index, strain, contacts, Rigidity, sliding)."""
-    write_frames_file(path, FORMAT, VERSION, {"dim": 2, **attrs}, frames, "rigidity", _fill)
+    """``frames``: iterable of (network_frame_index, strain, contacts, Rigidity, sliding);
+    returns the number written."""
+    return write_frames_file(path, FORMAT, VERSION, {"dim": 2, **attrs}, frames, "rigidity", _fill)
 
 
 def _fill(f, contacts, r, sliding):
