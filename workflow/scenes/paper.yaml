@@ -7,8 +7,8 @@
 #   phi 0.80), DEM on 3; the larger sizes have percolation only.
 # Where it is cut from the paper's own protocol, each with its reason beside it: 2D AQS
 #   to strain 0.6 in steps of 1e-3 (the claims scene's), BCM every 0.01 of strain (3D
-#   every 20th step, 2D every 10th), 2D initial states with the O(N) insertion. LAMMPS on
-#   one rank per 20 000 particles (up to 16).
+#   every 20th step, 2D every 10th) with 5 solutions per frame, 2D initial states with
+#   the O(N) insertion. LAMMPS on one rank per 20 000 particles (up to 16).
 # Estimate (python benchmarks/scene_cost.py --target workflow/scenes/paper.yaml):
 #   docs/results.md, "The paper scene's cost".
 scene: paper
@@ -58,7 +58,8 @@ z_headline: z_all
 forces:            # the paper: mu -> inf and mu = 1, ensembles of solutions
   mu: [.inf, 1.0]
   method: dual
-  solutions: 10
+  solutions: 5      # the force curves' error bars at 5 solutions per frame are at most 4.2 %
+                    # wider than at 10 (the solutions scene, docs/results.md); 2 gives 16 %
   every: 5          # (both systems set their own: every 10)
   seeds: {2d: 15}  # S9: the 2D BCM curves average 5 configurations (15 at phi 0.80)
 rigidity:
