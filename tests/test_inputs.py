@@ -443,3 +443,70 @@ def test_a_table_read_back_is_written_with_its_own_columns(tmp_path):
     back = read_table(tmp_path / "u.csv")
     assert list(back.columns) == ["strain", "mean_force", "solved"]
     np.testing.assert_array_equal(back["mean_force"], [1.5, 2.5])
+
+
+def _dump_mutations():
+    """(name, text -> text) edits of a LAMMPS dump or steps table: what a disk, an editor
+    or a killed run does to a text file."""
+    def cut(frac):
+        return lambda t: t[: int(len(t) * frac)]
+
+    def line_edit(k, how):
+        def fn(t):
+            lines = t.split("\n")
+            i = k % len(lines)
+            if how == "delete":
+                del lines[i]
+            elif how == "duplicate":
+                lines.insert(i, lines[i])
+            elif how == "garbage":
+                lines[i] = "x y z"
+            elif how == "short":
+                lines[i] = " ".join(lines[i].split()[:-1])
+            return "\n".join(lines)
+        return fn
+
+    def token(k, value):
+        def fn(t):
+            parts = t.split(" ")
+            parts[k % len(parts)] = value
+            return " ".join(parts)
+        return fn
+
+    return st.one_of(
+        st.builds(lambda f: ("truncate", cut(f)), st.floats(0.0, 0.999)),
+        st.builds(lambda k, h: (f"line {h}", line_edit(k, h)), st.integers(0, 10**6),
+                  st.sampled_from(["delete", "duplicate", "garbage", "short"])),
+        st.builds(lambda k, v: (f"token {v}", token(k, v)), st.integers(0, 10**6),
+                  st.sampled_from(["nan", "1e400", "-1", "0", "x", "99999999999999999999", ""])),
+        st.just(("binary", lambda t: t[:100] + "\udcff\x00\x01" + t[100:])),
+    )
+
+
+@pytest.fixture(scope="module")
+def aqs_files(tmp_path_factory):
+    from tests.conftest import aqs_run
+    folder = aqs_run(tmp_path_factory.mktemp("aqs"), 2, 60, 0.84, 1, gamma_max=0.3)
+    return {name: (folder / name).read_text() for name in ("atoms.dump", "contacts.dump", "steps.txt")}
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(mutation=_dump_mutations(), target=st.sampled_from(["atoms.dump", "contacts.dump", "steps.txt"]),
+       rule=st.sampled_from([[], ["--gap", "1e-5"]]))
+def test_a_mutated_lammps_dump_is_refused_in_one_line_or_imported(tmp_path_factory, aqs_files, mutation, target,
+                                                                  rule):
+    """The import streams the dumps into its file: whatever the damage, and wherever in
+    the file it is, the import either gives a valid network file or is refused with
+    exit 2 and one line, the inputs unchanged and nothing left behind (no partial file)."""
+    folder = tmp_path_factory.mktemp("dump")
+    for name, text in aqs_files.items():
+        data = mutation[1](text) if name == target else text
+        (folder / name).write_bytes(data.encode("utf-8", "surrogateescape"))
+    before = _snapshot(folder)
+    out = folder / "net.h5"
+    code, lines = run("import-lammps", folder / "atoms.dump", folder / "contacts.dump", "--dim", "2",
+                      *rule, "-o", out)
+    if code == 0:
+        assert read_network(out).frames
+        return
+    _check_refused(code, lines, before, folder)
