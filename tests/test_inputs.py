@@ -13,6 +13,7 @@ import multiprocessing
 import os
 import subprocess
 import sys
+import warnings
 
 import h5py
 import numpy as np
@@ -504,8 +505,10 @@ def test_a_mutated_lammps_dump_is_refused_in_one_line_or_imported(tmp_path_facto
         (folder / name).write_bytes(data.encode("utf-8", "surrogateescape"))
     before = _snapshot(folder)
     out = folder / "net.h5"
-    code, lines = run("import-lammps", folder / "atoms.dump", folder / "contacts.dump", "--dim", "2",
-                      *rule, "-o", out)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")        # a warning would be a second line on stderr
+        code, lines = run("import-lammps", folder / "atoms.dump", folder / "contacts.dump", "--dim", "2",
+                          *rule, "-o", out)
     if code == 0:
         assert read_network(out).frames
         return

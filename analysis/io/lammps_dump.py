@@ -14,6 +14,7 @@ float32, which would destroy the ~1e-14 overlaps that define contacts below jamm
 """
 
 import itertools
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -134,16 +135,23 @@ def read_steps(path):
     """Read the per-step table written by the templates; returns {column: array}."""
     path = Path(path)
     try:
-        with open(path) as fh:
+        with open(path) as fh, warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)    # no rows: our own message below
             header = fh.readline()
             table = np.loadtxt(fh, ndmin=2)
     except (OSError, ValueError) as err:
         _fail(path, f"cannot read the steps table ({err})")
     names = header.lstrip("#").split()
+    if table.size == 0:
+        _fail(path, "holds no step (no row below its header)")
     if not names or table.shape[1] != len(names):
         _fail(path, f"header names {len(names)} columns, rows have {table.shape[1]}")
-    if table.shape[0] == 0:
-        _fail(path, "holds no step")
+    for c, name in enumerate(names):
+        v = table[:, c]
+        bad = np.flatnonzero(~np.isfinite(v) | ((v != np.round(v)) if name in INTEGER_STEP_COLUMNS else False))
+        if bad.size:
+            kind = "an integer" if name in INTEGER_STEP_COLUMNS else "a finite number"
+            _fail(path, f"row {int(bad[0]) + 1}, column '{name}' = {v[bad[0]]!r}: expected {kind}")
     return {name: table[:, c] for c, name in enumerate(names)}
 
 
@@ -183,6 +191,7 @@ def _at_timesteps(frames, timesteps, path, steps):
         yield found
 
 
+INTEGER_STEP_COLUMNS = ("k", "timestep", "iterations", "fire_retry")
 STEP_COLUMNS = ("k", "timestep", "strain", "tilt", "energy", "pxx", "pyy", "pzz",
                 "pxy", "pxz", "pyz", "fnorm", "iterations")
 
@@ -250,9 +259,9 @@ def iter_lammps_frames(atoms_path, contacts_path, steps, dim, overlap_min=0.0, g
 def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap, atoms_path,
            contacts_path):
     ts = atom_frame["timestep"]
-    ids = _column(atom_frame, "id", atoms_path).astype(np.int64)
+    ids = _column(atom_frame, "id", atoms_path)
     n = ids.size
-    if not np.array_equal(ids, np.arange(1, n + 1)):
+    if not np.array_equal(ids, np.arange(1, n + 1)):      # compared as read: a NaN id fails here
         _fail(atoms_path, f"timestep {ts}: atom ids must be 1..{n} in order (dump_modify sort id)")
     xyz = np.column_stack([_column(atom_frame, c, atoms_path) for c in "xyz"])
     if dim == 2 and np.any(xyz[:, 2] != 0):
@@ -260,6 +269,15 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap,
     position = (xyz - atom_frame["box_lo"])[:, :dim]
     radius = _column(atom_frame, "radius", atoms_path)
     box_lengths = np.asarray(atom_frame["box_lengths"][:dim], float)
+    # checked before the contact search, which assumes finite numbers
+    if not (np.all(np.isfinite(box_lengths)) and np.all(box_lengths > 0)
+            and np.all(np.isfinite(atom_frame["tilt"]))):
+        _fail(atoms_path, f"timestep {ts}: the box {atom_frame['box_lengths'].tolist()}, tilt "
+                          f"{atom_frame['tilt'].tolist()} is not finite and positive")
+    bad = np.flatnonzero(~np.all(np.isfinite(position), axis=1) | ~np.isfinite(radius) | ~(radius > 0))
+    if bad.size:
+        _fail(atoms_path, f"timestep {ts}: atom {int(bad[0]) + 1}: position {xyz[bad[0]].tolist()}, radius "
+                          f"{radius[bad[0]]!r}: expected finite numbers and a radius > 0")
     box_tilt = float(atom_frame["tilt"][tilt_axis])
     if not np.isclose(box_tilt, steps["tilt"][row], rtol=1e-12, atol=1e-12 * box_lengths[0]):
         _fail(atoms_path, f"timestep {ts}: box tilt {box_tilt} differs from steps table "
@@ -276,10 +294,13 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap,
     data = pair_frame["data"]
     if gap is not None:     # contacts from the positions; the pair list is not used
         data = data[:0]
-    a = data[:, 0].astype(np.int64) - 1
-    b = data[:, 1].astype(np.int64) - 1
-    if data.shape[0] and (a.min() < 0 or b.min() < 0 or a.max() >= n or b.max() >= n):
-        _fail(contacts_path, f"timestep {ts}: atom id out of range 1..{n}")
+    ids = data[:, :2]
+    bad = np.flatnonzero(~np.all((ids >= 1) & (ids <= n) & (ids == np.round(ids)), axis=1))
+    if bad.size:      # out of range, fractional or NaN: checked before the cast to integers
+        _fail(contacts_path, f"timestep {ts}: pair {int(bad[0])}: atom ids {ids[bad[0]].tolist()} "
+                             f"are not integers in 1..{n}")
+    a = ids[:, 0].astype(np.int64) - 1
+    b = ids[:, 1].astype(np.int64) - 1
     dist = data[:, 2]
     branch = -data[:, 3:3 + dim]  # LAMMPS gives x_i - x_j; branch is i -> j
     reach = radius[a] + radius[b]

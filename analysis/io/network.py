@@ -15,7 +15,7 @@ Every file is validated on read; a bad file raises :class:`NetworkFormatError`
 whose message names the file, the field and what was expected.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import h5py
 import numpy as np
@@ -393,7 +393,6 @@ def _wrap(frame, where, dim):
 
 def write_network(path, net):
     """Validate and write ``net``; the file appears only when complete."""
-    validate_network(net, str(path))
     write_network_frames(path, net.dim, net.attrs, net.frames)
 
 
@@ -418,6 +417,10 @@ def write_network_frames(path, dim, attrs, frames):
             group = h5.create_group("frames")
             previous = None
             for k, f in enumerate(frames):
+                # validated as it will be read: wrapped into the cell (a position too far
+                # from the box to wrap to the contact tolerance fails here, not on read)
+                f = replace(f)           # the caller's frame keeps its positions
+                _wrap(f, where, dim)
                 validate_frame(f, dim, f"{where}: /frames/{k}", gap)
                 if previous is not None and f.strain < previous:
                     _fail(where, f"/frames/{k}: strain {f.strain} is smaller than the previous "
@@ -437,8 +440,7 @@ def _write_frame(g, f, dim):
     g.attrs["energy"] = float(f.energy)
     for a, v in f.attrs.items():
         g.attrs[a] = v
-    g.create_dataset("position", data=wrap_positions(np.asarray(f.position, np.float64),
-                                                     f.box_lengths, f.box_tilt))
+    g.create_dataset("position", data=np.asarray(f.position, np.float64))   # wrapped above
     g.create_dataset("radius", data=np.asarray(f.radius, np.float64))
     g.create_dataset("contacts", data=np.asarray(f.contacts, np.int64).reshape(-1, 2))
     g.create_dataset("branch", data=np.asarray(f.branch, np.float64).reshape(-1, dim))
