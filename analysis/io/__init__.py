@@ -9,9 +9,9 @@ from analysis._api import lazy_api
 
 __getattr__, __dir__, __all__ = lazy_api(__name__, {
     "network": ["Frame", "Network", "NetworkFormatError", "read_network", "write_network",
-                "validate_network", "validate_frame"],
+                "iter_network", "write_network_frames", "validate_network", "validate_frame"],
     "arrays": ["network_frame", "make_network"],
-    "lammps_dump": ["import_lammps", "read_dump", "DumpFormatError"],
+    "lammps_dump": ["import_lammps", "stream_lammps", "read_dump", "iter_dump", "DumpFormatError"],
     "force_file": ["read_forces", "write_forces"],
     "rigidity_file": ["read_rigidity", "write_rigidity"],
     "backbone_file": ["read_backbone", "write_backbone"],
