@@ -16,8 +16,8 @@ Every frame is validated as a file's would be, so a bad array raises
 import numpy as np
 
 from analysis.io import checks
-from analysis.io.geometry import minimum_image, wrap_positions
-from analysis.io.neighbours import gap_contacts
+from analysis.io.geometry import cell_width, minimum_image, wrap_positions
+from analysis.io.neighbours import MAX_EXTENT, gap_contacts
 from analysis.io.network import (
     Frame,
     Network,
@@ -49,6 +49,31 @@ def _floats(value, name, where):
         raise NetworkFormatError(f"{where}: '{name}' must be numbers; got {type(value).__name__} "
                                  f"{str(value)[:40]!r}") from None
     return arr
+
+
+def check_search_input(position, radius, box_lengths, box_tilt, gap, where):
+    """The gap rule's contact search assumes a finite cell and finite particles, and a
+    cell its float32 candidates resolve: what a damaged file gives (an inf coordinate, a
+    NaN radius, a box 1e38 across) is named here, not met there."""
+    if not (np.all(np.isfinite(box_lengths)) and np.all(box_lengths > 0) and np.isfinite(box_tilt)):
+        raise NetworkFormatError(f"{where}: the box {box_lengths.tolist()}, tilt {box_tilt!r}: expected "
+                                 f"finite lengths > 0 and a finite tilt")
+    bad = np.flatnonzero(~np.all(np.isfinite(position), axis=1) | ~np.isfinite(radius) | ~(radius > 0))
+    if bad.size:
+        k = int(bad[0])
+        raise NetworkFormatError(f"{where}: particle {k}: position {position[k].tolist()}, radius "
+                                 f"{float(radius[k])!r}: expected finite numbers and a radius > 0")
+    extent = float(np.max(box_lengths)) + abs(float(box_tilt))
+    diameter = 2 * float(np.max(radius))
+    width = cell_width(box_lengths, box_tilt)
+    if diameter * (1 + gap) >= width / 2:
+        raise NetworkFormatError(f"{where}: the contact distance of the largest particles ({diameter:.6g} "
+                                 f"x (1 + gap)) is not below half the cell's width {width:.6g}: a pair "
+                                 f"could touch through two periodic images")
+    if extent > MAX_EXTENT * diameter:
+        raise NetworkFormatError(f"{where}: the box is {extent:.3g} across, {extent / diameter:.3g} particle "
+                                 f"diameters: the contact search resolves cells up to {MAX_EXTENT:.0e} "
+                                 f"diameters (float32 candidates)")
 
 
 def _number(value, name, where):
@@ -90,6 +115,7 @@ def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, br
     if contacts is None:
         if branch is not None or normal is not None or tangential is not None:
             raise NetworkFormatError(f"{where}: 'branch' or forces given without 'contacts'")
+        check_search_input(position, radius, box_lengths, box_tilt, gap, where)
         pairs, branch = gap_contacts(position, radius, box_lengths, box_tilt, gap)
     else:
         pairs = _pairs(contacts, n, where)

@@ -73,3 +73,14 @@ def wrap_positions(position, box_lengths, box_tilt):
     inside = frac[outside] - np.floor(frac[outside])
     out[outside] = inside @ H.T
     return out
+
+
+def cell_width(box_lengths, box_tilt):
+    """The smallest distance between opposite faces of the cell, its tilt first reduced to
+    [-lx/2, lx/2] (the same lattice of images).  No periodic image vector is shorter (one
+    with a nonzero k-th component crosses face pair k at least once), so a pair closer
+    than half of it has a single nearest image."""
+    lx = float(np.asarray(box_lengths, float)[0])
+    tilt = float(box_tilt) - lx * np.round(float(box_tilt) / lx)
+    inverse = np.linalg.inv(box_matrix(box_lengths, tilt))
+    return float(1.0 / np.linalg.norm(inverse, axis=1).max())

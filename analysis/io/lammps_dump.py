@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.io import checks
+from analysis.io.arrays import check_search_input
 from analysis.io.neighbours import gap_contacts
 from analysis.io.network import Frame, Network, NetworkFormatError
 
@@ -307,6 +308,7 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap,
     keep = reach - dist > overlap_min * reach
     a, b, branch = a[keep], b[keep], branch[keep]
     if gap is not None:
+        check_search_input(position, radius, box_lengths, box_tilt, gap, f"{atoms_path}: timestep {ts}")
         pairs, branch = gap_contacts(position, radius, box_lengths, box_tilt, gap)
         a, b = pairs[:, 0].copy(), pairs[:, 1].copy()
     if forces:

@@ -4,7 +4,9 @@ MDAnalysis finds the candidate pairs (its grid search handles the tilted box as 
 triclinic cell); it works in float32, so the candidates are searched with a small
 margin on the radius and the separations are recomputed in float64 by our exact
 minimum image: a near-contact gap of 1e-7 d is below float32's resolution at box
-coordinates of order 10.
+coordinates of order 10.  The margin grows with the box: float32 rounds a coordinate x
+by up to 6e-8 |x|, so at the 10^6-disc box (x ~ 1200) a separation can be off by
+~2e-4, more than the relative margin alone, and a contact would be missed.
 """
 
 import numpy as np
@@ -14,6 +16,19 @@ from analysis.io import checks
 from analysis.io.geometry import box_matrix, minimum_image
 
 PAD = 1e-4                     # relative margin on the float32 search radius
+F32_EPS = float(np.finfo(np.float32).eps)
+# the largest cell searched, in particle diameters: there the float32 rounding margin
+# (search_radius) is 0.1 diameter, ~20 % more candidates in 2D (10^6 discs: ~850 across)
+MAX_EXTENT = 2e5
+
+
+def search_radius(cutoff, extent):
+    """The float32 search radius that misses no pair closer than ``cutoff`` (float64)
+    among coordinates of magnitude up to ``extent``: each of a pair's D coordinates
+    rounds by up to eps/2 |x|, so the separation moves by at most sqrt(D) eps extent
+    (< 2 eps extent); twice that, plus the relative margin for MDAnalysis's own float32
+    arithmetic."""
+    return cutoff * (1 + PAD) + 4 * F32_EPS * extent
 
 
 def _mda_box(box_lengths, box_tilt, cutoff):
@@ -48,7 +63,8 @@ def pair_vectors(position, box_lengths, box_tilt, cutoff):
         return np.zeros((0, 2), np.int64), np.zeros((0, dim))
     pos3 = pos if dim == 3 else np.column_stack([pos, np.zeros(n)])
     wrapped = _wrap(pos3, box_lengths, box_tilt, dim)
-    pairs = self_capped_distance(wrapped.astype(np.float32), cutoff * (1 + PAD),
+    extent = float(np.abs(wrapped).max()) + float(np.max(box_lengths)) + abs(float(box_tilt))
+    pairs = self_capped_distance(wrapped.astype(np.float32), search_radius(cutoff, extent),
                                  box=_mda_box(box_lengths, box_tilt, cutoff),
                                  return_distances=False)
     pairs = np.sort(np.asarray(pairs, np.int64).reshape(-1, 2), axis=1)

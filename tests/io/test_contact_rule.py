@@ -8,6 +8,7 @@ import pytest
 from analysis.forces.balance import ForceBalance, random_guess
 from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
 from analysis.io.geometry import box_matrix, minimum_image
+from analysis.io.arrays import network_frame
 from analysis.io.neighbours import gap_contacts
 from analysis.io.network import (
     Frame,
@@ -85,6 +86,29 @@ def test_gap_rule_equals_all_pairs_and_is_nested_in_h_c(dim):
         previous = got
         np.testing.assert_allclose(np.linalg.norm(branch, axis=1),
                                    [d[np.flatnonzero((a == i) & (b == j))[0]] for i, j in contacts])
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("L", [1200.0, 4000.0])
+def test_gap_rule_finds_the_pairs_float32_rounding_would_push_out_in_a_large_box(dim, L):
+    """The candidate search runs in float32.  At coordinates ~L a separation rounds by up
+    to ~1e-7 L (1.2e-4 at the 10^6-disc box, L ~ 1200: more than a fixed 1e-4 margin).
+    Among many pairs within the gap near the far corner, the ones float32 moves furthest
+    out must still be contacts, and the ones just beyond the gap must not."""
+    rng = np.random.default_rng(3)
+    n, R, h = 200_000, 0.5, 1e-5
+    a = L - 10 + 9 * rng.random((n, dim))
+    u = rng.normal(size=(n, dim))
+    u /= np.linalg.norm(u, axis=1)[:, None]
+    for s, is_contact in ((2 * R * (1 + 0.5 * h), True), (2 * R * (1 + 2 * h), False)):
+        b = a + s * u
+        moved = np.linalg.norm(a.astype(np.float32).astype(float) - b.astype(np.float32).astype(float), axis=1)
+        for k in np.argsort(moved)[-5:]:                     # the pairs rounding moves furthest out
+            pos = np.array([a[k], b[k], np.full(dim, 10.0)])
+            contacts, branch = gap_contacts(pos, np.full(3, R), np.full(dim, L), 0.3 * L, h)
+            assert (contacts.tolist() == [[0, 1]]) == is_contact, (s, moved[k] - s)
+            if is_contact:
+                np.testing.assert_allclose(np.linalg.norm(branch[0]), s, rtol=1e-12)
 
 
 def test_gap_rule_rejects_a_negative_gap():
@@ -269,3 +293,22 @@ def test_gap_rule_on_lammps_dumps_agrees_with_the_pair_list(tmp_path, lammps_run
         r = run_cli("import-lammps", *args, *bad, "-o", out)
         assert r.returncode == 2 and r.stderr.count("\n") == 1 and "gap" in r.stderr
         assert not out.exists()
+
+
+def test_gap_rule_refuses_what_the_contact_search_cannot_resolve():
+    """A cell narrower than twice the contact distance (a pair could touch through two
+    images), a non-finite or non-positive radius or position, and a cell beyond float32's
+    resolution are each named by network_frame, not met inside the search."""
+    two = np.array([[0.5, 1.0], [1.49, 1.0]])
+    frame = network_frame(two, 0.5, [2.1, 2.1], gap=1e-5)           # 2.1 / 2 > 1 + 1e-5
+    assert frame.contacts.tolist() == [[0, 1]]
+    cases = {
+        "half the cell's width": (two, 0.5, [1.99, 5.0], 0.0),
+        "radius > 0": (two, [0.5, np.nan], [5.0, 5.0], 0.0),
+        "finite numbers": (np.array([[0.5, 1.0], [np.inf, 1.0]]), 0.5, [5.0, 5.0], 0.0),
+        "finite lengths": (two, 0.5, [5.0, np.inf], 0.0),
+        "float32": (two, 0.5, [5.0, 2.1e5], 0.0),
+    }
+    for message, (pos, radius, box, tilt) in cases.items():
+        with pytest.raises(NetworkFormatError, match=message):
+            network_frame(pos, radius, box, tilt, gap=1e-5)

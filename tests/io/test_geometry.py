@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from analysis.io.geometry import box_matrix, image_shift, minimum_image
+from analysis.io.geometry import box_matrix, cell_width, image_shift, minimum_image
 from tests.conftest import two_disc_frame
 
 
@@ -41,3 +41,25 @@ def test_minimum_image_is_shortest_of_all_images(dim):
         np.testing.assert_allclose(np.linalg.norm(got, axis=1), best, rtol=1e-12)
         n = image_shift(got, delta, L, tilt)
         np.testing.assert_allclose(n, np.round(n), atol=1e-9)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_cell_width_is_the_narrowest_face_distance_and_no_image_is_shorter(dim):
+    """cell_width bounds every periodic image vector from below (so a pair closer than
+    half of it has one nearest image), is the same for tilts one box length apart (the
+    same lattice), and in 2D equals the slanted faces' distance lx ly / sqrt(ly^2 + t^2)
+    or ly, whichever is smaller."""
+    rng = np.random.default_rng(11)
+    for _ in range(30):
+        L = rng.uniform(2, 9, dim)
+        tilt = rng.uniform(-2, 2) * L[0]
+        width = cell_width(L, tilt)
+        assert width == pytest.approx(cell_width(L, tilt + L[0]), rel=1e-12)
+        H = box_matrix(L, tilt)
+        shifts = np.array(np.meshgrid(*[np.arange(-6, 7)] * dim)).reshape(dim, -1).T
+        shifts = shifts[np.any(shifts != 0, axis=1)]
+        assert np.linalg.norm(shifts @ H.T, axis=1).min() >= width * (1 - 1e-12)
+        if dim == 2:
+            t = tilt - L[0] * np.round(tilt / L[0])
+            expected = min(L[1], L[0] * L[1] / np.hypot(L[1], t))
+            assert width == pytest.approx(expected, rel=1e-12)
