@@ -513,3 +513,89 @@ def test_a_mutated_lammps_dump_is_refused_in_one_line_or_imported(tmp_path_facto
         assert read_network(out).frames
         return
     _check_refused(code, lines, before, folder)
+
+
+def _gsd_mutations():
+    """(name, bytes -> bytes) damage to a binary file: cut short, bytes overwritten
+    (a sector gone bad), a block zeroed."""
+    def cut(frac):
+        return lambda b: b[: int(len(b) * frac)]
+
+    def overwrite(frac, value):
+        def fn(b):
+            k = int(len(b) * frac)
+            return b[:k] + bytes([value]) * 8 + b[k + 8:]
+        return fn
+
+    return st.one_of(
+        st.builds(lambda f: ("truncate", cut(f)), st.floats(0.0, 0.999)),
+        st.builds(lambda f, v: (f"overwrite {v:#x}", overwrite(f, v)), st.floats(0.0, 0.999),
+                  st.sampled_from([0x00, 0xff, 0x7f])),
+    )
+
+
+@pytest.fixture(scope="module")
+def foreign_files(tmp_path_factory):
+    """Files other codes write, from one real run: LAMMPS write_data (init.data), a LAMMPS
+    dump of its first frames read as a foreign dump, and the last frame as HOOMD GSD."""
+    import gsd.hoomd
+
+    from tests.conftest import aqs_run
+    folder = aqs_run(tmp_path_factory.mktemp("foreign"), 2, 60, 0.84, 1, gamma_max=0.1)
+    dump = (folder / "atoms.dump").read_text()
+    frames = dump.split("ITEM: TIMESTEP")[1:4]
+    net = read_network(import_network_for_gsd(folder))
+    last = net.frames[-1]
+    f = gsd.hoomd.Frame()
+    f.particles.N = last.n_particles
+    lx, ly = last.box_lengths
+    # HOOMD's box is centred on 0 and its tilt is a fraction of the height
+    f.particles.position = np.column_stack([last.position - [lx / 2, ly / 2], np.zeros(last.n_particles)])
+    f.particles.diameter = 2 * last.radius
+    f.configuration.box = [lx, ly, 1.0, last.box_tilt / ly, 0.0, 0.0]
+    f.configuration.dimensions = 2
+    with gsd.hoomd.open(str(folder / "last.gsd"), "w") as traj:
+        traj.append(f)
+    return _Files({"init.data": (folder / "init.data").read_bytes(),
+                   "atoms.lammpstrj": ("ITEM: TIMESTEP" + "ITEM: TIMESTEP".join(frames)).encode(),
+                   "last.gsd": (folder / "last.gsd").read_bytes()})
+
+
+class _Files(dict):
+    """File contents by name; a short repr, so that a failing case's report is readable."""
+    def __repr__(self):
+        return f"<files {', '.join(self)}>"
+
+
+def import_network_for_gsd(folder):
+    out = folder / "net.h5"
+    code, lines = run("import-lammps", folder / "atoms.dump", folder / "contacts.dump", "--dim", "2", "-o", out)
+    assert code == 0, lines
+    return out
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data(), name=st.sampled_from(["init.data", "atoms.lammpstrj", "last.gsd"]))
+def test_a_mutated_foreign_file_is_refused_in_one_line_or_imported(tmp_path_factory, foreign_files, data, name):
+    """`import` reads other codes' files through MDAnalysis and gsd: whatever the damage
+    (text: truncated, lines deleted, duplicated, garbled, bad tokens, bytes that are not
+    text; GSD: truncated, bytes overwritten), it gives a valid network file or is refused
+    with exit 2 and one line naming the file, the input unchanged and nothing left behind."""
+    if name.endswith(".gsd"):
+        label, edit = data.draw(_gsd_mutations(), label="mutation")
+        raw = edit(foreign_files[name])
+    else:
+        label, edit = data.draw(_dump_mutations(), label="mutation")
+        raw = edit(foreign_files[name].decode()).encode("utf-8", "surrogateescape")
+    folder = tmp_path_factory.mktemp("foreign_case")
+    (folder / name).write_bytes(raw)
+    before = _snapshot(folder)
+    out = folder / "net.h5"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")        # a warning would be a second line on stderr
+        code, lines = run("import", folder / name, "-o", out)
+    if code == 0:
+        assert read_network(out).frames
+        return
+    _check_refused(code, lines, before, folder)
+    assert str(folder / name) in lines[0] or name in lines[0], lines[0]

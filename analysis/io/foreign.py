@@ -122,8 +122,24 @@ def _universe(path, fmt, atom_style):
             warnings.simplefilter("ignore")
             return mda.Universe(str(path), format=fmt, topology_format=fmt, **kwargs)
     except Exception as err:   # MDAnalysis raises many types for an unreadable file
-        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
-        _fail(path, f"not a {fmt} file MDAnalysis can read ({first[:200]})")
+        _fail(path, f"not a {fmt} file MDAnalysis can read ({_first_line(err)})")
+
+
+def _first_line(err):
+    text = str(err).strip()
+    return (text.splitlines()[0] if text else type(err).__name__)[:200]
+
+
+def _read_frame(u, k, path, fmt):
+    """Frame k of the trajectory: MDAnalysis reads a frame when asked for it, so damage
+    past the first frame is met here."""
+    import warnings
+    try:
+        with warnings.catch_warnings():      # "no dt information": strains are set by us
+            warnings.simplefilter("ignore")
+            return u.trajectory[k]
+    except Exception as err:   # as in _universe: many types
+        _fail(path, f"frame {k} is not a {fmt} frame MDAnalysis can read ({_first_line(err)})")
 
 
 def gsd_box(path, index):
@@ -229,11 +245,8 @@ def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=
         _fail(path, f"--radius-column reads a LAMMPS dump's column; this is a {fmt} file")
     r = _radii(u, radius, path, atom_style if fmt == "DATA" else None) if per_frame is None else None
     out = []
-    import warnings
     for k in indices:
-        with warnings.catch_warnings():      # "no dt information": strains are set below
-            warnings.simplefilter("ignore")
-            ts = u.trajectory[k]
+        ts = _read_frame(u, k, path, fmt)
         where = f"{path}: frame {k}"
         if fmt == "GSD":
             lengths, tilts, file_dim = gsd_box(path, k)
@@ -246,7 +259,8 @@ def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=
                 raise NetworkFormatError(f"{where}: {err}: not a sheared cell of this package "
                                          f"(docs/file_format.md)") from None
             file_dim = None
-        position = np.asarray(ts.positions, float)
+        with np.errstate(invalid="ignore", over="ignore"):   # a NaN is named by network_frame
+            position = np.asarray(ts.positions, float)
         d = dim or file_dim or (2 if np.ptp(position[:, 2]) == 0 else 3)
         box_lengths, tilt = sheared_cell(lengths, tilts, d, where)
         height = box_lengths[-1]
