@@ -339,10 +339,16 @@ def ensemble_claims(table, dim, paper_phi):
     out = []
     low = rows[0]
     n = int(float(low["n_frames"]))
-    est = Estimate(float(low["alpha_mean"]), float(low["alpha_std"]) / math.sqrt(max(n, 1)), n)
+    # the claim is that a jammed solution space shrinks towards the limit: where no frame
+    # jams, alpha = 0 only because F = 0 is the one balance (the baseline has no forces),
+    # so no configuration tests it
+    jammed = np.isfinite(float(low["alpha_random_baseline"]))
+    est = Estimate(float(low["alpha_mean"]), float(low["alpha_std"]) / math.sqrt(max(n, 1)), n if jammed else 0, n)
     out.append(_claim("alpha_mean", "Fig. 3(a)", f"alpha_mean (deg) at the lowest phi = {float(low['phi']):g}, {dim}D",
                       0.0, est, value_verdict(est, 0.0), "value",
-                      "n: steady-state frames (configurations) pooled over seeds"))
+                      "n: steady-state frames (configurations) pooled over seeds" if jammed else
+                      "no frame jammed: alpha = 0 because F = 0 is the only balance, which does not "
+                      "test a jammed solution space shrinking"))
     top = [r for r in rows if abs(float(r["phi"]) - 0.627) < 1e-9]
     if top:
         r = top[0]

@@ -15,6 +15,7 @@ from analysis.observables.claims import (
     Estimate,
     Run,
     jamming_claims,
+    ensemble_claims,
     limit_claim,
     marginal_claims,
     order_verdict,
@@ -119,3 +120,15 @@ def test_a_z_window_is_judged_on_its_solved_frames():
                                 _z_window(4.0, 4.3, 112, 7), _z_window(5.0, math.inf, 722, 2)], [], 2000)
     assert [r.verdict for r in rows] == [UNDECIDED, DIFFERS, AGREES, UNDECIDED]
     assert "1 of 215 frames with forces" in rows[0].note
+
+
+def test_alpha_mean_of_frames_that_never_jam_decides_nothing():
+    """alpha_mean = 0 where only F = 0 balances: the claim is that a jammed solution space
+    shrinks towards the limit, which such frames do not test."""
+    def row(baseline):
+        return {"phi": 0.79, "alpha_mean": 0.0, "alpha_std": 0.0, "n_frames": 6,
+                "alpha_random_baseline": baseline}
+    unjammed = ensemble_claims([row(math.nan)], 2, 0.79)[0]
+    jammed = ensemble_claims([row(40.0)], 2, 0.79)[0]
+    assert unjammed.verdict == UNDECIDED and "no frame jammed" in unjammed.note
+    assert jammed.verdict == AGREES
