@@ -22,6 +22,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/protocol.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/contacts.smk"
 
 
 rule all:

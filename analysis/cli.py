@@ -273,6 +273,32 @@ def cmd_series(args):
     print(f"{args.output}: {len(z)} frames, Z (rattlers removed) {z.min():.4g} .. {z.max():.4g}")
 
 
+def cmd_contact_scan(args):
+    from analysis.io.network import iter_network, read_strains
+    from analysis.observables.contact_scan import SCAN_GAPS, column_name, contact_scan
+
+    check_inputs(args.network)
+    check_outputs([args.output], [args.network])
+    read_strains(args.network)                      # the root and the strain order first
+    gaps = args.gaps or list(SCAN_GAPS)
+    scan = contact_scan(iter_network(args.network), gaps)
+    scan.write_csv(args.output)
+    lo, hi = scan[column_name(gaps[0])], scan[column_name(gaps[-1])]
+    print(f"{args.output}: {len(lo)} frames, {len(gaps)} gaps; last frame Z_all "
+          f"{lo[-1]:.4g} (h = {gaps[0]:g}) .. {hi[-1]:.4g} (h = {gaps[-1]:g})")
+
+
+def _gap_list(text):
+    """'0,1e-5,3e-4' -> sorted distinct gaps, each a finite number >= 0."""
+    parts = [p.strip() for p in text.split(",")]
+    if not parts or any(not p for p in parts):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected comma-separated gaps, e.g. 0,1e-5,3e-4")
+    gaps = [_option(checks.gap)(p) for p in parts]
+    if len(set(gaps)) != len(gaps):
+        raise argparse.ArgumentTypeError(f"{text!r}: a gap is given twice")
+    return sorted(gaps)
+
+
 def _parse_frames(text, n_frames, where):
     """'all' | 'last' | 'every:K' (0, K, 2K, ... and the last) | 'K,K,...' (negative K
     counts from the end) -> sorted indices."""
@@ -629,6 +655,14 @@ def build_parser():
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True)
     s.set_defaults(func=cmd_series)
+    s = sub.add_parser("contact-scan", help="Z_all per frame at each contact gap h, from the "
+                                            "stored positions -> CSV")
+    s.add_argument("network")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--gaps", type=_gap_list, default=None, metavar="H,H,...",
+                   help="relative gaps h (contact when |r_ij| < (R_i + R_j)(1 + h)); default the "
+                        "grid SCAN_GAPS: 0 and 1, 2, 3, 5 x 10^k, k = -6..-3, and 1e-2")
+    s.set_defaults(func=cmd_contact_scan)
     s = sub.add_parser("forces", help="force and torque balance solutions (BCM) -> HDF5")
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")

@@ -45,7 +45,7 @@ EXPONENT = {"init": 1.0, "aqs": 1.04, "import": 1.0, "series": 1.0, "forces_muin
 # Snakemake rule -> its benchmark name (wildcards filled per job)
 STAGE = {"lammps_init": "init", "lammps_aqs": "aqs", "import_network": "import",
          "import_network_transient": "import",
-         "strain_series": "series", "forces": "forces_mu{mu}", "forces_ensemble": "ensemble",
+         "strain_series": "series", "contact_scan": "contact_scan", "forces": "forces_mu{mu}", "forces_ensemble": "ensemble",
          "forces_method": "forces_{method}", "rigidity": "rigidity", "backbone": "backbone_mu{mu}",
          "lammps_dem": "dem", "lammps_dem_shear": "dem_shear"}
 

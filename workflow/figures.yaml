@@ -88,3 +88,13 @@ claims:
   systems: [3d, 2d]
   needs: [forces, claims]
   shows: the paper's claims against the runs (claims.csv, claims.md)
+contact_scan:
+  systems: [3d, 2d]
+  needs: []
+  shows: steady and along-strain Z_all against the contact gap h (rebuilt from positions), the
+    gap distribution dZ/dlog h
+contact_calibration:
+  once: true
+  systems: [3d]
+  needs: []
+  shows: the contact gap h_c* by the pre-registered rule (docs/claims.md), contact_calibration.md/.csv

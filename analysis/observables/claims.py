@@ -51,6 +51,7 @@ PAPER = {
     "gamma_J_061": (0.088, "S5: Z = 4 = D + 1 at gamma = 0.088, phi = 0.61"),
     "s5_points": ((0.055, 3.0), (0.088, 4.0), (0.101, 4.3), (0.175, 5.0)),  # (gamma, Z) at 0.61
     "s5_steady_z": 5.175,
+    "fig5c_z": ((0.082, 2.928), "Fig. 5(c): Z = 2.928 at phi = 0.82, gamma = 0.082 (2D)"),
     "alpha_random_baseline": (41.4, "Fig. 3(a): two random vectors in the first quadrant"),
     "z_c_rigid": (2.89, "main text: system-size analysis, rigid percolation"),
     "z_c_stressed": (3.0, "main text: system-size analysis, rigid + stress percolation"),
@@ -183,11 +184,17 @@ class SteadyState:
     steady: bool
 
 
+def steady_window(strain, fraction=STEADY_FRACTION):
+    """The frames of the last ``fraction`` of the strain: the steady-state window."""
+    strain = np.asarray(strain, float)
+    return strain >= strain[-1] * (1.0 - fraction) - 1e-12
+
+
 def steady_state(runs, column="z_all", fraction=STEADY_FRACTION):
     """Is Z flat over the last ``fraction`` of the strain of these runs (one density)?"""
     n = min(len(r.series["strain"]) for r in runs)
     strain = np.asarray(runs[0].series["strain"][:n], float)
-    window = strain >= strain[-1] * (1.0 - fraction) - 1e-12
+    window = steady_window(strain, fraction)
     z = np.array([np.asarray(r.series[column][:n], float) for r in runs])
     per_seed = Estimate.of(z[:, window].mean(axis=1))
     x = strain[window]

@@ -265,6 +265,22 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
         sizes = list(csv.DictReader(fh))
     assert {(row["N"], row["kind"]) for row in sizes} == {(N, k) for N in ("32", "64") for k in ("rigid", "rigid + stress")}
     assert {int(row["configurations"]) for row in sizes if row["N"] == "32"} == {2}
+    # the contact scan: at h = 0 its count from positions is the scene's overlap rule,
+    # which reads LAMMPS's own pair list (two independent contact searches)
+    from analysis.io.table import read_table
+    from analysis.observables.contact_scan import SCAN_GAPS, calibrate_gap, column_name
+    scans = sorted((workdir / "results/test_claims/3d/N64/phi0.610").glob("seed*/contact_scan.csv"))
+    assert len(scans) == 3
+    for path in scans + sorted((workdir / "results/test_claims/2d/N64").glob("phi*/seed*/contact_scan.csv")):
+        scan, series = read_table(path), read_table(path.with_name("series.csv"))
+        np.testing.assert_array_equal(scan[column_name(0.0)], series["z_all"])
+        z = np.array([scan[column_name(h)] for h in SCAN_GAPS])
+        assert np.all(np.diff(z, axis=0) >= 0)
+    with open(out / "contact_calibration.csv") as fh:
+        cal = {row["seed"]: float(row["h_s"]) for row in csv.DictReader(fh)}
+    again = calibrate_gap([read_table(p) for p in scans], 5.175)
+    assert [cal[s] for s in ("1", "2", "3")] == pytest.approx(list(again.per_seed), nan_ok=True)
+    assert (out / "contact_scan_3d.png").is_file() and (out / "contact_scan_2d.png").is_file()
 
 
 def test_accuracy_sweep_end_to_end_shows_failed_settings(workdir):

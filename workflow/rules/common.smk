@@ -433,6 +433,11 @@ def scene_targets():
         if fig == "claims":          # one table for the whole scene (3D and 2D runs)
             targets += [f"results/{SCENE}/figures/claims.csv", f"results/{SCENE}/figures/claims.md"]
             continue
+        if fig == "contact_calibration":  # one calibration for the scene (3D runs)
+            if "3d" not in SYSTEMS:
+                raise ValueError(f"scene {SCENE}: the contact_calibration figure needs a 3d system")
+            targets += [f"results/{SCENE}/figures/contact_calibration.md"]
+            continue
         if fig == "protocol":        # one figure for the whole study (3D and 2D runs)
             if "inf" not in scene_mus() or "1" not in scene_mus():
                 raise ValueError(f"scene {SCENE}: the protocol figure needs mu = inf and 1 in forces.mu")
