@@ -98,3 +98,9 @@ contact_calibration:
   systems: [3d]
   needs: []
   shows: the contact gap h_c* by the pre-registered rule (docs/claims.md), contact_calibration.md/.csv
+contact_scales:
+  once: true
+  systems: [3d, 2d]
+  needs: [forces]
+  shows: the DEM contacts' overlap under load and the force share of near contacts (gap in
+    (1e-5, h_c]), contact_scales.md/.csv

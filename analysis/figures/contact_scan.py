@@ -114,3 +114,52 @@ def calibration_report(tables, seeds, target, dim, N, phi, md, csv):
         with open(tmp, "w") as fh:
             fh.write("\n".join(lines) + "\n")
     return cal
+
+
+SCALE_COLUMNS = ("kind", "dim", "N", "phi", "seed", "n_frames", "n_contacts", "value", "p10", "p90", "note")
+
+
+def contact_scales_report(dem, forces, low, high, md, csv):
+    """The physical scales of the contact rule (analysis.observables.contact_scales).
+
+    ``dem``: (dim, N, phi, seed, DEM network path); ``forces``: (dim, N, phi, seed, network
+    path, mu = inf force path) of the runs with force balance.  ``(low, high]``: the band of
+    near-contact gaps (1e-5 and the scene's h_c)."""
+    from analysis.io.force_file import read_forces
+    from analysis.io.network import iter_network, read_strains
+    from analysis.observables.contact_scales import near_contact_load, overlap_scale
+
+    rows = []
+    for dim, N, phi, seed, path in dem:
+        _, _, strains = read_strains(path)
+        last = next(iter_network(path, [len(strains) - 1]))
+        s = overlap_scale(last)
+        rows.append(["dem_overlap", dim, N, phi, seed, 1, s.n_contacts, s.median, s.p10, s.p90,
+                     f"delta / (R_i + R_j) of the DEM contacts, last frame; mean {s.mean:.3g}"])
+    for dim, N, phi, seed, net, path in forces:
+        solved = [ff for ff in read_forces(path).frames if ff.status == "solved"]
+        if not solved:
+            rows.append(["near_contacts", dim, N, phi, seed, 0, 0, np.nan, np.nan, np.nan, "no solved frame"])
+            continue
+        frames = iter_network(net, [ff.network_frame for ff in solved])
+        loads = [near_contact_load(f, ff.normal[0], ff.scale[0], low, high) for f, ff in zip(frames, solved)]
+        near = np.array([x.n_near for x in loads], float)
+        loaded = np.array([x.n_near_loaded for x in loads], float)
+        share = np.array([x.force_share for x in loads], float)
+        rows.append(["near_contacts", dim, N, phi, seed, len(loads), int(np.mean([x.n_contacts for x in loads])),
+                     float(np.nanmean(share)), float(np.nanpercentile(share, 10)), float(np.nanpercentile(share, 90)),
+                     f"gap in ({low:g}, {high:g}]: {near.mean():.1f} contacts per frame, "
+                     f"{loaded.sum() / max(near.sum(), 1):.1%} of them load-bearing (solution 1, mu = inf)"])
+    write_rows(csv, SCALE_COLUMNS, rows)
+    lines = [f"# Physical scales of the contact rule (near band ({low:g}, {high:g}])", "",
+             "DEM overlap: delta / (R_i + R_j) of the DEM validation's contacts under their own load "
+             "(median, 10th and 90th percentile). Near contacts: the share of the total normal force "
+             "carried by contacts whose gap lies in the band, mean over the solved frames (10th and 90th "
+             "percentile over frames).", "",
+             "| kind | system | phi | seed | frames | contacts | value | p10 | p90 | note |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r[0]} | {r[1]}D N = {r[2]} | {r[3]:g} | {r[4]} | {r[5]} | {r[6]} | {r[7]:.3g} | {r[8]:.3g} | "
+              f"{r[9]:.3g} | {r[10]} |" for r in rows]
+    with atomic_path(md) as tmp:
+        with open(tmp, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+    return rows

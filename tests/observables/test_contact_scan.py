@@ -140,3 +140,33 @@ def test_local_exponent_of_a_power_law_and_a_plateau():
     np.testing.assert_allclose(slope, 0.4, rtol=1e-9)
     mid, slope = local_exponent(gaps, np.array([2.0, 3.0, 3.0, 3.0]), 2.0)
     np.testing.assert_allclose(slope, 0.0, atol=1e-12)
+
+
+def test_overlap_scale_of_a_compressed_lattice():
+    """Triangular discs of radius 0.51 at spacing 1 overlap by 1 - 1/1.02 of the contact
+    distance, every one of the 6N/2 contacts."""
+    from analysis.observables.contact_scales import overlap_scale
+    f = triangular_lattice(radius=0.51)
+    s = overlap_scale(f)
+    assert s.n_contacts == 3 * f.n_particles
+    for v in (s.median, s.p10, s.p90, s.mean):
+        assert v == pytest.approx(1 - 1 / 1.02, rel=1e-9)
+
+
+def test_near_contact_load_counts_the_band_and_its_share_of_the_force():
+    """A random packing's contacts up to gap 3e-3 with random forces (a third of them 0):
+    the band (1e-5, 1e-3], its load-bearing contacts and its share of sum f_n."""
+    from analysis.forces.ensemble import LOAD_BEARING
+    from analysis.observables.contact_scales import near_contact_load, relative_contact_gaps
+    rng = np.random.default_rng(3)
+    f = _random_packing(2, 200, 5, 0.2)
+    frame = network_frame(f.position, f.radius, f.box_lengths, f.box_tilt, gap=3e-3)
+    h = relative_contact_gaps(frame)
+    assert np.all(h < 3e-3) and h.size > 10
+    normal = rng.uniform(0, 1, h.size)
+    normal[::3] = 0.0                                        # some contacts carry nothing
+    band = (h > 1e-5) & (h <= 1e-3)
+    x = near_contact_load(frame, normal, 1.0, 1e-5, 1e-3)
+    assert x.n_contacts == h.size and x.n_near == band.sum()
+    assert x.n_near_loaded == np.sum(band & (normal > LOAD_BEARING))
+    assert x.force_share == pytest.approx(normal[band].sum() / normal.sum())

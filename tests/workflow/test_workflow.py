@@ -267,7 +267,6 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
     assert {int(row["configurations"]) for row in sizes if row["N"] == "32"} == {2}
     # the contact scan: at h = 0 its count from positions is the scene's overlap rule,
     # which reads LAMMPS's own pair list (two independent contact searches)
-    from analysis.io.table import read_table
     from analysis.observables.contact_scan import SCAN_GAPS, calibrate_gap, column_name
     scans = sorted((workdir / "results/test_claims/3d/N64/phi0.610").glob("seed*/contact_scan.csv"))
     assert len(scans) == 3

@@ -53,8 +53,6 @@ rule figure_claims:
         md="results/{scene}/figures/claims.md",
     log:
         "results/{scene}/logs/figure_claims.log",
-    wildcard_constraints:
-        scene=r"[A-Za-z0-9_-]+",
     params:
         runs=_claims_runs,
         mus=lambda w: scene_mus(),

@@ -433,6 +433,9 @@ def scene_targets():
         if fig == "claims":          # one table for the whole scene (3D and 2D runs)
             targets += [f"results/{SCENE}/figures/claims.csv", f"results/{SCENE}/figures/claims.md"]
             continue
+        if fig == "contact_scales":  # one table for the scene
+            targets += [f"results/{SCENE}/figures/contact_scales.md"]
+            continue
         if fig == "contact_calibration":  # one calibration for the scene (3D runs)
             if "3d" not in SYSTEMS:
                 raise ValueError(f"scene {SCENE}: the contact_calibration figure needs a 3d system")

@@ -64,3 +64,39 @@ rule figure_contact_calibration:
         phi=lambda w: float(_calibration_runs(w)[0][1]),
     script:
         "../scripts/figure_contact_calibration.py"
+
+
+def _scales_inputs(w):
+    """The DEM networks (of the AQS run the scene shares: a contacts variant does not
+    rerun DEM) and each forces run's network and mu = inf force file."""
+    dem = []
+    if "dem" in config["figures"]:
+        aqs_scene = upstream(w.scene, "aqs")
+        dem = [(int(d[0]), N, float(p), seed, RUN.format(scene=aqs_scene, dim=d, N=N, phi=p, seed=seed)
+                + "/dem/network.h5") for d in SYSTEMS for N, p, seed in runs(d, "dem")]
+    forces = []
+    for d in SYSTEMS:
+        if "inf" not in scene_mus(d):
+            continue
+        for N, p, seed in runs(d, "forces"):
+            run = RUN.format(scene=w.scene, dim=d, N=N, phi=p, seed=seed)
+            forces.append((int(d[0]), N, float(p), seed, run + "/network.h5", run + "/forces_muinf.h5"))
+    return dem, forces
+
+
+rule figure_contact_scales:
+    input:
+        dem=lambda w: [x[-1] for x in _scales_inputs(w)[0]],
+        networks=lambda w: [x[4] for x in _scales_inputs(w)[1]],
+        forces=lambda w: [x[5] for x in _scales_inputs(w)[1]],
+    output:
+        md="results/{scene}/figures/contact_scales.md",
+        csv="results/{scene}/figures/contact_scales.csv",
+    log:
+        "results/{scene}/logs/figure_contact_scales.log",
+    params:
+        dem=lambda w: _scales_inputs(w)[0],
+        forces=lambda w: _scales_inputs(w)[1],
+        band=lambda w: (1e-5, float(stage_settings(w.scene, "contacts").get("gap") or 0.0)),
+    script:
+        "../scripts/figure_contact_scales.py"

@@ -8,9 +8,11 @@ rule lammps_dem:
         template="lammps_inputs/dem.lmp",
         contacts_model="lammps_inputs/dem_contacts.lmp",
         row="lammps_inputs/dem_row.lmp",
-        data=RUN + "/init.data",
-        atoms=RUN + "/aqs/atoms.dump",
-        steps=RUN + "/aqs/steps.txt",
+        # a run variant's DEM starts from the AQS run it shares (a contacts or forces
+        # variant reads its scene's AQS run)
+        data=lambda w: variant_run(w, "init") + "/init.data",
+        atoms=lambda w: variant_run(w, "aqs") + "/aqs/atoms.dump",
+        steps=lambda w: variant_run(w, "aqs") + "/aqs/steps.txt",
     output:
         atoms=RUN + "/dem/atoms.dump",
         contacts=RUN + "/dem/contacts.dump",

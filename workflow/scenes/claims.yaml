@@ -10,7 +10,8 @@
 scene: claims
 description: The paper's claims decided where one sitting on 2 cores can - 3D N=2000 (3 seeds) and N=256 (4 seeds) at phi 0.55, 0.58, 0.61, 2D N=2000 (4 seeds) at phi 0.79, 0.81, 0.82, and the claims table.
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
-          anisotropy, stress_correlation, percolation, dem, claims, contact_scan, contact_calibration]
+          anisotropy, stress_correlation, percolation, dem, claims, contact_scan, contact_calibration,
+          contact_scales]
 systems:
   3d:
     N: 2000                 # the paper's large 3D size

@@ -3,7 +3,7 @@
 scene: test_claims
 description: Tiny claims-table check (3D N=64 and a further size N=32, 2D N=64 and N=32 (percolation only), 3 seeds, 13 strain steps).
 figures: [ensemble, force_distributions, stress_correlation, percolation, finite_size, dem, claims,
-          contact_scan, contact_calibration]
+          contact_scan, contact_calibration, contact_scales]
 systems:
   3d:
     N: 64
