@@ -64,10 +64,12 @@ rule forces_dem:
         " --frames last > {log} 2>&1"
 
 
+# The DEM chain depends on no contacts or forces key: a variant of those reads the DEM
+# runs of the AQS run it shares (upstream(scene, "aqs")) instead of running them again.
 rule figure_dem:
     input:
-        networks=lambda w: run_files(w.dim, "dem/network.h5", w.scene, "dem"),
-        forces=lambda w: run_files(w.dim, "dem/forces.h5", w.scene, "dem"),
+        networks=lambda w: run_files(w.dim, "dem/network.h5", upstream(w.scene, "aqs"), "dem"),
+        forces=lambda w: run_files(w.dim, "dem/forces.h5", upstream(w.scene, "aqs"), "dem"),
     output:
         png=fig_report("dem"),
         csv="results/{scene}/figures/dem_{dim}.csv",
