@@ -288,6 +288,30 @@ def cmd_contact_scan(args):
           f"{lo[-1]:.4g} (h = {gaps[0]:g}) .. {hi[-1]:.4g} (h = {gaps[-1]:g})")
 
 
+def cmd_claims_compare(args):
+    from analysis.io.atomic import atomic_path
+    from analysis.observables.claims_compare import compare, markdown, read_claims_markdown
+
+    check_inputs(args.before, args.after)
+    check_outputs([args.output], [args.before, args.after])
+    tables = []
+    for path in (args.before, args.after):
+        try:
+            rows = read_claims_markdown(Path(path).read_text())
+        except (UnicodeDecodeError, ValueError) as err:
+            raise OptionError("table", str(path), "a claims table (claims.md)", f"{path}: {err}") from None
+        if not rows:
+            raise OptionError("table", str(path), "a claims table (claims.md)",
+                              f"{path}: no claims-table row (| source | claim | paper | ours | verdict | note |)")
+        tables.append(rows)
+    result = compare(*tables)
+    with atomic_path(args.output) as tmp:
+        Path(tmp).write_text(markdown(result, *args.labels))
+    print(f"{args.output}: {len(result.claims)} distinct claims; differs -> agrees "
+          f"{result.count('differs', 'agrees')}, agrees -> differs {result.count('agrees', 'differs')}; "
+          f"{'adopt' if result.adopt else 'keep'} by the pre-registered rule")
+
+
 def _gap_list(text):
     """'0,1e-5,3e-4' -> sorted distinct gaps, each a finite number >= 0."""
     parts = [p.strip() for p in text.split(",")]
@@ -663,6 +687,14 @@ def build_parser():
                    help="relative gaps h (contact when |r_ij| < (R_i + R_j)(1 + h)); default the "
                         "grid SCAN_GAPS: 0 and 1, 2, 3, 5 x 10^k, k = -6..-3, and 1e-2")
     s.set_defaults(func=cmd_contact_scan)
+    s = sub.add_parser("claims-compare", help="two claims tables side by side, per row and per "
+                                              "distinct claim -> Markdown")
+    s.add_argument("before", help="claims.md of the reference run")
+    s.add_argument("after", help="claims.md of the other run")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--labels", nargs=2, default=("before", "after"), metavar=("A", "B"),
+                   help="the two tables' names in the output (e.g. 'h_c = 1e-5' 'h_c = 1.4e-4')")
+    s.set_defaults(func=cmd_claims_compare)
     s = sub.add_parser("forces", help="force and torque balance solutions (BCM) -> HDF5")
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True, help="force file to write (.h5)")

@@ -311,6 +311,19 @@ def z_curve_claims(runs, dim, N, phi):
     return out
 
 
+def fig5c_claim(runs, N, phi=0.82):
+    """Fig. 5(c): Z = 2.928 at phi 0.82, strain 0.082 (2D): the one 2D point that fixes
+    the paper's Z convention there."""
+    rs = _groups(runs, dim=2, N=N).get(phi, [])
+    if not rs:
+        return []
+    (gamma, z), src = PAPER["fig5c_z"]
+    est = Estimate.of([_value_at(r.series["strain"], r.series["z_all"], gamma) for r in rs])
+    core2 = Estimate.of([_value_at(r.series["strain"], r.series["z_core2"], gamma) for r in rs])
+    return [_claim("fig5c_z", src, f"Z_all at strain {gamma:g}, 2D N = {N}, phi = {phi:g}", z, est,
+                   value_verdict(est, z), "value", f"2-core Z there: {core2.text()}")]
+
+
 def steady_z_claims(runs, dim, N, paper_phi):
     """S3: the steady-state Z(phi) reaches D + 1 at the lower limit: the zero of a line fit
     of Z_ss - (D + 1) against phi over the steady densities, and Z_ss at the lowest one."""
@@ -670,6 +683,9 @@ def all_claims(runs, mus, *, ensemble, table1, stress_correlation, dem, windows,
         if dim == 3:
             out += z_curve_claims(runs, dim, N, z_curve_phi)
             out += steady_z_claims(runs, dim, N, PAPER["lower_limit_3d_inf"][0])
+    for dim, N in sizes:
+        if dim == 2:
+            out += fig5c_claim(runs, N)
     for dim, N in sizes:
         out += anisotropy_claims(runs, dim, N)
     if 3 in ensemble:

@@ -16,6 +16,7 @@ from analysis.observables.claims import (
     Run,
     jamming_claims,
     ensemble_claims,
+    fig5c_claim,
     limit_claim,
     marginal_claims,
     order_verdict,
@@ -51,7 +52,7 @@ def _runs(z_of_strain, n_seeds=4, noise=0.02, jump_at=None, dim=3, phi=0.6, n=20
     runs = []
     for k in range(n_seeds):
         z = z_of_strain(strain) + noise * rng.standard_normal(n)
-        series = Table({"strain": strain, "z_all": z, "z": z})
+        series = Table({"strain": strain, "z_all": z, "z": z, "z_core2": z})
         forces = {}
         if jump_at is not None:
             fs = strain[::5]
@@ -132,3 +133,15 @@ def test_alpha_mean_of_frames_that_never_jam_decides_nothing():
     jammed = ensemble_claims([row(40.0)], 2, 0.79)[0]
     assert unjammed.verdict == UNDECIDED and "no frame jammed" in unjammed.note
     assert jammed.verdict == AGREES
+
+
+def test_fig5c_point_is_z_all_at_its_strain_and_density():
+    """Fig. 5(c)'s Z = 2.928 at phi 0.82, strain 0.082 (2D): Z_all read at that strain, a
+    value row; no row at another density."""
+    rising = _runs(lambda g: 2.0 + 10.0 * g, dim=2, phi=0.82, noise=0.01)
+    (row,) = fig5c_claim(rising, 100)
+    assert row.key == "fig5c_z" and row.paper_value == 2.928
+    assert row.value == pytest.approx(2.82, abs=0.02) and row.verdict == DIFFERS
+    near = _runs(lambda g: 2.108 + 10.0 * g, dim=2, phi=0.82, noise=0.01)
+    assert fig5c_claim(near, 100)[0].verdict == AGREES
+    assert fig5c_claim(_runs(lambda g: 2.0 + 10.0 * g, dim=2, phi=0.80), 100) == []
