@@ -29,15 +29,18 @@ def _claims_inputs(w):
     perc = percolation_by_size(w)
     fig = FIG.format(scene=w.scene)
     at = (perc[SYSTEMS["2d"]["N"]][SYSTEMS["2d"]["phi"].index(_cluster_phi())][1] if perc else None)
+    # a figure the scene does not list gives no rows (a table of the analyses run)
+    listed = set(config["figures"])
+    three = "3d" in dims
     return {
         "series": [r[4] for r in rs],
         "forces": [f for r in rs for f in r[5].values()],
-        "ensemble": [fig + f"ensemble_{d}.csv" for d in dims],
-        "dem": [fig + f"dem_{d}.csv" for d in dims],
-        "table1": [fig + "force_distributions_3d.csv"] if "3d" in dims else [],
-        "stress_correlation": [fig + "stress_correlation_3d.csv"] if "3d" in dims else [],
-        "windows": [fig + "marginal_stability_3d.csv"] if "3d" in dims else [],
-        "z_windows": [fig + "marginal_stability_z_3d.csv"] if "3d" in dims else [],
+        "ensemble": [fig + f"ensemble_{d}.csv" for d in dims] if "ensemble" in listed else [],
+        "dem": [fig + f"dem_{d}.csv" for d in dims] if "dem" in listed else [],
+        "table1": [fig + "force_distributions_3d.csv"] if three and "force_distributions" in listed else [],
+        "stress_correlation": [fig + "stress_correlation_3d.csv"] if three and "stress_correlation" in listed else [],
+        "windows": [fig + "marginal_stability_3d.csv"] if three and "marginal_stability" in listed else [],
+        "z_windows": [fig + "marginal_stability_z_3d.csv"] if three and "marginal_stability" in listed else [],
         "percolation": [d + name for entries in perc.values() for _, d, _ in entries
                         for name in ("percolation_strain.csv", "percolation_z.csv")],
         "cluster_sizes_dz": [at + "cluster_sizes_dz.csv"] if at else [],
