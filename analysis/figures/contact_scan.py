@@ -9,6 +9,7 @@ from analysis.io.atomic import atomic_path
 from analysis.io.table import write_rows
 from analysis.observables.contact_scan import (
     calibrate_gap,
+    gap_needed,
     local_exponent,
     steady_at_gap,
     steady_by_gap,
@@ -19,6 +20,12 @@ from analysis.observables.contact_scan import (
 CURVE_GAPS = (0.0, 1e-5, 1e-4, 3e-4, 1e-3)   # the Z(strain) panel's gaps
 ZERO_AT = 3e-7                              # where h = 0 is drawn on the log axis
 COLUMNS = ("N", "phi", "gap", "at", "z_all_mean", "z_all_se", "n_seeds", "dz_dlog10h", "local_exponent")
+
+
+def _geometric_mean(values):
+    """10 ** mean(log10) of the finite values; NaN if any is missing (a point not reached)."""
+    v = np.asarray(values, float)
+    return float(10 ** np.log10(v).mean()) if v.size and np.all(np.isfinite(v)) else float("nan")
 
 
 def _x(gaps):
@@ -89,14 +96,18 @@ def contact_scan_figure(keys, scans, dim, png, table, curve_phi, paper_points=()
     save_figure(plt, fig, png, table, COLUMNS, rows)
 
 
-def calibration_report(tables, seeds, target, dim, N, phi, md, csv):
+def calibration_report(tables, seeds, target, dim, N, phi, md, csv, points=()):
     """The pre-registered calibration (docs/claims.md) on one seed's scan per entry of
     ``tables``: h_s per seed, h_c*, its factor, the value the predictions use, and the
-    steady state at that value by the claims table's drift rule."""
+    steady state at that value by the claims table's drift rule.  ``points``: (strain, Z)
+    of the paper along the strain (S5): the gap each would need, reported beside h_c* and
+    used for nothing."""
     cal = calibrate_gap(tables, target)
     rows = [[seed, h] for seed, h in zip(seeds, cal.per_seed)]
+    needs = [(s, z, gap_needed(tables, s, z)) for s, z in points]
     write_rows(csv, ["seed", "h_s"], rows + [["h_star", cal.h_star], ["log10_error", cal.log10_error],
-                                              ["h_used", cal.h_used]])
+                                              ["h_used", cal.h_used]]
+               + [[f"needed_at_strain_{s:g}", _geometric_mean(h)] for s, _, h in needs])
     lines = [f"# The contact gap h_c*: steady Z_all of {dim}D N = {N} at phi = {phi:g}",
              "", f"Rule: docs/claims.md (\"The contact convention\"); target Z_all = {target:g} (S5).", "",
              "| seed | h_s |", "|---|---|"]
@@ -110,6 +121,12 @@ def calibration_report(tables, seeds, target, dim, N, phi, md, csv):
                   f"claims table's rule."]
     else:
         lines += ["", "The calibration failed: the scan does not bracket the target for every seed."]
+    if needs:
+        lines += ["", "Not used for the calibration: the gap at which Z_all would reach the paper's points "
+                  "along the strain (per seed; none: not within the scan's gaps, up to 1e-2).", "",
+                  "| strain | paper Z | gap needed per seed | geometric mean |", "|---|---|---|---|"]
+        lines += [f"| {s:g} | {z:g} | {', '.join(f'{x:.2g}' if np.isfinite(x) else 'none' for x in h)} | "
+                  f"{_geometric_mean(h):.2g} |" for s, z, h in needs]
     with atomic_path(md) as tmp:
         with open(tmp, "w") as fh:
             fh.write("\n".join(lines) + "\n")

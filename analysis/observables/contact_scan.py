@@ -125,6 +125,16 @@ def calibrate_gap(tables, target):
     return GapCalibration(target, per_seed, h_star, err, float(f"{h_star:.2g}"), True)
 
 
+def gap_needed(tables, strain, z):
+    """Per seed, the gap at which Z_all at ``strain`` reaches ``z`` (crossing_gap on the
+    scan's grid; NaN where the grid does not reach it): what one more point would need."""
+    out = []
+    for t in tables:
+        gaps = gaps_of(t)
+        out.append(crossing_gap(gaps, [float(np.interp(strain, t["strain"], t[column_name(h)])) for h in gaps], z))
+    return out
+
+
 def local_exponent(gaps, z, z0):
     """d log(Z(h) - Z(0)) / d log h between adjacent positive gaps: a constant is a power
     law (no plateau: then any h_c is a convention), 0 a plateau.  (midpoints, slopes)"""

@@ -170,3 +170,17 @@ def test_near_contact_load_counts_the_band_and_its_share_of_the_force():
     assert x.n_contacts == h.size and x.n_near == band.sum()
     assert x.n_near_loaded == np.sum(band & (normal > LOAD_BEARING))
     assert x.force_share == pytest.approx(normal[band].sum() / normal.sum())
+
+
+def test_gap_needed_inverts_z_along_the_strain():
+    """Z_all(strain, h) = a + b log10 h + c strain: the gap at which a point (strain, z)
+    is reached is 10^((z - a - c strain) / b); beyond the grid it is NaN."""
+    from analysis.observables.contact_scan import gap_needed
+    strains = np.linspace(0, 1, 11)
+    rows = {"strain": strains, "n_particles": np.full(11, 50.0)}
+    for h in SCAN_GAPS:
+        rows[column_name(h)] = 3.0 + 0.3 * (np.log10(h) if h > 0 else -9) + 2.0 * strains
+    t = table_of(rows)
+    (h,) = gap_needed([t], 0.3, 2.5)
+    assert h == pytest.approx(10 ** ((2.5 - 3.0 - 0.6) / 0.3), rel=1e-9)
+    assert np.isnan(gap_needed([t], 0.3, 9.0)[0])

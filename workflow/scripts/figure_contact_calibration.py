@@ -9,4 +9,4 @@ from analysis.observables.claims import PAPER
 
 p = snakemake.params
 calibration_report([read_table(f) for f in snakemake.input.scans], p.seeds, PAPER["s5_steady_z"],
-                   3, p.N, p.phi, snakemake.output.md, snakemake.output.csv)
+                   3, p.N, p.phi, snakemake.output.md, snakemake.output.csv, points=PAPER["s5_points"])
