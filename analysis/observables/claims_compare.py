@@ -46,8 +46,13 @@ def claim_of(row):
     return row["source"], _DENSITY.sub("", _SIZE.sub("", row["statement"]))
 
 
+NO_ROW = "(no row)"       # a claim one of the two tables has no row for
+
+
 def claim_verdict(verdicts):
     verdicts = list(verdicts)
+    if not verdicts:
+        return NO_ROW
     if DIFFERS in verdicts:
         return DIFFERS
     return AGREES if AGREES in verdicts else UNDECIDED
@@ -57,8 +62,12 @@ def claim_verdict(verdicts):
 class ClaimChange:
     source: str
     claim: str
-    before: str            # verdict over the rows of table A (UNDECIDED: no row)
+    before: str            # verdict over the rows of table A (NO_ROW: none)
     after: str
+
+    @property
+    def in_both(self):
+        return NO_ROW not in (self.before, self.after)
     rows_before: int
     rows_after: int
 
@@ -68,14 +77,19 @@ class Comparison:
     claims: tuple          # ClaimChange per distinct claim, in table A's order, then B's new ones
     rows: tuple            # (statement, paper, ours A, verdict A, ours B, verdict B) matched by statement
 
+    @property
+    def shared(self):
+        """The claims both tables have rows for: the counts and the decision use these."""
+        return [c for c in self.claims if c.in_both]
+
     def count(self, before, after):
-        return sum(c.before == before and c.after == after for c in self.claims)
+        return sum(c.before == before and c.after == after for c in self.shared)
 
     @property
     def adopt(self):
         """The pre-registered decision: >= half of the differing claims now agree, and no
         agreeing claim differs."""
-        differing = sum(c.before == DIFFERS for c in self.claims)
+        differing = sum(c.before == DIFFERS for c in self.shared)
         return bool(differing) and 2 * self.count(DIFFERS, AGREES) >= differing and \
             self.count(AGREES, DIFFERS) == 0
 
@@ -103,14 +117,16 @@ def compare(rows_a, rows_b):
 
 def markdown(comparison, label_a, label_b):
     c = comparison
-    differing = sum(x.before == DIFFERS for x in c.claims)
+    both = c.shared
+    differing = sum(x.before == DIFFERS for x in both)
     lines = [f"# The claims at {label_a} and at {label_b}", "",
              f"{len(c.claims)} distinct claims (rows grouped by source and statement, sizes and "
-             f"densities taken out; analysis/observables/claims_compare.py).",
-             f"At {label_a}: {sum(x.before == AGREES for x in c.claims)} agree, {differing} differ, "
-             f"{sum(x.before == UNDECIDED for x in c.claims)} not decidable. At {label_b}: "
-             f"{sum(x.after == AGREES for x in c.claims)} agree, {sum(x.after == DIFFERS for x in c.claims)} differ, "
-             f"{sum(x.after == UNDECIDED for x in c.claims)} not decidable.",
+             f"densities taken out; analysis/observables/claims_compare.py), {len(both)} with rows in "
+             f"both tables; the counts and the decision are over those.",
+             f"At {label_a}: {sum(x.before == AGREES for x in both)} agree, {differing} differ, "
+             f"{sum(x.before == UNDECIDED for x in both)} not decidable. At {label_b}: "
+             f"{sum(x.after == AGREES for x in both)} agree, {sum(x.after == DIFFERS for x in both)} differ, "
+             f"{sum(x.after == UNDECIDED for x in both)} not decidable.",
              f"Changes: differs -> agrees {c.count(DIFFERS, AGREES)}, agrees -> differs "
              f"{c.count(AGREES, DIFFERS)}, differs -> not decidable {c.count(DIFFERS, UNDECIDED)}, "
              f"not decidable -> agrees {c.count(UNDECIDED, AGREES)}, not decidable -> differs "

@@ -41,7 +41,7 @@ def test_a_claim_differs_when_any_row_does_and_agrees_only_with_an_agreeing_row(
     assert claim_verdict([AGREES, UNDECIDED, DIFFERS]) == DIFFERS
     assert claim_verdict([UNDECIDED, AGREES]) == AGREES
     assert claim_verdict([UNDECIDED, UNDECIDED]) == UNDECIDED
-    assert claim_verdict([]) == UNDECIDED
+    assert claim_verdict([]) == "(no row)"
 
 
 def _table(verdicts):
@@ -82,3 +82,12 @@ def test_z_convention_rows_are_compared_but_are_no_claim():
     result = compare(rows, rows)
     assert [c.claim for c in result.claims] == ["percolation threshold Z_c (rigid), 2D"]
     assert len(result.rows) == 2
+
+
+def test_a_claim_one_table_lacks_is_listed_but_not_counted():
+    a = _rows([_claim("claim 1, 3D N = 100", DIFFERS), _claim("claim 2, 3D N = 100", AGREES)])
+    b = _rows([_claim("claim 1, 3D N = 100", AGREES)])
+    result = compare(a, b)
+    assert [c.after for c in result.claims] == [AGREES, "(no row)"]
+    assert len(result.shared) == 1 and result.count(AGREES, UNDECIDED) == 0
+    assert result.adopt                 # the one shared differing claim now agrees
