@@ -2,7 +2,7 @@
 # row, verdicts computed), at sizes where most verdicts are "not decidable".
 scene: test_claims
 description: Tiny claims-table check (3D N=64 and a further size N=32, 2D N=64 and N=32 (percolation only), 3 seeds, 13 strain steps).
-figures: [ensemble, force_distributions, stress_correlation, percolation, finite_size, dem, claims,
+figures: [ensemble, force_distributions, stress_correlation, marginal_stability, percolation, finite_size, dem, claims,
           contact_scan, contact_calibration, contact_scales]
 systems:
   3d:
