@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.forces import methods as force_methods
+from analysis.forces.ensemble import MAX_SOLUTIONS
 from analysis.io import checks
 from analysis.io.checks import OptionError
 from analysis.io.network import NetworkFormatError
@@ -48,15 +49,12 @@ def _meta(items):
 
 
 def check_inputs(*paths):
-    """Each input exists and is a file: one line naming it otherwise."""
+    """Each input is a regular file (a FIFO would block the read): one line naming it otherwise."""
+    from analysis.io.paths import input_file
+
     for path in paths:
-        if path is None:
-            continue
-        p = Path(path)
-        if not p.exists():
-            raise NetworkFormatError(f"{path}: no such file")
-        if p.is_dir():
-            raise NetworkFormatError(f"{path}: is a directory, expected a file")
+        if path is not None:
+            input_file(path)
 
 
 def check_outputs(outputs, inputs):
@@ -103,7 +101,7 @@ def cmd_import_lammps(args):
 
 
 def cmd_import(args):
-    from analysis.io.foreign import parse_radius, read_configurations
+    from analysis.io.foreign import parse_box, parse_radius, read_configurations
     from analysis.io.network import write_network
 
     meta = _meta(args.meta)
@@ -114,6 +112,7 @@ def cmd_import(args):
         frames = _frame_list(args.frames)
     net = read_configurations(args.file, fmt=args.format, frames=frames, dim=args.dim,
                               radius=parse_radius(args.radius), gap=args.gap,
+                              box=parse_box(args.box, args.box_tilt),
                               strain_step=args.strain_step, atom_style=args.atom_style,
                               radius_column=args.radius_column)
     net.attrs.update(meta)
@@ -154,6 +153,8 @@ def cmd_export(args):
     if args.format == "vtk":     # every file it will write, checked against the inputs first
         check_outputs([out / f"{kind}_{k}.vtu" for kind in ("particles", "contacts") for k in range(len(indices))]
                       + [out / "particles.pvd", out / "contacts.pvd"], [args.network, *given.values()])
+    if "forces" in results:
+        _check_solution(args.solution, given["forces"], [results["forces"][k] for k in indices])
     net = read_network(args.network, frames=indices)
     records = [frame_record(frame, *(results[kind][k] if kind in results else None
                                      for kind in ("forces", "backbone", "rigidity")),
@@ -164,6 +165,16 @@ def cmd_export(args):
     else:
         write_vtk(out, records)
     print(f"{out}: {len(records)} frames, {args.format} ({', '.join(given) or 'the network only'})")
+
+
+def _check_solution(solution, path, frames):
+    """--solution K exists in every exported frame that stores solutions."""
+    for f in frames:
+        stored = len(f.normal)
+        if stored and solution >= stored:
+            raise OptionError("--solution", solution, f"a stored solution, 0..{stored - 1}",
+                              f"--solution {solution}: {path} stores {stored} solution(s) for network "
+                              f"frame {f.network_frame} (0..{stored - 1})")
 
 
 def _frame_list(text):
@@ -204,7 +215,7 @@ def cmd_info(args):
         table = read_table(args.file)
         names = list(table.columns)
         rows = len(table[names[0]]) if names else 0
-        print(f"{args.file}: a table of {rows} rows, columns {', '.join(names)}")
+        print(f"{args.file}: a table of {rows} row{'s' if rows != 1 else ''}, columns {', '.join(names)}")
         return
     fmt = _file_format(args.file)
     if fmt in (None, "shearjam-network"):
@@ -347,8 +358,11 @@ def _parse_frames(text, n_frames, where):
         kk = k + n_frames if k < 0 else k
         if not 0 <= kk < n_frames:
             raise NetworkFormatError(f"{where}: frame {k} requested; the file has frames 0..{n_frames - 1}")
+        if kk in out:
+            raise OptionError("--frames", text, "each frame once",
+                              f"--frames {text}: frame {kk} is asked for twice")
         out.append(kk)
-    return sorted(set(out))
+    return sorted(out)
 
 
 def cmd_forces(args):
@@ -367,6 +381,7 @@ def cmd_forces(args):
             raise NetworkFormatError(f"{args.network}: no frame of --frames {args.frames} has "
                                      f"strain >= --strain-min {args.strain_min}")
     net = read_network(args.network, frames=indices)     # only the frames asked for
+    _check_memory(args, net)
     results, failed, unsolved = [], 0, 0
     for index, frame in zip(indices, net.frames):
         where = f"{args.network}: /frames/{index}"
@@ -395,6 +410,18 @@ def cmd_forces(args):
     if unsolved and args.strict:
         print(f"{args.output}: --strict: {unsolved} frame(s) not solved", file=sys.stderr)
         raise SystemExit(1)
+
+
+def _check_memory(args, net):
+    """The solutions are held until the file is written: refuse a request that cannot fit
+    (f_n and f_t of every solution, 8 bytes each) in half of this machine's memory."""
+    need = 8 * args.solutions * (net.dim + 1) * sum(f.n_contacts for f in net.frames)
+    have = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    if need > have / 2:
+        raise OptionError("--solutions", args.solutions, "solutions that fit in memory",
+                          f"--solutions {args.solutions} over {len(net.frames)} frames holds "
+                          f"{need / 2**30:.1f} GiB of forces; this machine has {have / 2**30:.1f} GiB: "
+                          f"select fewer frames (--frames) or solutions")
 
 
 def cmd_rigidity(args):
@@ -514,6 +541,46 @@ def write_conventions_table(path, frames_per_run, z_per_run):
     write_rows(path, header, ([f"{x:.10g}" for x in row] for row in zip(*padded)))
 
 
+def _check_distinct(name, paths):
+    """No file given twice (a configuration counted twice biases every probability)."""
+    for k, a in enumerate(paths):
+        for b in paths[:k]:
+            if os.path.samefile(a, b):
+                raise OptionError(name, str(a), "one file per configuration",
+                                  f"{name}: {a} is given twice (also as {b}): each configuration once")
+
+
+def _check_one_ensemble(rigidity_files):
+    """The rigidity files are of distinct runs of one density and size: read from the
+    network each was computed on (its root attributes phi and N) where it is at hand,
+    else from the rigidity file's own disc count."""
+    from analysis.io.network import read_strains
+
+    first, networks = None, []
+    for rf in rigidity_files:
+        key = {"N": rf.frames[0].n_sites if rf.frames else None}
+        network = rf.attrs.get("network", "")
+        if network and os.path.isfile(network):
+            twin = next((p for p, n in networks if os.path.samefile(n, network)), None)
+            if twin is not None:
+                raise OptionError("rigidity", rf.path, "one file per configuration",
+                                  f"{rf.path} and {twin} are of the same run ({network}): "
+                                  f"each configuration once")
+            networks.append((rf.path, network))
+            _, attrs, _ = read_strains(network)
+            key.update({k: attrs[k] for k in ("phi", "N") if k in attrs})
+        if first is None:
+            first = (rf.path, key)
+        elif any(key[k] != first[1][k] for k in key.keys() & first[1].keys()):
+            raise OptionError("rigidity", rf.path, "configurations of one density and size",
+                              f"{rf.path} is {_ensemble(key)}, {first[0]} is {_ensemble(first[1])}: "
+                              f"percolation pools one density and size")
+
+
+def _ensemble(key):
+    return ", ".join(f"{k} = {v:g}" for k, v in sorted(key.items()) if v is not None)
+
+
 def cmd_percolation(args):
     import json
 
@@ -529,9 +596,13 @@ def cmd_percolation(args):
     if out.exists() and not out.is_dir():
         raise OptionError("-o", str(out), "a directory (the eight tables are written into it)")
     check_outputs([out / name for name in PERCOLATION_OUTPUTS], [*args.rigidity, *args.series])
+    _check_distinct("rigidity", args.rigidity)
+    _check_distinct("--series", args.series)
+    rigidity_files = [read_rigidity(p) for p in args.rigidity]
+    _check_one_ensemble(rigidity_files)
     runs, by_convention = [], {c: [] for c in Z_CONVENTIONS}
-    for rpath, spath in zip(args.rigidity, args.series):
-        frames = read_rigidity(rpath).frames
+    for rigidity_file, rpath, spath in zip(rigidity_files, args.rigidity, args.series):
+        frames = rigidity_file.frames
         series = read_table(spath)
         for c in Z_CONVENTIONS:
             if by_convention.get(c) is not None and c in series.columns:
@@ -553,35 +624,35 @@ def cmd_percolation(args):
                         f"has {z_all:.6g}: not the series of the same run")
         runs.append((frames, z))
     st = percolation_statistics(runs)
-    out.mkdir(parents=True, exist_ok=True)
-    from analysis.io.atomic import atomic_path
+    from analysis.io.atomic import atomic_files, atomic_path
 
-    def table(path, header, rows):
-        with atomic_path(path) as tmp:
-            np.savetxt(tmp, rows, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+    with atomic_files():           # the eight tables, or none of them
+        def table(path, header, rows):
+            with atomic_path(path) as tmp:
+                np.savetxt(tmp, rows, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
 
-    table(out / "percolation_strain.csv", ["strain", "z"] + st.flags,
-          np.column_stack([st.strain, st.z_strain, st.p_strain]))
-    table(out / "percolation_z.csv", ["z", "frames"] + st.flags,
-          np.column_stack([st.z_bins, st.count_z, st.p_z]))
-    table(out / "cluster_sizes.csv", ["s_low", "s_high", "n_s_rigid", "n_s_stressed"],
-          np.column_stack([st.sizes[:-1], st.sizes[1:], st.n_s_rigid, st.n_s_stressed]))
-    table(out / "cluster_sizes_dz.csv", ["s_low", "s_high"] + [f"n_s_dz{d:g}" for d in st.dz],
-          np.column_stack([st.sizes[:-1], st.sizes[1:], *st.n_s_dz]))
-    found = st.z_c[np.isfinite(st.z_c)]
-    with atomic_path(out / "critical_z.json") as tmp:
-        tmp.write_text(json.dumps({
-            "flag": "percolates_stressed_one", "z_column": args.z_column,
-            "per_configuration": [None if not np.isfinite(x) else float(x) for x in st.z_c],
-            "mean": float(found.mean()) if found.size else None,
-            "std": float(found.std(ddof=1)) if found.size > 1 else None,
-            "n_found": int(found.size), "dz": list(st.dz)}, indent=1))
-    with atomic_path(out / "thresholds.json") as tmp:
-        tmp.write_text(json.dumps(st.thresholds, indent=1))
-    with atomic_path(out / "periodic_correction.json") as tmp:
-        tmp.write_text(json.dumps(st.periodic_changes, indent=1))
-    write_conventions_table(out / "percolation_z_conventions.csv", [fr for fr, _ in runs],
-                            {c: zs for c, zs in by_convention.items() if zs})
+        table(out / "percolation_strain.csv", ["strain", "z"] + st.flags,
+              np.column_stack([st.strain, st.z_strain, st.p_strain]))
+        table(out / "percolation_z.csv", ["z", "frames"] + st.flags,
+              np.column_stack([st.z_bins, st.count_z, st.p_z]))
+        table(out / "cluster_sizes.csv", ["s_low", "s_high", "n_s_rigid", "n_s_stressed"],
+              np.column_stack([st.sizes[:-1], st.sizes[1:], st.n_s_rigid, st.n_s_stressed]))
+        table(out / "cluster_sizes_dz.csv", ["s_low", "s_high"] + [f"n_s_dz{d:g}" for d in st.dz],
+              np.column_stack([st.sizes[:-1], st.sizes[1:], *st.n_s_dz]))
+        found = st.z_c[np.isfinite(st.z_c)]
+        with atomic_path(out / "critical_z.json") as tmp:
+            tmp.write_text(json.dumps({
+                "flag": "percolates_stressed_one", "z_column": args.z_column,
+                "per_configuration": [None if not np.isfinite(x) else float(x) for x in st.z_c],
+                "mean": float(found.mean()) if found.size else None,
+                "std": float(found.std(ddof=1)) if found.size > 1 else None,
+                "n_found": int(found.size), "dz": list(st.dz)}, indent=1))
+        with atomic_path(out / "thresholds.json") as tmp:
+            tmp.write_text(json.dumps(st.thresholds, indent=1))
+        with atomic_path(out / "periodic_correction.json") as tmp:
+            tmp.write_text(json.dumps(st.periodic_changes, indent=1))
+        write_conventions_table(out / "percolation_z_conventions.csv", [fr for fr, _ in runs],
+                                {c: zs for c, zs in by_convention.items() if zs})
     t = st.thresholds
     changed = st.periodic_changes.get("percolates_rigid_all", 0.0)
     print(f"{out}: wrapping correction changes 'rigid, all' in {100 * changed:.1f} % of frames")
@@ -590,7 +661,12 @@ def cmd_percolation(args):
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, with an error as one line (the usage is one --help away)."""
+    """argparse, with an error as one line (the usage is one --help away), and no
+    abbreviated options: ``--sol 2`` must not be taken for ``--solutions 2``."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message):
         self.exit(2, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
@@ -615,7 +691,7 @@ def _add_meta(s):
 
 def build_parser():
     p = _Parser(prog="python -m analysis", description=__doc__.splitlines()[0])
-    sub = p.add_subparsers(dest="command", required=True)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("import-lammps", help="LAMMPS AQS dumps -> contact-network HDF5")
     s.add_argument("atoms", help="multi-frame dump custom: id type radius x y z")
@@ -648,7 +724,11 @@ def build_parser():
     s.add_argument("--gap", type=_option(checks.gap), default=1e-5, metavar="H_C",
                    help="contact when |r_ij| < (r_i + r_j)(1 + H_C) (default 1e-5, the workflow's)")
     s.add_argument("--strain-step", type=_option(checks.finite),
-                   help="strain between frames (default: each cell's shear tilt / height)")
+                   help="strain between frames, > 0 (default: each cell's shear tilt / height)")
+    s.add_argument("--box", metavar="LX,LY[,LZ]",
+                   help="the periodic box of a file without one (plain XYZ): two lengths (2D) or three (3D)")
+    s.add_argument("--box-tilt", type=_option(checks.finite), default=0.0, metavar="T",
+                   help="with --box: its shear tilt (xy in 2D, xz in 3D; default 0)")
     s.add_argument("--atom-style", help="LAMMPS data files: the atom_style columns, e.g. "
                                         "'id type x y z' (MDAnalysis's default is 'full')")
     _add_meta(s)
@@ -704,7 +784,8 @@ def build_parser():
                    help="; ".join(f"{m}: {force_methods.method_class(m).summary}" for m in force_methods.names()))
     s.add_argument("--coulomb", choices=("exact", "linear"), default="exact",
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
-    s.add_argument("--solutions", type=_option(checks.count), default=1, help="independent solutions per frame")
+    s.add_argument("--solutions", type=_option(lambda v, name: checks.count(v, name, maximum=MAX_SOLUTIONS)),
+                   default=1, help=f"independent solutions per frame (1..{MAX_SOLUTIONS})")
     s.add_argument("--seed", type=_option(checks.seed), default=1, help="seed (>= 0) of the random initial guesses")
     s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
     s.add_argument("--strain-min", type=_option(checks.finite), metavar="GAMMA",

@@ -86,6 +86,11 @@ def _empty_frame(D, mu, method, coulomb, solutions):
                        attrs={"setup_time_s": 0.0})
 
 
+# independent solutions per frame at most: the paper's ensembles are 100 (SI); 10^4 already
+# takes hours per frame at N = 2000, and the solutions are held in memory until written
+MAX_SOLUTIONS = 10_000
+
+
 def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, coulomb="exact",
                  guess="random", tol=1e-10, with_null_space_dim=False, where="frame"):
     """Solve one frame S times from independent initial guesses (see module docstring).
@@ -93,7 +98,7 @@ def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, cou
     ``guess="network"``: the first initial guess is the frame's own forces
     (force_normal / force_tangential, e.g. DEM), the others random.
     """
-    solutions = checks.count(solutions, "solutions")
+    solutions = checks.count(solutions, "solutions", maximum=MAX_SOLUTIONS)
     for s in (seed if isinstance(seed, (list, tuple)) else [seed]):
         checks.seed(s, "seed")
     checks.choice(guess, "guess", ("random", "network"))

@@ -23,6 +23,7 @@ from analysis.io.network import (
     Network,
     NetworkFormatError,
     check_not_empty,
+    precision_of,
     validate_frame,
     validate_network,
 )
@@ -85,14 +86,18 @@ def _number(value, name, where):
 
 def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, branch=None, *,
                   gap=0.0, strain=0.0, energy=float("nan"), force_normal=None, force_tangential=None,
-                  attrs=None, where="network_frame"):
+                  attrs=None, precision=None, where="network_frame"):
     """One validated :class:`~analysis.io.network.Frame` from arrays.
 
     position (N, D), radius (N,) or one number, box_lengths (D,), box_tilt (xy in 2D,
     xz in 3D; 0 for an unsheared box); contacts (C, 2) indices or None (gap rule with
     ``gap``: every pair with |r_ij| < (R_i + R_j)(1 + gap)); branch (C, D) or None;
     optional contact forces (force on i from j is -f_n n + f_t, f_t in the lab frame).
+    ``precision``: the inputs' relative precision (default: float32 arrays among them give
+    float32's); the consistency checks allow the round-off of that precision.
     """
+    if precision is None:
+        precision = precision_of(position, radius, branch, box_lengths)
     position = _floats(position, "position", where)
     if position.ndim != 2 or position.shape[1] not in (2, 3):
         raise NetworkFormatError(f"{where}: 'position' has shape {position.shape}, expected (N, 2) or (N, 3)")
@@ -140,7 +145,8 @@ def network_frame(position, radius, box_lengths, box_tilt=0.0, contacts=None, br
         position = wrap_positions(position, box_lengths, box_tilt)     # any image: into the cell
     frame = Frame(strain=strain, box_lengths=box_lengths, box_tilt=box_tilt,
                   position=position, radius=radius, contacts=pairs, branch=branch, energy=energy,
-                  force_normal=normal, force_tangential=tangential, attrs=dict(attrs or {}))
+                  force_normal=normal, force_tangential=tangential, attrs=dict(attrs or {}),
+                  precision=precision)
     validate_frame(frame, dim, where, gap)
     return frame
 

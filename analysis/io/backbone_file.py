@@ -35,6 +35,9 @@ VERSION = 1
 class BackboneFrame(ResultFrame):
     """One frame of a backbone file (status, z, ... in ``attrs``)."""
 
+    REQUIRED = {"contacts": ("C", 2), "contact": ("C",), "particle": ("N",)}
+    REQUIRED_ATTRS = ("status", "n_particles", "n_contacts")
+
     contact = dataset("contact", "(C,) bool: in the backbone")
     particle = dataset("particle", "(N,) bool: touches a backbone contact")
 

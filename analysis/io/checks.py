@@ -83,11 +83,12 @@ def seed(value, name="seed"):
     return s
 
 
-def count(value, name, minimum=1):
-    """A count: an integer >= ``minimum``."""
-    n = _int(value, name, f"an integer >= {minimum}")
-    if n < minimum:
-        raise OptionError(name, value, f"an integer >= {minimum}")
+def count(value, name, minimum=1, maximum=None):
+    """A count: an integer >= ``minimum`` (and <= ``maximum`` where given)."""
+    expected = f"an integer >= {minimum}" + (f" and <= {maximum}" if maximum is not None else "")
+    n = _int(value, name, expected)
+    if n < minimum or (maximum is not None and n > maximum):
+        raise OptionError(name, value, expected)
     return n
 
 

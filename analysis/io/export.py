@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.io.atomic import atomic_path
+from analysis.io.atomic import atomic_files, atomic_path
 from analysis.io.geometry import box_matrix
 
 
@@ -108,8 +108,11 @@ def _xyz(x):
 
 def write_vtk(folder, records):
     """particles_<k>.vtu, contacts_<k>.vtu and the two .pvd collections in ``folder``."""
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    with atomic_files():            # every file of the export, or none
+        _write_vtk(Path(folder), records)
+
+
+def _write_vtk(folder, records):
     listed = {"particles": [], "contacts": []}
     for k, rec in enumerate(records):
         x = _xyz(rec["position"])

@@ -44,6 +44,10 @@ class ForceFrame(ResultFrame):
     dim) and the per-solution arrays of PER_SOLUTION (``frame.mean_force``, ...); its
     attributes (status, message, alpha_mean, null_space_dim, ...) in ``attrs``."""
 
+    REQUIRED = {"contacts": ("C", 2), "normal": ("S", "C"), "tangential": ("S", "C", "dim"),
+                "status": ("A",), "scale": ("S",), "mean_force": ("S",), "rel_residual": ("S",)}
+    REQUIRED_ATTRS = ("status", "rel_residual")
+
     normal = dataset("normal", "(S, C) f_n of each stored solution")
     tangential = dataset("tangential", "(S, C, dim) f_t, lab frame")
     pressure_tensor = dataset("pressure_tensor", "(S, dim, dim) contact pressure tensor")

@@ -31,6 +31,7 @@ import numpy as np
 from analysis.io import checks
 from analysis.io.arrays import make_network, network_frame
 from analysis.io.network import NetworkFormatError
+from analysis.io.paths import input_file
 
 # file extension -> MDAnalysis format name
 FORMATS = {".gsd": "GSD", ".data": "DATA", ".lmp": "DATA", ".dump": "LAMMPSDUMP",
@@ -106,10 +107,22 @@ def dump_radii(path, column=None):
             return None
         if name not in names or "id" not in names:
             _fail(path, f"the dump has no column {name!r} (its columns: {' '.join(names)})")
-        order = np.argsort(frame["data"][:, names.index("id")], kind="stable")
+        ids = frame["data"][:, names.index("id")]
+        _check_unique_ids(ids, path, f"timestep {frame['timestep']}")
+        order = np.argsort(ids, kind="stable")
         r = frame["data"][order, names.index(name)]
         out.append(0.5 * r if name == "diameter" else r)
     return out
+
+
+def _check_unique_ids(ids, path, where=None):
+    """Each atom id once: a repeated id is two records of one particle, or a merge gone wrong."""
+    if ids is None or not len(ids):
+        return
+    values, counts = np.unique(np.asarray(ids), return_counts=True)
+    if np.any(counts > 1):
+        _fail(path, f"{where + ': ' if where else ''}atom id {values[np.argmax(counts > 1)]:g} appears "
+                    f"{int(counts.max())} times: each atom once")
 
 
 def _universe(path, fmt, atom_style):
@@ -169,8 +182,9 @@ def sheared_cell(lengths, tilts, dim, where):
         bad = [(name, t, L) for name, t, L in (("xy", xy, lengths[1]), ("yz", yz, lengths[2]))
                if abs(t) > ZERO_TILT * L]
         shear = xz
-    else:
-        bad = []
+    else:                   # a 2D cell has no z tilts (a 2D run's xz, yz stay 0)
+        scale = max(abs(lengths[0]), abs(lengths[1]))
+        bad = [(name, t, scale) for name, t in (("xz", xz), ("yz", yz)) if abs(t) > ZERO_TILT * scale]
         shear = xy
     if bad:
         name, t, L = bad[0]
@@ -221,55 +235,190 @@ def _radii(u, radius, path, atom_style=None):
     return r
 
 
+def parse_box(text, tilt=0.0):
+    """--box LX,LY (2D) or LX,LY,LZ (3D), with --box-tilt T (the shear tilt: xy in 2D, xz
+    in 3D) -> (lengths (3,), tilts (xy, xz, yz), dim): the cell of a file that has none."""
+    if text is None:
+        return None
+    expected = "LX,LY (2D) or LX,LY,LZ (3D): box lengths > 0"
+    parts = text.split(",")
+    if len(parts) not in (2, 3):
+        raise checks.OptionError("--box", text, expected)
+    lengths = [checks.finite(v, "--box") for v in parts]
+    if min(lengths) <= 0:
+        raise checks.OptionError("--box", text, expected)
+    tilt = checks.finite(tilt, "--box-tilt")
+    dim = len(lengths)
+    tilts = (tilt, 0.0, 0.0) if dim == 2 else (0.0, tilt, 0.0)
+    return np.array(lengths + [1.0] * (3 - dim)), tilts, dim
+
+
+class _MDAnalysisFrames:
+    """Frames of any format MDAnalysis reads: (positions, radii, cell or None)."""
+
+    def __init__(self, path, fmt, atom_style, radius, radius_column):
+        if fmt == "DATA" and atom_style is None:
+            style = data_style(path)
+            atom_style = DATA_STYLES.get(style)
+            if style and atom_style is None:
+                _fail(path, f"atom style {style!r}: give its Atoms columns with --atom-style")
+        if fmt == "DATA":
+            check_data_count(path)
+        self.path, self.fmt = path, fmt
+        self.u = _universe(path, fmt, atom_style)
+        self.n_frames = len(self.u.trajectory)
+        _check_unique_ids(getattr(self.u.atoms, "ids", None), path)
+        self.per_frame = dump_radii(path, radius_column) if fmt == "LAMMPSDUMP" and radius is None else None
+        if radius_column and fmt != "LAMMPSDUMP":
+            _fail(path, f"--radius-column reads a LAMMPS dump's column; this is a {fmt} file")
+        self.radius = (_radii(self.u, radius, path, atom_style if fmt == "DATA" else None)
+                       if self.per_frame is None else None)
+
+    def frame(self, k):
+        ts = _read_frame(self.u, k, self.path, self.fmt)
+        if self.fmt == "GSD":
+            cell = gsd_box(self.path, k)
+        elif ts.dimensions is None:
+            cell = None
+        else:
+            try:
+                lengths, tilts = matrix_box(ts.triclinic_dimensions)
+            except ValueError as err:
+                raise NetworkFormatError(f"{self.path}: frame {k}: {err}: not a sheared cell of this "
+                                         f"package (docs/file_format.md)") from None
+            cell = lengths, tilts, None
+        with np.errstate(invalid="ignore", over="ignore"):   # a NaN is named by network_frame
+            position = np.asarray(ts.positions, float)
+        radii = self.per_frame[k] if self.per_frame is not None else self.radius
+        return position, radii, cell
+
+
+class _XYZFrames:
+    """Frames of an XYZ file (plain or extended), read in double precision."""
+
+    def __init__(self, path, radius):
+        from analysis.io.xyz import read_xyz
+        self.path, self.frames, self.radius = path, read_xyz(path), radius
+        self.n_frames = len(self.frames)
+
+    def frame(self, k):
+        f = self.frames[k]
+        where = f"{self.path}: frame {k}"
+        if isinstance(self.radius, dict):
+            missing = sorted(set(f.species) - set(self.radius))
+            if missing:
+                _fail(self.path, f"particle types {missing[:5]} have no radius in --radius "
+                                 f"(it has {sorted(self.radius)})")
+            radii = np.array([self.radius[t] for t in f.species], float)
+        elif self.radius is not None:
+            radii = np.full(len(f.position), float(self.radius))
+        elif f.radius is not None:
+            radii = f.radius
+        else:
+            _fail(self.path, "the file has no particle radii (an extended-XYZ radius or diameter "
+                             "column): give --radius R or --radius TYPE:R,...")
+        cell = None
+        if f.cell is not None:
+            try:
+                lengths, tilts = matrix_box(f.cell)
+            except ValueError as err:
+                raise NetworkFormatError(f"{where}: Lattice: {err}: not a sheared cell of this "
+                                         f"package (docs/file_format.md)") from None
+            cell = lengths, tilts, None
+        return f.position, radii, cell
+
+
 def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=1e-5,
-                        strain_step=None, atom_style=None, radius_column=None):
+                        strain_step=None, atom_style=None, radius_column=None, box=None):
     """A validated Network of the configurations in ``path`` (frames: indices, default all;
     radius: None (the file's), a number or {type: R}; ``radius_column``: a LAMMPS dump's
     column to read it from (default its ``radius`` or ``diameter``); strain of frame k:
-    k * strain_step, or, without it, the cell's shear tilt over its height)."""
+    k * strain_step, or, without it, the cell's shear tilt over its height; ``box``: the
+    cell (:func:`parse_box`) of a file that has none, e.g. plain XYZ)."""
+    input_file(path)
     fmt = file_format(path, fmt)
     gap = checks.gap(gap, "gap")
-    if fmt == "DATA" and atom_style is None:
-        style = data_style(path)
-        atom_style = DATA_STYLES.get(style)
-        if style and atom_style is None:
-            _fail(path, f"atom style {style!r}: give its Atoms columns with --atom-style")
-    u = _universe(path, fmt, atom_style)
-    n_frames = len(u.trajectory)
+    if radius is not None and radius_column:
+        raise checks.OptionError("--radius-column", radius_column, "no --radius with it",
+                                 "--radius and --radius-column are two sources of the radii: give one")
+    if strain_step is not None and not checks.finite(strain_step, "--strain-step") > 0:
+        raise checks.OptionError("--strain-step", strain_step, "a strain step > 0")
+    if fmt == "LAMMPSDUMP" and strain_step is not None:
+        refuse_workflow_dump(path)          # its frames are not one per strain step
+    source = _XYZFrames(path, radius) if fmt == "XYZ" else _MDAnalysisFrames(path, fmt, atom_style, radius,
+                                                                            radius_column)
+    n_frames = source.n_frames
     indices = list(range(n_frames)) if frames is None else [k + n_frames if k < 0 else k for k in frames]
     bad = [k for k in indices if not 0 <= k < n_frames]
     if bad:
         _fail(path, f"frame {bad[0]} requested; the file has frames 0..{n_frames - 1}")
-    per_frame = dump_radii(path, radius_column) if fmt == "LAMMPSDUMP" and radius is None else None
-    if radius_column and fmt != "LAMMPSDUMP":
-        _fail(path, f"--radius-column reads a LAMMPS dump's column; this is a {fmt} file")
-    r = _radii(u, radius, path, atom_style if fmt == "DATA" else None) if per_frame is None else None
+    if len(set(indices)) != len(indices):
+        twice = next(k for k in indices if indices.count(k) > 1)
+        raise checks.OptionError("--frames", ",".join(map(str, frames)), "each frame once",
+                                 f"--frames: frame {twice} is asked for twice")
+    if indices != sorted(indices):
+        raise checks.OptionError("--frames", ",".join(map(str, frames)), "frames in increasing order")
     out = []
     for k in indices:
-        ts = _read_frame(u, k, path, fmt)
         where = f"{path}: frame {k}"
-        if fmt == "GSD":
-            lengths, tilts, file_dim = gsd_box(path, k)
-        else:
-            if ts.dimensions is None:
-                _fail(path, f"frame {k} has no periodic box")
-            try:
-                lengths, tilts = matrix_box(ts.triclinic_dimensions)
-            except ValueError as err:
-                raise NetworkFormatError(f"{where}: {err}: not a sheared cell of this package "
-                                         f"(docs/file_format.md)") from None
-            file_dim = None
-        with np.errstate(invalid="ignore", over="ignore"):   # a NaN is named by network_frame
-            position = np.asarray(ts.positions, float)
+        position, radii, cell = source.frame(k)
+        if cell is None and box is None:
+            _fail(path, f"frame {k} has no periodic box: give it with --box LX,LY[,LZ] "
+                        f"[--box-tilt T] (or use a format that stores one, e.g. extended XYZ's Lattice=)")
+        if cell is not None and box is not None:
+            _fail(path, f"frame {k} has its own periodic box; --box is for files without one")
+        lengths, tilts, file_dim = cell if cell is not None else box
         d = dim or file_dim or (2 if np.ptp(position[:, 2]) == 0 else 3)
+        if d == 2 and position.shape[1] > 2 and np.ptp(position[:, 2]) > 0:
+            _fail(path, f"frame {k}: the particles' z spans {np.ptp(position[:, 2]):.6g}: not a 2D "
+                        f"configuration (--dim 2 would drop z); leave --dim out or give --dim 3")
         box_lengths, tilt = sheared_cell(lengths, tilts, d, where)
         height = box_lengths[-1]
         strain = k * strain_step if strain_step is not None else tilt / height
-        radii = per_frame[k] if per_frame is not None else r
         out.append(network_frame(position[:, :d], radii, box_lengths, tilt, gap=gap, strain=strain, where=where))
     strains = [f.strain for f in out]
     if strain_step is None and np.any(np.diff(strains) < 0):
+        if fmt == "LAMMPSDUMP":
+            refuse_workflow_dump(path)
         _fail(path, "the cells' shear (tilt / height) does not grow from frame to frame (a Lees-Edwards "
                     "cell flips its tilt): give --strain-step, the strain between frames")
     return make_network(out, gap=gap, source=f"{fmt} file", source_file=str(path),
                         source_frames=np.asarray(indices, np.int64))
+
+
+STEPS_HEADER = "# k timestep strain"
+
+
+def refuse_workflow_dump(path):
+    """Refuse the workflow's own AQS dump (steps.txt beside it) where ``import`` would give
+    its frames wrong strains: it holds frames before and after each minimisation, and only
+    steps.txt says which frame is which strain, as ``import-lammps`` reads it."""
+    steps = Path(path).with_name("steps.txt")
+    try:
+        with open(steps) as fh:
+            ours = fh.readline().startswith(STEPS_HEADER)
+    except OSError:
+        return
+    if ours:
+        _fail(path, f"a dump of the workflow's AQS run: its frames are not one per strain step "
+                    f"(steps.txt beside it says which is which): import it with `import-lammps` "
+                    f"(docs/command_line.md)")
+
+
+def check_data_count(path):
+    """A LAMMPS data file's header count ('N atoms') equals the rows of its Atoms section."""
+    announced, rows, inside = None, 0, False
+    with open(path, errors="replace") as fh:
+        for line in fh:
+            text = line.split("#")[0].strip()
+            parts = text.split()
+            if announced is None and len(parts) == 2 and parts[1] == "atoms" and parts[0].isdigit():
+                announced = int(parts[0])
+            elif line.strip().startswith("Atoms"):
+                inside = True
+            elif inside and text and text[0].isalpha():
+                break
+            elif inside and text:
+                rows += 1
+    if announced is not None and rows and rows != announced:
+        _fail(path, f"its header says {announced} atoms; its Atoms section holds {rows}")

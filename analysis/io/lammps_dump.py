@@ -21,8 +21,10 @@ import numpy as np
 
 from analysis.io import checks
 from analysis.io.arrays import check_search_input
+from analysis.io.geometry import wrap_positions
 from analysis.io.neighbours import gap_contacts
-from analysis.io.network import Frame, Network, NetworkFormatError
+from analysis.io.network import Frame, Network, NetworkFormatError, validate_frame
+from analysis.io.paths import input_file
 
 
 class DumpFormatError(NetworkFormatError):
@@ -47,7 +49,7 @@ def read_dump(path):
 def iter_dump(path):
     """The frames of ``read_dump``, read one at a time: the memory is one frame's, so a
     run of 10^6 particles over hundreds of steps imports in the memory of a few frames."""
-    path = Path(path)
+    path = input_file(path)
     try:
         fh = open(path, encoding="utf-8")
     except OSError as err:
@@ -104,9 +106,14 @@ def _read_frame(reader, path):
         if not header or not header[0].startswith("ITEM: BOX BOUNDS"):
             _fail(path, f"line {start + 4}: expected 'ITEM: BOX BOUNDS'")
         triclinic = "xy" in header[0].split()
-        bounds = np.array([line.split() for line in reader.take(3)], dtype=float)
-        if bounds.shape[0] != 3:
-            raise IndexError("the box has fewer than 3 lines")
+        rows = [line.split() for line in reader.take(3)]
+        width = 3 if triclinic else 2
+        bad = next((k for k, r in enumerate(rows) if len(r) != width), None)
+        if len(rows) < 3 or bad is not None:
+            _fail(path, f"line {start + 5 + (len(rows) if bad is None else bad)}: expected a box-bounds "
+                        f"line of {width} numbers (lo hi{' tilt' if triclinic else ''}) of timestep "
+                        f"{frame['timestep']}" + (": the file ends there" if len(rows) < 3 else ""))
+        bounds = np.array(rows, dtype=float)
         header = (reader.take(1) or [""])[0].split()
         if header[:2] not in (["ITEM:", "ATOMS"], ["ITEM:", "ENTRIES"]):
             _fail(path, f"line {start + 8}: expected 'ITEM: ATOMS' or 'ITEM: ENTRIES'")
@@ -134,7 +141,7 @@ def _read_frame(reader, path):
 
 def read_steps(path):
     """Read the per-step table written by the templates; returns {column: array}."""
-    path = Path(path)
+    path = input_file(path)
     try:
         with open(path) as fh, warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)    # no rows: our own message below
@@ -190,6 +197,11 @@ def _at_timesteps(frames, timesteps, path, steps):
         if found is None:
             _fail(path, f"no frame at timestep {ts} (strain step {int(steps['k'][row])})")
         yield found
+    while pending is not None and found is not None and pending["timestep"] == found["timestep"]:
+        pending = next(frames, None)
+    if pending is not None:
+        _fail(path, f"has frames after the steps table's last timestep {timesteps[-1]} (next: "
+                    f"{pending['timestep']}): the table of another run, or cut short?")
 
 
 INTEGER_STEP_COLUMNS = ("k", "timestep", "iterations", "fire_retry")
@@ -267,6 +279,13 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap,
     xyz = np.column_stack([_column(atom_frame, c, atoms_path) for c in "xyz"])
     if dim == 2 and np.any(xyz[:, 2] != 0):
         _fail(atoms_path, f"timestep {ts}: a 2D run must have z = 0 for every atom")
+    xy, xz, yz = atom_frame["tilt"]
+    if dim == 2 and (xz or yz):
+        _fail(atoms_path, f"timestep {ts}: the box has an xz or yz tilt ({xz:g}, {yz:g}); a 2D run "
+                          f"shears in xy only")
+    if dim == 3 and n > 1 and not np.any(xyz[:, 2]) and xy and not xz:
+        _fail(atoms_path, f"timestep {ts}: every atom has z = 0 and the box is tilted in xy: a 2D run "
+                          f"(leave --dim out, or give --dim 2)")
     position = (xyz - atom_frame["box_lo"])[:, :dim]
     radius = _column(atom_frame, "radius", atoms_path)
     box_lengths = np.asarray(atom_frame["box_lengths"][:dim], float)
@@ -327,6 +346,12 @@ def _frame(atom_frame, pair_frame, steps, row, dim, tilt_axis, overlap_min, gap,
         ft[swap] *= -1
         extra = {"force_normal": fn[order], "force_tangential": ft[order]}
 
+    if gap is None:        # the pair list is the contacts dump's: checked against the positions here,
+        probe = Frame(strain=0.0, box_lengths=box_lengths, box_tilt=box_tilt,   # naming the dumps
+                      position=wrap_positions(position, box_lengths, box_tilt), radius=radius,
+                      contacts=contacts, branch=branch)
+        validate_frame(probe, dim, f"{contacts_path}: timestep {ts} (with the atoms of {atoms_path})",
+                       0.0)
     p = {c: float(steps[c][row]) for c in ("pxx", "pyy", "pzz", "pxy", "pxz", "pyz")}
     if dim == 3:
         ptensor = np.array([[p["pxx"], p["pxy"], p["pxz"]],

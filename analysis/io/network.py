@@ -15,13 +15,15 @@ Every file is validated on read; a bad file raises :class:`NetworkFormatError`
 whose message names the file, the field and what was expected.
 """
 
+import contextlib
 from dataclasses import dataclass, field, replace
 
 import h5py
 import numpy as np
 
-from analysis.io.atomic import atomic_path
 from analysis.io.geometry import box_matrix, image_shift, wrap_positions
+from analysis.io.hdf5_output import hdf5_output
+from analysis.io.paths import input_file
 
 FORMAT = "shearjam-network"
 VERSION = 1
@@ -31,6 +33,11 @@ VERSION = 1
 # relative amount: both far above float64 round-off of dumped coordinates.
 LATTICE_TOLERANCE = 1e-8
 CONTACT_TOLERANCE = 1e-6
+# Data that came in single precision (float32 MD output) is checked to its own round-off:
+# both tolerances become at least PRECISION_MARGIN * eps of the input (positions in the
+# box are exact to eps of a box length; a branch vector, a difference of two, to 2 eps).
+FLOAT64_EPS = float(np.finfo(np.float64).eps)
+PRECISION_MARGIN = 16
 # A stored contact force may miss f_n >= 0 by this much of its own size (LAMMPS writes
 # %.17g; a force projected in float64 is off by ~1e-16), and f_t . n = 0 by
 # PERPENDICULAR_TOLERANCE: LAMMPS's granular Mindlin force, as compute pair/local reports
@@ -59,6 +66,9 @@ class Frame:
     force_normal: np.ndarray | None = None
     force_tangential: np.ndarray | None = None
     attrs: dict = field(default_factory=dict)  # further per-frame metadata
+    # relative precision of the input the frame came from (float32: 1.2e-7); stored as the
+    # frame attribute 'precision' when coarser than float64, and the checks' tolerance
+    precision: float = FLOAT64_EPS
 
     @property
     def dim(self):
@@ -112,19 +122,29 @@ def contact_gap(attrs, where="network"):
     """The gap h_c of a network's contact rule (root attribute ``contact_gap``; 0 when
     absent): contacts may be apart by up to (R_i + R_j) h_c."""
     value = attrs.get("contact_gap", 0.0)
-    try:
-        gap = float(value)
-    except (TypeError, ValueError):
-        gap = float("nan")
+    gap = float(value) if is_number(value) else float("nan")
     if not np.isfinite(gap) or gap < 0:
         _fail(where, f"root attribute 'contact_gap' = {value!r}, expected a number >= 0")
     return gap
+
+
+def is_number(value):
+    """A real number stored as one (not a string that reads as one, not a bool)."""
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
 
 
 def check_not_empty(n_particles, where):
     """A frame has at least one particle (one rule for files, arrays and every command)."""
     if n_particles == 0:
         _fail(where, "'position' holds no particle (N = 0): a frame needs at least one")
+
+
+def precision_of(*arrays):
+    """The coarsest relative precision among the float arrays given (float64's for
+    integers and Python numbers): what their values can be trusted to."""
+    eps = [float(np.finfo(a.dtype).eps) for a in arrays
+           if isinstance(a, np.ndarray) and a.dtype.kind == "f"]
+    return max([FLOAT64_EPS, *eps])
 
 
 def validate_frame(frame, dim, where="frame", gap=0.0):
@@ -175,7 +195,8 @@ def validate_frame(frame, dim, where="frame", gap=0.0):
     sep = frame.position[j] - frame.position[i]
     shift = image_shift(frame.branch, sep, frame.box_lengths, frame.box_tilt)
     off = np.abs(shift - np.round(shift)).max(axis=1)
-    bad = np.flatnonzero(off > LATTICE_TOLERANCE)
+    lattice_tolerance = max(LATTICE_TOLERANCE, PRECISION_MARGIN * frame.precision)
+    bad = np.flatnonzero(off > lattice_tolerance)
     if bad.size:
         k = int(bad[0])
         _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): 'branch' {frame.branch[k].tolist()} is not "
@@ -187,7 +208,8 @@ def validate_frame(frame, dim, where="frame", gap=0.0):
         k = int(bad[0])
         _fail(where, f"contact {k} = ({int(i[k])}, {int(j[k])}): 'branch' is zero (the two centres "
                      f"coincide): a contact needs a direction")
-    reach = (frame.radius[i] + frame.radius[j]) * (1 + gap) * (1 + CONTACT_TOLERANCE)
+    reach = ((frame.radius[i] + frame.radius[j]) * (1 + gap)
+             * (1 + max(CONTACT_TOLERANCE, PRECISION_MARGIN * frame.precision)))
     bad = np.flatnonzero(length > reach)
     if bad.size:
         k = int(bad[0])
@@ -258,10 +280,22 @@ def _attr_value(v):
 
 def _open(path):
     where = str(path)
+    input_file(path)                # a FIFO would block the open
     try:
         return h5py.File(path, "r"), where
     except (OSError, ValueError, TypeError) as err:
         _fail(where, f"cannot open as HDF5 ({err})")
+
+
+@contextlib.contextmanager
+def _links(where):
+    """An HDF5 link that leads nowhere (a dangling soft or external link, a cycle) raises
+    KeyError or RuntimeError inside h5py: one line naming the file instead."""
+    try:
+        yield
+    except (KeyError, RuntimeError) as err:
+        _fail(where, f"cannot read it ({' '.join(str(err).split())[:160]}): an HDF5 link that "
+                     f"leads nowhere? (docs/file_format.md)")
 
 
 def _root(h5, where):
@@ -279,7 +313,7 @@ def _root(h5, where):
     keys = list(h5["frames"].keys())
     if not keys:
         _fail(where, "group '/frames' holds no frame")
-    if not all(k.isdigit() for k in keys) or sorted(int(k) for k in keys) != list(range(len(keys))):
+    if sorted(keys) != sorted(str(k) for k in range(len(keys))):       # '00' is not frame 0
         _fail(where, f"'/frames' must hold groups named 0, 1, ..., {len(keys)-1}; found {sorted(keys)[:6]}")
     for k in keys:
         if not isinstance(h5["frames"][k], h5py.Group):
@@ -291,16 +325,15 @@ def read_strains(path):
     """(dim, root attrs, strain of every frame) from the file's attributes alone, without
     reading any dataset: what a command needs to choose frames before it reads them."""
     h5, where = _open(path)
-    with h5:
+    with h5, _links(where):
         attrs, dim, n = _root(h5, where)
         contact_gap(attrs, where)
         strains = []
         for k in range(n):
-            value = h5[f"frames/{k}"].attrs.get("strain")
-            try:
-                strains.append(float(value))
-            except (TypeError, ValueError):
+            value = _attr_value(h5[f"frames/{k}"].attrs.get("strain"))
+            if not is_number(value):
                 _fail(f"{where}: /frames/{k}", f"attribute 'strain' = {value!r}, expected a float")
+            strains.append(float(value))
     _check_strain_order(strains, where)
     return dim, attrs, np.array(strains)
 
@@ -309,7 +342,7 @@ def read_network(path, frames=None):
     """Read and validate a network file; ``frames`` selects frame indices (default all):
     only those frames' datasets are read."""
     h5, where = _open(path)
-    with h5:
+    with h5, _links(where):
         attrs, dim, n = _root(h5, where)
     out = list(iter_network(path, frames))
     if frames is None:
@@ -322,7 +355,7 @@ def iter_network(path, frames=None):
     command that handles frames in turn holds one (the pebble game of 10^6 discs over
     hundreds of frames).  The strain order is ``read_strains``'s check."""
     h5, where = _open(path)
-    with h5:
+    with h5, _links(where):
         attrs, dim, n = _root(h5, where)
         gap = contact_gap(attrs, where)
         for k in range(n) if frames is None else frames:
@@ -336,10 +369,10 @@ def iter_network(path, frames=None):
 def _number_attr(attrs, name, where):
     """Pop one numeric frame attribute (energy may be absent: NaN)."""
     value = attrs.pop(name, float("nan"))
-    try:
-        return float(np.asarray(value, dtype=float).reshape(()))
-    except (TypeError, ValueError):
+    array = np.asarray(value)
+    if array.dtype.kind not in "fiu" or array.size != 1:     # "0.1" stored as text is refused
         _fail(where, f"attribute '{name}' = {value!r}, expected one number")
+    return float(array.reshape(()))
 
 
 def _read_frame(g, where, dim):
@@ -351,10 +384,11 @@ def _read_frame(g, where, dim):
     for name in _FRAME_ATTRS:
         if name not in g.attrs:
             _fail(where, f"missing attribute '{name}'")
-    data = {}
+    data, raw = {}, []
     for name in _FRAME_DATASETS + _FRAME_OPTIONAL:
         if name in g:
             arr = g[name][()]
+            raw.append(arr)
             if name == "contacts":
                 if arr.dtype.kind not in "iu":
                     _fail(where, f"'contacts' has dtype {arr.dtype}, expected int64")
@@ -366,6 +400,9 @@ def _read_frame(g, where, dim):
             data[name] = arr
     attrs = {k: _attr_value(v) for k, v in g.attrs.items()}
     strain, box_tilt, energy = (_number_attr(attrs, name, where) for name in ("strain", "box_tilt", "energy"))
+    stored = _number_attr(attrs, "precision", where)        # absent: NaN
+    if not (np.isnan(stored) or 0 < stored < 1e-3):
+        _fail(where, f"attribute 'precision' = {stored!r}, expected a relative precision in (0, 1e-3)")
     try:
         box_lengths = np.asarray(attrs.pop("box_lengths"), dtype=float).reshape(-1)
     except (TypeError, ValueError):
@@ -374,8 +411,9 @@ def _read_frame(g, where, dim):
         data["contacts"] = data["contacts"].reshape(0, 2)
     if data["branch"].ndim == 1 and data["branch"].size == 0:
         data["branch"] = data["branch"].reshape(0, dim)
+    precision = max(precision_of(*raw), 0.0 if np.isnan(stored) else stored)
     frame = Frame(strain=strain, box_lengths=box_lengths, box_tilt=box_tilt, energy=energy,
-                  attrs=attrs, **data)
+                  attrs=attrs, precision=precision, **data)
     _wrap(frame, where, dim)
     return frame
 
@@ -406,30 +444,31 @@ def write_network_frames(path, dim, attrs, frames):
         _fail(where, f"attribute 'dim' = {dim!r}, expected 2 or 3")
     gap = contact_gap(attrs, where)
     n = 0
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as h5:
-            h5.attrs["format"] = FORMAT
-            h5.attrs["version"] = VERSION
-            h5.attrs["dim"] = dim
-            for k, v in attrs.items():
-                if k not in ("format", "version", "dim"):
-                    h5.attrs[k] = v
-            group = h5.create_group("frames")
-            previous = None
-            for k, f in enumerate(frames):
-                # validated as it will be read: wrapped into the cell (a position too far
-                # from the box to wrap to the contact tolerance fails here, not on read)
-                f = replace(f)           # the caller's frame keeps its positions
-                _wrap(f, where, dim)
-                validate_frame(f, dim, f"{where}: /frames/{k}", gap)
-                if previous is not None and f.strain < previous:
-                    _fail(where, f"/frames/{k}: strain {f.strain} is smaller than the previous "
-                                 f"frame's ({previous}): frames must be in strain order")
-                previous = f.strain
-                _write_frame(group.create_group(str(k)), f, dim)
-                n += 1
-            if not n:
-                _fail(where, "no frames")
+    with hdf5_output(path) as out:
+        h5 = out.file
+        h5.attrs["format"] = FORMAT
+        h5.attrs["version"] = VERSION
+        h5.attrs["dim"] = dim
+        for k, v in attrs.items():
+            if k not in ("format", "version", "dim"):
+                h5.attrs[k] = v
+        group = h5.create_group("frames")
+        previous = None
+        for k, f in enumerate(frames):
+            # validated as it will be read: wrapped into the cell (a position too far
+            # from the box to wrap to the contact tolerance fails here, not on read)
+            f = replace(f)           # the caller's frame keeps its positions
+            _wrap(f, where, dim)
+            validate_frame(f, dim, f"{where}: /frames/{k}", gap)
+            if previous is not None and f.strain < previous:
+                _fail(where, f"/frames/{k}: strain {f.strain} is smaller than the previous "
+                             f"frame's ({previous}): frames must be in strain order")
+            previous = f.strain
+            _write_frame(group.create_group(str(k)), f, dim)
+            out.check()              # a full disk stops here, not frames later
+            n += 1
+        if not n:
+            _fail(where, "no frames")
     return n
 
 
@@ -438,6 +477,8 @@ def _write_frame(g, f, dim):
     g.attrs["box_lengths"] = np.asarray(f.box_lengths, float)
     g.attrs["box_tilt"] = float(f.box_tilt)
     g.attrs["energy"] = float(f.energy)
+    if f.precision > FLOAT64_EPS:
+        g.attrs["precision"] = float(f.precision)
     for a, v in f.attrs.items():
         g.attrs[a] = v
     g.create_dataset("position", data=np.asarray(f.position, np.float64))   # wrapped above

@@ -38,6 +38,12 @@ class RigidityFrame(ResultFrame):
     """One frame of a rigidity file (datasets as attributes; counts and percolation flags
     in ``attrs``)."""
 
+    REQUIRED = {"contacts": ("C", 2), "contact_cluster": ("C",), "site_cluster": ("N",),
+                "overconstrained": ("N",), "sliding": ("C",), "cluster_sizes": ("K",),
+                "cluster_wraps": ("K",)}
+    REQUIRED_ATTRS = ("n_sites", "n_clusters", "largest_cluster", "n_overconstrained",
+                      "percolates_rigid_all", "percolates_stressed_all")
+
     contact_cluster = dataset("contact_cluster", "(C,) rigid cluster of each contact, -1 floppy")
     site_cluster = dataset("site_cluster", "(N,) rigid cluster of each disc, -1 floppy")
     overconstrained = dataset("overconstrained", "(N,) bool: rigid + stressed discs")

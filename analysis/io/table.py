@@ -10,6 +10,7 @@ import numpy as np
 
 from analysis.io.atomic import atomic_path
 from analysis.io.network import NetworkFormatError
+from analysis.io.paths import input_file
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,7 @@ def write_rows(path, header, rows):
 
 def read_rows(path):
     """A CSV table as a list of {column: text} (the figures' tables, text and numbers)."""
-    with open(path, newline="") as fh:
+    with open(input_file(path), newline="") as fh:
         return list(csv.DictReader(fh))
 
 
@@ -69,6 +70,7 @@ def read_table(path):
     """A table of numbers with a header line; a file that is not one raises
     NetworkFormatError naming the file, line and column."""
     rows = []
+    input_file(path)
     try:
         with open(path, newline="") as fh:
             reader = csv.reader(fh)

@@ -140,7 +140,7 @@ def test_info_describes_every_file_kind_the_package_writes(tmp_path):
     for command, out in made.items():
         assert run_cli(command, net, "-o", out).returncode == 0
     expected = {net: "shearjam-network", made["forces"]: "shearjam-forces", made["rigidity"]: "shearjam-rigidity",
-                made["backbone"]: "shearjam-backbone", made["series"]: "a table of 1 rows"}
+                made["backbone"]: "shearjam-backbone", made["series"]: "a table of 1 row,"}
     for path, name in expected.items():
         r = run_cli("info", path)
         assert r.returncode == 0 and name in r.stdout, r.stderr
