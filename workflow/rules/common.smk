@@ -5,7 +5,6 @@ import sys
 from pathlib import Path
 
 import yaml
-from snakemake.utils import validate
 
 from analysis.cli import _parse_value as _value     # KEY=VALUE text -> int, float or str
 from analysis.forces import methods as force_methods
@@ -13,6 +12,13 @@ from analysis.forces import methods as force_methods
 SCENE_DIR = Path("workflow/scenes")
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 import costs as cost_model                            # workflow/costs.py: the measured cost model
+import scene as scene_model                           # workflow/scene.py: reading and checking a scene
+
+
+def _refuse(message):
+    """A scene that cannot run: one line and exit 2, before Snakemake builds its DAG."""
+    print(f"error: {message}", file=sys.stderr)
+    sys.exit(2)
 
 
 def _deep_update(base, extra):
@@ -23,6 +29,11 @@ def _deep_update(base, extra):
             base[key] = value
     return base
 
+
+try:     # the --configfile files as written: a repeated key, no `scene:` (Snakemake reads leniently)
+    scene_model.check_files(workflow.overwrite_configfiles)
+except scene_model.SceneError as err:
+    _refuse(err)
 
 # Plain `snakemake` runs the default scene; --config KEY=VALUE overrides apply on top.
 # (No `configfile:` directive: Snakemake would merge it into every other scene.)
@@ -36,7 +47,7 @@ if isinstance(config.get("phi"), list):
     try:
         config["phi"] = [float(p) for p in config["phi"]]
     except ValueError as err:
-        raise ValueError(f"--config phi: expected a list of numbers ({err})") from None
+        _refuse(f"--config phi: expected a list of numbers ({err})")
 
 def _non_finite(node, where="", mu=False):
     """The first number that is NaN, or infinite outside a friction coefficient (mu), as
@@ -59,18 +70,21 @@ def _non_finite(node, where="", mu=False):
 
 _bad = _non_finite(dict(config))
 if _bad:
-    raise ValueError(f"scene {config.get('scene')}: {_bad[0]} = {_bad[1]}: expected a finite number")
-validate(config, "../schemas/scene.schema.yaml")
+    _refuse(f"scene {config.get('scene')}: {_bad[0]} = {_bad[1]}: expected a finite number")
+try:
+    scene_model.validate(config, Path(workflow.basedir) / "workflow/schemas/scene.schema.yaml")
+except scene_model.SceneError as err:
+    _refuse(err)
 # force methods: the registry, not the schema, lists them (one place to add a method)
 for _where, _section in [("forces", config.get("forces") or {})] + [
         (f"accuracy.forces[{k}]", v) for k, v in enumerate((config.get("accuracy") or {}).get("forces", []))]:
     if "method" in _section and _section["method"] not in force_methods.names():
-        raise ValueError(f"scene {config['scene']}: {_where}.method = {_section['method']!r}: expected one of "
-                         f"{', '.join(force_methods.names())} (the registry analysis.forces.methods)")
+        _refuse(f"scene {config['scene']}: {_where}.method = {_section['method']!r}: expected one of "
+                f"{', '.join(force_methods.names())} (the registry analysis.forces.methods)")
 if {"gap", "overlap_min"} <= set(config.get("contacts", {})):
-    raise ValueError(f"scene {config['scene']}: contacts has both gap and overlap_min: they are two "
-                     f"contact rules (the gap rule from positions, the overlap rule from LAMMPS's "
-                     f"pair list); give one")
+    _refuse(f"scene {config['scene']}: contacts has both gap and overlap_min: they are two "
+            f"contact rules (the gap rule from positions, the overlap rule from LAMMPS's "
+            f"pair list); give one")
 
 
 def _apply_overrides(cfg):
@@ -78,7 +92,7 @@ def _apply_overrides(cfg):
     if "dims" in cfg:
         missing = [d for d in cfg["dims"] if d not in systems]
         if missing:
-            raise ValueError(f"scene {cfg['scene']}: dims {missing} not among its systems {list(systems)}")
+            _refuse(f"scene {cfg['scene']}: dims {missing} not among its systems {list(systems)}")
         systems = {d: s for d, s in systems.items() if d in cfg["dims"]}
     if "phi" in cfg:
         systems = {d: {**s, "phi": list(cfg["phi"])} for d, s in systems.items()}
@@ -87,12 +101,20 @@ def _apply_overrides(cfg):
             if isinstance(size["seeds"], int):
                 size["seeds"] = list(range(1, size["seeds"] + 1))
         if any(size["N"] == s["N"] for size in s.get("sizes", [])):
-            raise ValueError(f"scene {cfg['scene']}: sizes repeats the system's own N = {s['N']}")
+            _refuse(f"scene {cfg['scene']}: sizes repeats the system's own N = {s['N']}")
     return systems
 
 
 SCENE = config["scene"]
 SYSTEMS = _apply_overrides(config)
+COSTS = cost_model.CostModel.load()
+try:     # a plan no one means (a billion particles, 10^9 strain steps) stops here, priced
+    scene_model.check_plan(
+        config, SYSTEMS, lambda dim: cost_model.stage_aqs(config, dim),
+        lambda: scene_model.simulation_hours(SYSTEMS, lambda stage, dim, N, phi: COSTS.seconds(
+            stage, dim, N, phi, cost_model.units(config, stage, dim))))
+except scene_model.SceneError as err:
+    _refuse(err)
 
 
 def _transient_network_n():
@@ -134,8 +156,8 @@ FIGURES = {name: (tuple(entry["systems"]), tuple(entry["needs"]))
            for name, entry in yaml.safe_load((Path(workflow.basedir) / "workflow/figures.yaml").read_text()).items()}
 _unknown = [f for f in config.get("figures", []) if f not in FIGURES]
 if _unknown:
-    raise ValueError(f"scene {config['scene']}: figures {_unknown}: expected names of workflow/figures.yaml "
-                     f"({', '.join(FIGURES)})")
+    _refuse(f"scene {config['scene']}: figures {_unknown}: expected names of workflow/figures.yaml "
+            f"({', '.join(FIGURES)})")
 
 
 def fmt_phi(phi):
@@ -226,8 +248,8 @@ def section_seeds(section, dim):
         return seeds[:want]
     missing = [x for x in want if x not in seeds]
     if missing:
-        raise ValueError(f"scene {SCENE}: {section}.seeds {want}: seeds {missing} are not among the "
-                         f"{dim} system's seeds {seeds}")
+        _refuse(f"scene {SCENE}: {section}.seeds {want}: seeds {missing} are not among the "
+                f"{dim} system's seeds {seeds}")
     return [x for x in seeds if x in want]
 
 
@@ -255,8 +277,8 @@ def size_seeds(dim, size, section=None):
         return seeds[:want]
     missing = [x for x in want if x not in seeds]
     if missing:
-        raise ValueError(f"scene {SCENE}: systems.{dim}.sizes (N = {size['N']}).{section} {want}: seeds "
-                         f"{missing} are not among that size's seeds {seeds}")
+        _refuse(f"scene {SCENE}: systems.{dim}.sizes (N = {size['N']}).{section} {want}: seeds "
+                f"{missing} are not among that size's seeds {seeds}")
     return [x for x in seeds if x in want]
 
 
@@ -295,15 +317,14 @@ def _check_section_seeds():
             if config.get(part) and config.get(whole):
                 extra = set(section_seeds(part, dim)) - set(section_seeds(whole, dim))
                 if extra:
-                    raise ValueError(f"scene {SCENE}: {part} runs on {dim} seeds {sorted(extra)} that "
-                                     f"{whole} does not: {part}.seeds must be among {whole}.seeds")
+                    _refuse(f"scene {SCENE}: {part} runs on {dim} seeds {sorted(extra)} that "
+                            f"{whole} does not: {part}.seeds must be among {whole}.seeds")
 
 
 # Per-job runtime (minutes) and memory (MB) for a cluster executor, from the measured cost
 # model (workflow/costs.py, table workflow/costs.yaml): scaled with the job's N, density and
 # work, doubled at each retry.  A local run does not use them.  Where the model has no
 # measurement for a stage and system, the SLURM profile's default (60 min, 2000 MB).
-COSTS = cost_model.CostModel.load()
 UNMEASURED = {"runtime": 60, "mem_mb": 2000}
 
 
@@ -363,7 +384,7 @@ def scene_mus(dim=None):
         return mus
     extra = [fmt_mu(m) for m in own if fmt_mu(m) not in mus]
     if extra:
-        raise ValueError(f"scene {SCENE}: systems.{dim}.forces.mu has {extra}, not in forces.mu {mus}")
+        _refuse(f"scene {SCENE}: systems.{dim}.forces.mu has {extra}, not in forces.mu {mus}")
     return [mu for mu in mus if mu in {fmt_mu(m) for m in own}]
 
 
@@ -375,8 +396,8 @@ def forces_files(dim, mu, scene, section="forces"):
     """Force files at one mu (which must be in the scene's forces) of the runs of a system
     that ``section`` runs on."""
     if mu not in scene_mus(dim):
-        raise ValueError(f"scene {SCENE}: this figure needs mu = {mu} in the {dim} system's forces.mu "
-                         f"(has {scene_mus(dim)})")
+        _refuse(f"scene {SCENE}: this figure needs mu = {mu} in the {dim} system's forces.mu "
+                f"(has {scene_mus(dim)})")
     return run_files(dim, f"forces_mu{mu}.h5", scene, section)
 
 
@@ -415,19 +436,19 @@ def scene_targets():
         dims, needs = FIGURES[fig]
         missing = [n for n in needs if not config.get(n)]
         if missing:
-            raise ValueError(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
+            _refuse(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
         drawn = [d for d in SYSTEMS if d in dims]
         for dim in drawn if fig == "backbone" else []:
             if not set(backbone_mus()) <= set(scene_mus(dim)):
-                raise ValueError(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
-                                 f"{backbone_mus()}: each must be in the {dim} system's forces.mu {scene_mus(dim)}")
+                _refuse(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
+                        f"{backbone_mus()}: each must be in the {dim} system's forces.mu {scene_mus(dim)}")
         if fig == "force_network" and ("inf" not in scene_mus("3d") or "inf" not in backbone_mus()):
-            raise ValueError(f"scene {SCENE}: the force_network figure needs mu = inf in forces.mu and backbone.mu")
+            _refuse(f"scene {SCENE}: the force_network figure needs mu = inf in forces.mu and backbone.mu")
         if fig == "overlay" and "inf" not in scene_mus("2d"):
-            raise ValueError(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
+            _refuse(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
         if fig == "accuracy":        # one figure for the whole sweep (3D and 2D runs)
             if not {"2d", "3d"} <= set(SYSTEMS):
-                raise ValueError(f"scene {SCENE}: the accuracy figure needs both a 3d and a 2d system")
+                _refuse(f"scene {SCENE}: the accuracy figure needs both a 3d and a 2d system")
             targets.append(f"results/{SCENE}/figures/accuracy.png")
             continue
         if fig == "claims":          # one table for the whole scene (3D and 2D runs)
@@ -438,12 +459,12 @@ def scene_targets():
             continue
         if fig == "contact_calibration":  # one calibration for the scene (3D runs)
             if "3d" not in SYSTEMS:
-                raise ValueError(f"scene {SCENE}: the contact_calibration figure needs a 3d system")
+                _refuse(f"scene {SCENE}: the contact_calibration figure needs a 3d system")
             targets += [f"results/{SCENE}/figures/contact_calibration.md"]
             continue
         if fig == "protocol":        # one figure for the whole study (3D and 2D runs)
             if "inf" not in scene_mus() or "1" not in scene_mus():
-                raise ValueError(f"scene {SCENE}: the protocol figure needs mu = inf and 1 in forces.mu")
+                _refuse(f"scene {SCENE}: the protocol figure needs mu = inf and 1 in forces.mu")
             targets.append(f"results/{SCENE}/figures/protocol.png")
             continue
         targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS if dim in dims]

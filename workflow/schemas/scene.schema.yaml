@@ -12,6 +12,19 @@ properties:
     pattern: "^[A-Za-z0-9_-]+$"
     description: name; outputs go to results/<scene>/
   description: {type: string}
+  allow_large:
+    type: boolean
+    default: false
+    description: >
+      lift the sanity bounds of workflow/scene.py (MAX_STEPS AQS steps per run, MAX_N
+      particles, MAX_RANKS MPI ranks, MAX_RUNS runs): a plan beyond them is refused
+      before any job, with its estimated cost, unless this is true
+  allow_jammed:
+    type: boolean
+    default: false
+    description: >
+      allow densities at or above the system's isotropic jamming density (3D 0.639, 2D
+      0.842; workflow/scene.py PHI_J): such packings are jammed before any shear
   figures:
     type: array
     uniqueItems: true

@@ -1,0 +1,168 @@
+"""A scene that cannot or should not run is refused before Snakemake builds its DAG: one
+line (what, where, which key), exit 2, nothing written; and the checks of
+workflow/scene.py on their own (strict YAML, the schema's one-line errors and defaults,
+the plan's bounds)."""
+
+import copy
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from tests.conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "workflow"))
+import scene as scene_model  # noqa: E402  (workflow/scene.py)
+
+SCHEMA = ROOT / "workflow/schemas/scene.schema.yaml"
+TEST_SCENE = yaml.safe_load((ROOT / "workflow/scenes/test.yaml").read_text())
+
+
+def _scene(name, edit):
+    s = copy.deepcopy(TEST_SCENE)
+    s["scene"] = name
+    edit(s)
+    return s
+
+
+def _set(path, value):
+    def edit(s):
+        node = s
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+    return edit
+
+
+ABSURD = {
+    "a billion particles": (_set(["systems", "3d", "N"], 10**9), "systems.3d.N"),
+    "1e8 solutions": (_set(["forces", "solutions"], 10**8), "forces.solutions"),
+    "1e5 ranks": (_set(["lammps", "mpi_ranks"], 100000), "lammps.mpi_ranks"),
+    "1e9 strain steps": (_set(["aqs", "dgamma"], 1e-9), "aqs.dgamma"),
+    "gamma_max below a step": (lambda s: s["aqs"].update(gamma_max=0.001, dgamma=0.01), "gamma_max"),
+    "jammed before shear": (_set(["systems", "3d", "phi"], [0.70]), "0.639"),
+    "an unknown key": (_set(["bogus_key"], 1), "bogus_key"),
+    "many runs": (_set(["systems", "2d", "seeds"], list(range(1, 20001))), "runs"),
+}
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    import shutil
+    d = tmp_path_factory.mktemp("scenes")
+    for name in ("Snakefile", "workflow", "lammps_inputs", "profiles"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, d / name)
+    return d
+
+
+def _dry_run(workdir, path):
+    return subprocess.run(["snakemake", "-n", "--configfile", str(path)], cwd=workdir,
+                          capture_output=True, text=True, timeout=120)
+
+
+def _refused_in_one_line(r, named):
+    ours = [line for line in (r.stderr + r.stdout).splitlines()
+            if not line.startswith("Using workflow specific profile")]     # Snakemake's own
+    assert r.returncode == 2, (r.returncode, ours[-20:])
+    assert len(ours) == 1 and ours[0].startswith("error: "), ours[-20:]
+    assert named in ours[0], ours[0]
+    assert "Traceback" not in ours[0]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", sorted(ABSURD))
+def test_an_absurd_scene_is_refused_in_one_line_before_the_dag(workdir, case):
+    edit, named = ABSURD[case]
+    name = "absurd" + str(sorted(ABSURD).index(case))
+    path = workdir / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(_scene(name, edit)))
+    r = _dry_run(workdir, path)
+    _refused_in_one_line(r, named)
+    assert not (workdir / "results" / name).exists()
+
+
+@pytest.mark.slow
+def test_allow_large_lets_a_large_but_meant_scene_through(workdir):
+    path = workdir / "meant.yaml"
+    scene = _scene("meant", _set(["lammps", "mpi_ranks"], 2048))
+    scene["allow_large"] = True
+    path.write_text(yaml.safe_dump(scene))
+    r = _dry_run(workdir, path)
+    assert r.returncode == 0, r.stderr[-2000:]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text, named", [
+    ("scene: dup\nscene: dup2\n", "'scene' is given twice"),
+    ("figures: []\n", "no 'scene:' key"),
+])
+def test_a_scene_file_that_is_not_one_scene_is_refused(workdir, text, named):
+    """(A file that is not a YAML mapping at all Snakemake refuses itself, before the
+    Snakefile runs: its own two lines, exit 1; read_scene_file's test below.)"""
+    path = workdir / "odd.yaml"
+    path.write_text(text)
+    _refused_in_one_line(_dry_run(workdir, path), named)
+
+
+@pytest.mark.parametrize("text, named", [("- a list\n", "a YAML mapping"),
+                                         ("scene: [unclosed\n", "not valid YAML")])
+def test_a_file_that_is_not_a_yaml_mapping_is_refused(tmp_path, text, named):
+    path = tmp_path / "odd.yaml"
+    path.write_text(text)
+    with pytest.raises(scene_model.SceneError, match=named):
+        scene_model.read_scene_file(path)
+
+
+def test_a_repeated_key_is_found_at_any_depth(tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text("scene: s\naqs:\n  dgamma: 0.1\n  dgamma: 0.2\n")
+    with pytest.raises(scene_model.SceneError, match=r"line 4: key 'dgamma' is given twice \(also on line 3\)"):
+        scene_model.read_scene_file(path)
+
+
+def test_validation_fills_the_schemas_defaults_as_snakemakes_validator_does():
+    from snakemake.utils import validate as snakemake_validate
+
+    for path in sorted((ROOT / "workflow/scenes").glob("*.yaml")):
+        ours, theirs = (yaml.safe_load(path.read_text()) for _ in range(2))
+        scene_model.validate(ours, SCHEMA)
+        snakemake_validate(theirs, str(SCHEMA))
+        assert ours == theirs, path.name
+
+
+@pytest.mark.parametrize("edit, named", [
+    (_set(["aqs", "dgamma"], -1), "aqs.dgamma"),
+    (_set(["systems", "3d", "N"], "many"), "systems.3d.N"),
+    (_set(["bogus"], 1), "'bogus' was unexpected"),
+])
+def test_a_schema_error_is_one_line_naming_the_key(edit, named):
+    with pytest.raises(scene_model.SceneError) as err:
+        scene_model.validate(_scene("bad", edit), SCHEMA)
+    message = str(err.value)
+    assert named in message and "\n" not in message and len(message) < 400
+
+
+def _plan(scene):
+    scene_model.validate(scene, SCHEMA)
+    scene_model.check_plan(scene, scene["systems"], lambda dim: scene["aqs"], lambda: 1.0)
+
+
+def test_every_shipped_scene_passes_the_plan_checks():
+    for path in sorted((ROOT / "workflow/scenes").glob("*.yaml")):
+        _plan(yaml.safe_load(path.read_text()))
+
+
+@pytest.mark.parametrize("case", sorted(set(ABSURD) - {"an unknown key"}))
+def test_the_plan_check_refuses_each_absurd_plan(case):
+    edit, named = ABSURD[case]
+    with pytest.raises(scene_model.SceneError, match=named.replace(".", r"\.")):
+        _plan(_scene("absurd", edit))
+
+
+def test_the_bounds_sit_between_the_papers_largest_plan_and_the_absurd():
+    paper = yaml.safe_load((ROOT / "workflow/scenes/paper.yaml").read_text())
+    Ns = [size["N"] for s in paper["systems"].values() for size in [s, *s.get("sizes", [])]]
+    assert max(Ns) <= scene_model.MAX_N
+    assert paper["aqs"]["gamma_max"] / paper["aqs"]["dgamma"] <= scene_model.MAX_STEPS

@@ -1,0 +1,193 @@
+"""A scene, read and checked before Snakemake builds its DAG: the files given with
+--configfile read strictly, the scene validated against workflow/schemas/scene.schema.yaml
+(its defaults filled in, as Snakemake's own validator does), and its plan checked for
+sanity.  Every refusal is one line (what, where, which key): :class:`SceneError`.
+
+Bounds on the plan (each names the scene key that lifts it):
+
+* an AQS run of more than ``MAX_STEPS`` strain steps (gamma_max / dgamma), a system of
+  more than ``MAX_N`` particles (the paper's largest, 2D rigidity at 10^6), more than
+  ``MAX_RANKS`` MPI ranks per LAMMPS run, or more than ``MAX_RUNS`` runs (density x seed x
+  size): refused with the estimated cost unless ``allow_large: true``;
+* a density at or above the system's isotropic jamming density (``PHI_J``): such a
+  packing is jammed before any shear, so there is no shear jamming to see; refused unless
+  ``allow_jammed: true``;
+* gamma_max below one strain step, and more force solutions per frame than the force
+  balance allows (analysis.forces.ensemble.MAX_SOLUTIONS): always refused.
+"""
+
+import math
+from pathlib import Path
+
+import yaml
+
+MAX_STEPS = 100_000        # the paper: 2 000 (dgamma 5e-4 to strain 1)
+MAX_N = 1_000_000          # the paper's largest system (2D, rigidity percolation)
+MAX_RANKS = 1024
+MAX_RUNS = 10_000
+# isotropic (random close packing) jamming densities of the two systems, O'Hern et al.,
+# PRE 68, 011306 (2003): monodisperse spheres 0.639, 50:50 discs of diameter ratio 1.4 0.842
+PHI_J = {"3d": 0.639, "2d": 0.842}
+
+
+class SceneError(ValueError):
+    """A scene that cannot run: one line naming the file or the key."""
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """YAML where a key given twice in one mapping is an error (PyYAML keeps the last)."""
+
+
+def _mapping(loader, node, deep=False):
+    seen = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise SceneError(f"{loader.name}: line {key_node.start_mark.line + 1}: key {key!r} is given "
+                             f"twice (also on line {seen[key]}); YAML would keep the last silently")
+        seen[key] = key_node.start_mark.line + 1
+    return loader.construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+
+
+def read_scene_file(path):
+    """A scene file's mapping, read strictly: a repeated key, a file that is not a YAML
+    mapping, or one without ``scene:`` is refused."""
+    try:
+        text = Path(path).read_text()
+    except (OSError, UnicodeDecodeError) as err:
+        raise SceneError(f"{path}: cannot read the scene ({getattr(err, 'strerror', None) or err})") from None
+    try:
+        loader = _StrictLoader(text)
+        loader.name = str(path)
+        try:
+            data = loader.get_single_data()
+        finally:
+            loader.dispose()
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"line {mark.line + 1}: " if mark else ""
+        raise SceneError(f"{path}: {where}not valid YAML ({getattr(err, 'problem', None) or err})") from None
+    if not isinstance(data, dict):
+        raise SceneError(f"{path}: a scene is a YAML mapping (scene: NAME, systems: ..., ...); "
+                         f"found {type(data).__name__}")
+    if "scene" not in data:
+        raise SceneError(f"{path}: no 'scene:' key: a scene file names itself (scene: NAME; outputs go "
+                         f"to results/NAME/) and is not merged into the default scene")
+    return data
+
+
+def check_files(paths):
+    """Every --configfile read strictly (Snakemake reads them leniently)."""
+    for path in paths:
+        read_scene_file(path)
+
+
+def _with_defaults(validator_class):
+    """The validator that fills each missing property's schema default, as Snakemake's
+    ``validate`` does (the jsonschema FAQ's recipe)."""
+    from jsonschema import validators
+
+    check_properties = validator_class.VALIDATORS["properties"]
+
+    def properties(validator, props, instance, schema):
+        if isinstance(instance, dict):
+            for name, sub in props.items():
+                if "default" in sub:
+                    instance.setdefault(name, sub["default"])
+        yield from check_properties(validator, props, instance, schema)
+
+    return validators.extend(validator_class, {"properties": properties})
+
+
+def validate(config, schema_path):
+    """Validate ``config`` in place (defaults filled in); the first error as one line."""
+    from jsonschema import Draft202012Validator
+    from jsonschema.exceptions import best_match
+
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    error = best_match(_with_defaults(Draft202012Validator)(schema).iter_errors(config))
+    if error is None:
+        return config
+    where = ".".join(str(p) for p in error.absolute_path) or "top level"
+    message = error.message
+    if error.validator == "additionalProperties":
+        message = f"{message} (the keys a scene may have: {Path(schema_path).name})"
+    if len(message) > 240:
+        message = message[:240] + " ..."
+    raise SceneError(f"scene {config.get('scene')}: {where}: {message}")
+
+
+def _runs(systems):
+    """(dim, N, number of runs) per system size."""
+    out = []
+    for dim, s in systems.items():
+        for size in [s, *s.get("sizes", [])]:
+            n_phi = len(size.get("phi", s["phi"]))
+            seeds = size["seeds"]            # a list, or a count (seeds 1..n)
+            out.append((dim, int(size["N"]), n_phi * (seeds if isinstance(seeds, int) else len(seeds))))
+    return out
+
+
+def check_plan(config, systems, aqs_of, simulation_hours):
+    """Refuse a plan no one means (module docstring).  ``aqs_of(dim)``: the system's aqs
+    settings; ``simulation_hours()``: the estimated core-hours of its LAMMPS runs."""
+    name = config["scene"]
+    large = config.get("allow_large", False)
+
+    def cost():
+        hours = simulation_hours()
+        return "" if hours is None else f"; estimated {hours:,.3g} core-hours of simulation"
+
+    def too_large(what, key):
+        if not large:
+            raise SceneError(f"scene {name}: {key}: {what}{cost()}: set allow_large: true if this is meant")
+
+    for dim, s in systems.items():
+        a = aqs_of(dim)
+        if a["gamma_max"] < a["dgamma"]:
+            raise SceneError(f"scene {name}: aqs: gamma_max = {a['gamma_max']:g} is below one strain step "
+                             f"(dgamma = {a['dgamma']:g}): the run would have no sheared frame")
+        steps = a["gamma_max"] / a["dgamma"]
+        if steps > MAX_STEPS:
+            too_large(f"{steps:,.0f} AQS steps per run ({dim}: gamma_max {a['gamma_max']:g} / dgamma "
+                      f"{a['dgamma']:g}), above {MAX_STEPS:,}", "aqs.dgamma")
+        jammed = [p for p in s["phi"] if p >= PHI_J[dim]]
+        if jammed and not config.get("allow_jammed", False):
+            raise SceneError(f"scene {name}: systems.{dim}.phi: {jammed[0]:g} is at or above the isotropic "
+                             f"jamming density of the {dim} system ({PHI_J[dim]}): jammed before any shear "
+                             f"(set allow_jammed: true if this is meant)")
+    runs = _runs(systems)
+    for dim, n, _ in runs:
+        if n > MAX_N:
+            too_large(f"N = {n:,} ({dim}), above {MAX_N:,}", f"systems.{dim}.N")
+    total = sum(k for _, _, k in runs)
+    if total > MAX_RUNS:
+        too_large(f"{total:,} runs (density x seed x size), above {MAX_RUNS:,}", "systems")
+    ranks = int(config.get("lammps", {}).get("mpi_ranks", 1))
+    if ranks > MAX_RANKS:
+        too_large(f"mpi_ranks = {ranks:,}, above {MAX_RANKS:,}", "lammps.mpi_ranks")
+    from analysis.forces.ensemble import MAX_SOLUTIONS
+    for section in ("forces", "ensemble"):
+        solutions = (config.get(section) or {}).get("solutions", 1)
+        if solutions > MAX_SOLUTIONS:
+            raise SceneError(f"scene {name}: {section}.solutions = {solutions:,}: at most {MAX_SOLUTIONS:,} "
+                             f"independent solutions per frame (analysis.forces.ensemble.MAX_SOLUTIONS)")
+
+
+def simulation_hours(systems, seconds_of):
+    """Core-hours of a scene's initial states, AQS runs and imports (the cost model's
+    estimate; None where it has no entry).  ``seconds_of(stage, dim, N, phi)``."""
+    total = 0.0
+    for dim, s in systems.items():
+        for size in [s, *s.get("sizes", [])]:
+            for phi in size.get("phi", s["phi"]):
+                for stage in ("init", "aqs", "import"):
+                    secs = seconds_of(stage, dim, size["N"], phi)
+                    if secs is None:
+                        return None
+                    seeds = size["seeds"]
+                    total += secs * (seeds if isinstance(seeds, int) else len(seeds))
+    return total / 3600 if math.isfinite(total) else None
