@@ -97,21 +97,25 @@ def data_diameters(path, columns):
 def dump_radii(path, column=None):
     """Per-frame radii of a LAMMPS dump custom file from its ``radius`` or ``diameter``
     column (or ``column``), in atom-ID order (the order MDAnalysis keeps); None when the
-    dump has neither."""
-    from analysis.io.lammps_dump import read_dump
+    dump has neither.  Every frame is read by the package's own dump reader, so a damaged
+    dump is named by its line and timestep before MDAnalysis reads it."""
+    from analysis.io.lammps_dump import iter_dump
     out = []
-    for frame in read_dump(path):
+    for frame in iter_dump(path):
         names = frame["columns"]
+        ids = frame["data"][:, names.index("id")] if "id" in names else None
+        _check_unique_ids(ids, path, f"timestep {frame['timestep']}")
         name = column or next((c for c in ("radius", "diameter") if c in names), None)
         if name is None:
-            return None
-        if name not in names or "id" not in names:
-            _fail(path, f"the dump has no column {name!r} (its columns: {' '.join(names)})")
-        ids = frame["data"][:, names.index("id")]
-        _check_unique_ids(ids, path, f"timestep {frame['timestep']}")
+            out = None
+            continue
+        if name not in names or ids is None:
+            _fail(path, f"the dump has no column {name if ids is not None else 'id'!r} "
+                        f"(its columns: {' '.join(names)})")
         order = np.argsort(ids, kind="stable")
         r = frame["data"][order, names.index(name)]
-        out.append(0.5 * r if name == "diameter" else r)
+        if out is not None:
+            out.append(0.5 * r if name == "diameter" else r)
     return out
 
 
@@ -253,6 +257,16 @@ def parse_box(text, tilt=0.0):
     return np.array(lengths + [1.0] * (3 - dim)), tilts, dim
 
 
+def _matrix_cell(matrix, where):
+    """(lengths, tilts, None) of a cell matrix (rows a, b, c), or the one-line refusal."""
+    try:
+        lengths, tilts = matrix_box(matrix)
+    except ValueError as err:
+        raise NetworkFormatError(f"{where}: {err}: not a sheared cell of this package "
+                                 f"(docs/file_format.md)") from None
+    return lengths, tilts, None
+
+
 class _MDAnalysisFrames:
     """Frames of any format MDAnalysis reads: (positions, radii, cell or None)."""
 
@@ -265,12 +279,13 @@ class _MDAnalysisFrames:
         if fmt == "DATA":
             check_data_count(path)
         self.path, self.fmt = path, fmt
+        if radius_column and fmt != "LAMMPSDUMP":
+            _fail(path, f"--radius-column reads a LAMMPS dump's column; this is a {fmt} file")
+        radii = dump_radii(path, radius_column) if fmt == "LAMMPSDUMP" else None   # also checks the dump
         self.u = _universe(path, fmt, atom_style)
         self.n_frames = len(self.u.trajectory)
         _check_unique_ids(getattr(self.u.atoms, "ids", None), path)
-        self.per_frame = dump_radii(path, radius_column) if fmt == "LAMMPSDUMP" and radius is None else None
-        if radius_column and fmt != "LAMMPSDUMP":
-            _fail(path, f"--radius-column reads a LAMMPS dump's column; this is a {fmt} file")
+        self.per_frame = radii if radius is None else None
         self.radius = (_radii(self.u, radius, path, atom_style if fmt == "DATA" else None)
                        if self.per_frame is None else None)
 
@@ -281,12 +296,7 @@ class _MDAnalysisFrames:
         elif ts.dimensions is None:
             cell = None
         else:
-            try:
-                lengths, tilts = matrix_box(ts.triclinic_dimensions)
-            except ValueError as err:
-                raise NetworkFormatError(f"{self.path}: frame {k}: {err}: not a sheared cell of this "
-                                         f"package (docs/file_format.md)") from None
-            cell = lengths, tilts, None
+            cell = _matrix_cell(ts.triclinic_dimensions, f"{self.path}: frame {k}")
         with np.errstate(invalid="ignore", over="ignore"):   # a NaN is named by network_frame
             position = np.asarray(ts.positions, float)
         radii = self.per_frame[k] if self.per_frame is not None else self.radius
@@ -317,14 +327,7 @@ class _XYZFrames:
         else:
             _fail(self.path, "the file has no particle radii (an extended-XYZ radius or diameter "
                              "column): give --radius R or --radius TYPE:R,...")
-        cell = None
-        if f.cell is not None:
-            try:
-                lengths, tilts = matrix_box(f.cell)
-            except ValueError as err:
-                raise NetworkFormatError(f"{where}: Lattice: {err}: not a sheared cell of this "
-                                         f"package (docs/file_format.md)") from None
-            cell = lengths, tilts, None
+        cell = None if f.cell is None else _matrix_cell(f.cell, f"{where}: Lattice")
         return f.position, radii, cell
 
 

@@ -489,3 +489,57 @@ def test_importing_a_3d_dump_as_2d_or_a_2d_cell_with_z_tilts_is_refused(tmp_path
         f"0 {lx} 0\n0 {ly} 0.3\n-0.5 0.5 0\nITEM: ATOMS id type radius x y z\n{flat}\n")
     with pytest.raises(ValueError, match="xz tilt"):
         read_configurations(tmp_path / "t.dump", dim=2)
+
+
+# ----------------------------------------------------------------------------- properties
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(limit_kib=st.integers(1, 400), command=st.sampled_from(["forces", "rigidity", "backbone", "series"]))
+def test_any_write_limit_gives_a_whole_output_or_one_line_and_the_old_one(tmp_path_factory, net, limit_kib,
+                                                                          command):
+    """Whatever the limit, the output is either complete (it reads back) or refused in one
+    line with the previous output untouched and nothing else left."""
+    work = tmp_path_factory.mktemp("limit")
+    out = work / ("out.csv" if command == "series" else "out.h5")
+    out.write_bytes(b"previous")
+    argv = [command, net, "-o", out] + (["--solutions", "8"] if command == "forces" else [])
+    code, lines = cli(*argv, limit_kib=limit_kib)
+    if code == 0:
+        assert cli("info", out)[0] == 0
+        assert sorted(os.listdir(work)) == [out.name]
+    else:
+        assert code == 2 and len(lines) == 1 and "cannot write" in lines[0], lines
+        assert out.read_bytes() == b"previous" and sorted(os.listdir(work)) == [out.name]
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(kind=st.sampled_from(SPECIAL + ["dangling symlink"]), role=st.sampled_from(["input", "output"]),
+       command=st.sampled_from(["info", "series", "forces", "import", "rigidity"]))
+def test_any_special_path_is_refused_in_one_line_and_left_as_it_was(tmp_path_factory, net, kind, role, command):
+    if command == "info" and role == "output":
+        role = "input"
+    work = tmp_path_factory.mktemp("special")
+    if kind == "dangling symlink":
+        special = work / "dangling"
+        special.symlink_to(work / "nowhere.h5")
+    else:
+        if kind == "device" and os.geteuid() != 0:
+            return
+        special = _special(work, kind)
+    src, out = (special, work / "o.h5") if role == "input" else (net, special)
+    argv = {"info": ["info", src], "series": ["series", src, "-o", out],
+            "forces": ["forces", src, "-o", out, "--frames", "last"],
+            "import": ["import", src, "--format", "XYZ", "-o", out],
+            "rigidity": ["rigidity", src, "-o", out, "--frames", "last"]}[command]
+    before = _tree(work)
+    code, lines = cli(*argv, timeout=20)
+    if kind == "dangling symlink" and role == "output" and command != "import":
+        assert code == 0, lines          # written through the link: its target is created
+        assert (work / "nowhere.h5").is_file()
+        return
+    assert code == 2 and len(lines) == 1 and "unexpected" not in lines[0], lines
+    assert _tree(work) == before

@@ -47,16 +47,6 @@ ABSURD = {
 }
 
 
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    import shutil
-    d = tmp_path_factory.mktemp("scenes")
-    for name in ("Snakefile", "workflow", "lammps_inputs", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, d / name)
-    return d
-
-
 def _dry_run(workdir, path):
     return subprocess.run(["snakemake", "-n", "--configfile", str(path)], cwd=workdir,
                           capture_output=True, text=True, timeout=120)
@@ -166,3 +156,30 @@ def test_the_bounds_sit_between_the_papers_largest_plan_and_the_absurd():
     Ns = [size["N"] for s in paper["systems"].values() for size in [s, *s.get("sizes", [])]]
     assert max(Ns) <= scene_model.MAX_N
     assert paper["aqs"]["gamma_max"] / paper["aqs"]["dgamma"] <= scene_model.MAX_STEPS
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+PATHS = [["aqs", "dgamma"], ["aqs", "gamma_max"], ["systems", "3d", "N"], ["systems", "2d", "phi"],
+         ["systems", "3d", "seeds"], ["lammps", "mpi_ranks"], ["forces", "solutions"], ["scene"],
+         ["figures"], ["contacts", "gap"], ["init", "compress_steps"], ["bogus"]]
+VALUES = [0, -1, 1e-12, 1e12, 10**9, 0.5, 0.9, "x", None, [], [0.7], [True], {"a": 1}, True]
+
+
+@settings(max_examples=150, deadline=None)
+@given(edits=st.lists(st.tuples(st.sampled_from(PATHS), st.sampled_from(VALUES)), min_size=1, max_size=3))
+def test_a_mutated_scene_validates_or_is_refused_in_one_line(edits):
+    """Whatever the mutation: the scene passes, or SceneError in one line; never another
+    exception (a KeyError, a TypeError in the plan check)."""
+    scene = copy.deepcopy(TEST_SCENE)
+    for path, value in edits:
+        node = scene
+        for key in path[:-1]:
+            node = node.setdefault(key, {}) if isinstance(node, dict) else node
+        if isinstance(node, dict):
+            node[path[-1]] = copy.deepcopy(value)
+    try:
+        _plan(scene)
+    except scene_model.SceneError as err:
+        assert "\n" not in str(err) and str(err).startswith("scene ")

@@ -38,16 +38,6 @@ def job_counts(dry_run_output):
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    """A copy of the workflow (no results) to run in."""
-    d = tmp_path_factory.mktemp("wf")
-    for name in ("Snakefile", "workflow", "lammps_inputs", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, d / name)
-    return d
-
-
-@pytest.fixture(scope="module")
 def test_scene_run(workdir):
     r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test.yaml")
     assert r.returncode == 0, r.stderr[-3000:]
