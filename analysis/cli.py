@@ -78,7 +78,7 @@ def check_outputs(outputs, inputs):
 
 
 def cmd_import_lammps(args):
-    from analysis.io.lammps_dump import iter_dump, stream_lammps
+    from analysis.io.lammps_dump import iter_dump, read_steps, stream_lammps
     from analysis.io.network import write_network_frames
 
     meta = _meta(args.meta)
@@ -96,7 +96,7 @@ def cmd_import_lammps(args):
     # frames streamed from the dumps into the file: the memory of a few frames, at any N
     attrs, frames = stream_lammps(args.atoms, args.contacts, steps, dim, overlap_min=args.overlap_min or 0.0,
                                   gap=args.gap, attrs=meta)
-    n = write_network_frames(args.output, dim, attrs, frames)
+    n = write_network_frames(args.output, dim, attrs, _progress(args, frames, len(read_steps(steps)["k"])))
     print(f"{args.output}: dim {dim}, N {attrs['N']}, {n} frames")
 
 
@@ -113,6 +113,7 @@ def cmd_import(args):
     net = read_configurations(args.file, fmt=args.format, frames=frames, dim=args.dim,
                               radius=parse_radius(args.radius), gap=args.gap,
                               box=parse_box(args.box, args.box_tilt),
+                              progress=lambda frames: _progress(args, frames, len(frames)),
                               strain_step=args.strain_step, atom_style=args.atom_style,
                               radius_column=args.radius_column)
     net.attrs.update(meta)
@@ -175,6 +176,32 @@ def _check_solution(solution, path, frames):
             raise OptionError("--solution", solution, f"a stored solution, 0..{stored - 1}",
                               f"--solution {solution}: {path} stores {stored} solution(s) for network "
                               f"frame {f.network_frame} (0..{stored - 1})")
+
+
+def _bar_shown(args):
+    return not getattr(args, "quiet", False) and sys.stderr.isatty()
+
+
+def _progress(args, frames, total):
+    """``frames``, with a progress bar on stderr (frames done, rate, time left) when
+    stderr is a terminal and --quiet is not given; as they are otherwise (a log, a pipe
+    and Snakemake's jobs see nothing extra)."""
+    if not _bar_shown(args):
+        return frames
+    from tqdm import tqdm
+    return tqdm(frames, total=total, unit="frame", file=sys.stderr, leave=False, dynamic_ncols=True,
+                desc=args.command)
+
+
+def _say(args, line):
+    """A per-frame line on stdout: above the bar where one is shown, none with --quiet."""
+    if getattr(args, "quiet", False):
+        return
+    if _bar_shown(args):
+        from tqdm import tqdm
+        tqdm.write(line, file=sys.stdout)
+    else:
+        print(line)
 
 
 def _frame_list(text):
@@ -271,14 +298,56 @@ def _info_network(path):
         print(f"  {k:>5} {f.strain:>10.5g} {f.n_contacts:>9} {zc.z_all:>8.4f} {zc.z:>8.4f} {zc.n_rattlers:>8}")
 
 
+def cmd_plot(args):
+    """One frame of a network, a force file (force chains) or a rigidity file (clusters)
+    as a picture: analysis.figures.quicklook."""
+    from analysis.figures.quicklook import quicklook, save_quicklook
+    from analysis.io.force_file import read_forces
+    from analysis.io.network import read_network, read_strains
+    from analysis.io.rigidity_file import read_rigidity
+
+    check_inputs(args.file, args.network)
+    fmt = _file_format(args.file)
+    readers = {"shearjam-forces": read_forces, "shearjam-rigidity": read_rigidity}
+    if fmt in (None, "shearjam-network"):
+        _, _, strains = read_strains(args.file)
+        k = _parse_frames(args.frame, len(strains), args.file)[0]
+        network, network_frame, result = args.file, k, None
+    elif fmt in readers:
+        result_file = readers[fmt](args.file)
+        k = _parse_frames(args.frame, len(result_file.frames), args.file)[0]
+        result = result_file.frames[k]
+        network, network_frame = args.network or result_file.attrs.get("network", ""), result.network_frame
+        if not network or not os.path.isfile(network):
+            raise OptionError("--network", network, "the network file the results were computed on",
+                              f"{args.file}: its network {network!r} is not at hand: give it with --network")
+    else:
+        raise NetworkFormatError(f"{args.file}: root attribute 'format' = {fmt!r}: plot draws a network, "
+                                 f"a force file or a rigidity file")
+    out = Path(args.output or f"{Path(args.file).stem}_frame{k}.png")
+    check_outputs([out], [args.file, network])
+    frame = read_network(network, frames=[network_frame]).frames[0]
+    if result is not None and (len(result.contacts) != frame.n_contacts or np.any(result.contacts != frame.contacts)):
+        raise NetworkFormatError(f"{args.file}: frame {k}: contacts differ from {network} frame {network_frame}")
+    if result is not None and fmt == "shearjam-forces" and len(result.normal) and args.solution >= len(result.normal):
+        raise OptionError("--solution", args.solution, f"a stored solution, 0..{len(result.normal) - 1}")
+    title = f"{args.file}, frame {k}: strain {frame.strain:.4g}, N = {frame.n_particles}, C = {frame.n_contacts}"
+    look = quicklook(frame, forces=result if fmt == "shearjam-forces" else None,
+                     rigidity=result if fmt == "shearjam-rigidity" else None, solution=args.solution, title=title)
+    save_quicklook(look, out)
+    print(f"{out}: frame {k} (strain {frame.strain:.4g}), {look.n_particles} particles, "
+          f"{look.n_segments} contacts drawn")
+
+
 def cmd_series(args):
     from analysis.io.network import Network, iter_network, read_strains
     from analysis.observables.strain_series import strain_series
 
     check_inputs(args.network)
     check_outputs([args.output], [args.network])
-    dim, attrs, _ = read_strains(args.network)      # the root and the strain order first
-    series = strain_series(Network(dim=dim, frames=iter_network(args.network), attrs=attrs))
+    dim, attrs, strains = read_strains(args.network)      # the root and the strain order first
+    frames = _progress(args, iter_network(args.network), len(strains))
+    series = strain_series(Network(dim=dim, frames=frames, attrs=attrs))
     series.write_csv(args.output)
     z = series["z"]
     print(f"{args.output}: {len(z)} frames, Z (rattlers removed) {z.min():.4g} .. {z.max():.4g}")
@@ -383,7 +452,7 @@ def cmd_forces(args):
     net = read_network(args.network, frames=indices)     # only the frames asked for
     _check_memory(args, net)
     results, failed, unsolved = [], 0, 0
-    for index, frame in zip(indices, net.frames):
+    for index, frame in _progress(args, zip(indices, net.frames), len(indices)):
         where = f"{args.network}: /frames/{index}"
         try:
             ff = frame_forces(frame, mu=args.mu, method=args.method, solutions=args.solutions,
@@ -398,7 +467,7 @@ def cmd_forces(args):
         per = ff.per_solution
         fc = per["mean_force"].mean() if per["mean_force"].size else float("nan")
         rel = per["rel_residual"].max() if per["rel_residual"].size else float("nan")
-        print(f"  frame {index:>4} strain {frame.strain:<9.5g} {ff.status:<17} "
+        _say(args, f"  frame {index:>4} strain {frame.strain:<9.5g} {ff.status:<17} "
               f"<f_c> {fc:<10.4g} max rel residual {rel:.2e}  ({ff.message})")
         results.append((index, frame.strain, frame.contacts, ff))
     attrs = {"network": str(args.network), "mu": args.mu, "method": args.method,
@@ -466,7 +535,7 @@ def _rigidity_frames(args, indices, forces):
     from analysis.io.network import iter_network
     from analysis.rigidity.clusters import rigidity, sliding_contacts
 
-    for index, frame in zip(indices, iter_network(args.network, indices)):
+    for index, frame in _progress(args, zip(indices, iter_network(args.network, indices)), len(indices)):
         sliding = np.zeros(frame.n_contacts, bool)
         if args.forces:
             f = forces.get(index)
@@ -478,7 +547,7 @@ def _rigidity_frames(args, indices, forces):
                 sliding = sliding_contacts(f.normal[0], f.tangential[0], args.mu)
         r = rigidity(frame, sliding)
         flags = r.flags()
-        print(f"  frame {index:>4} strain {frame.strain:<9.5g} independent {r.n_independent:>8} "
+        _say(args, f"  frame {index:>4} strain {frame.strain:<9.5g} independent {r.n_independent:>8} "
               f"redundant {r.n_redundant:>7} clusters {r.n_clusters:>6} largest "
               f"{int(r.cluster_sizes.max()) if r.n_clusters else 0:>7} percolates rigid/stressed (all): "
               f"{flags['percolates_rigid_all']}/{flags['percolates_stressed_all']}")
@@ -498,14 +567,14 @@ def cmd_backbone(args):
     net = read_network(args.network, frames=indices)     # only the frames asked for
     from analysis.rigidity.percolation import flat_flags, set_percolation
     results, failed = [], 0
-    for index, frame in zip(indices, net.frames):
+    for index, frame in _progress(args, zip(indices, net.frames), len(indices)):
         try:
             bb = backbone(frame, mu=args.mu, coulomb=args.coulomb, where=f"{args.network}: /frames/{index}")
         except ForceInputError as err:
             raise NetworkFormatError(str(err)) from None
         flags = flat_flags(set_percolation(frame, bb.particle, bb.contact))
         failed += bb.status == "numerical-failure"
-        print(f"  frame {index:>4} strain {frame.strain:<9.5g} {bb.status:<17} contacts {bb.n_contacts:>7} of "
+        _say(args, f"  frame {index:>4} strain {frame.strain:<9.5g} {bb.status:<17} contacts {bb.n_contacts:>7} of "
               f"{frame.n_contacts:<7} particles {bb.n_particles:>7} of {frame.n_particles:<7} Z_b {bb.z:.4f}"
               + f"  percolates (all): {flags['percolates_all']}")
         results.append((index, frame.strain, frame.contacts, bb, flags))
@@ -706,6 +775,7 @@ def build_parser():
                    help="gap rule instead: contact when |r_ij| < (r_i + r_j)(1 + H_C), "
                         "found from the positions over Lees-Edwards images")
     _add_meta(s)
+    s.add_argument("--quiet", action="store_true", help="no progress bar and no per-frame lines")
     s.set_defaults(func=cmd_import_lammps)
 
     s = sub.add_parser("import", help="configurations of other codes (GSD, LAMMPS data / dump, XYZ, ...) "
@@ -732,6 +802,7 @@ def build_parser():
     s.add_argument("--atom-style", help="LAMMPS data files: the atom_style columns, e.g. "
                                         "'id type x y z' (MDAnalysis's default is 'full')")
     _add_meta(s)
+    s.add_argument("--quiet", action="store_true", help="no progress bar and no per-frame lines")
     s.set_defaults(func=cmd_import)
 
     s = sub.add_parser("export", help="a network and its forces, backbone, rigidity -> OVITO (GSD) or "
@@ -755,9 +826,19 @@ def build_parser():
     s.add_argument("file")
     s.set_defaults(func=cmd_info)
 
+    s = sub.add_parser("plot", help="one frame of a network, force or rigidity file as a picture -> PNG")
+    s.add_argument("file", help="a network, force or rigidity file")
+    s.add_argument("--frame", default="last", help="the file's frame: K (-1: the last; default last)")
+    s.add_argument("--network", help="the network of a force or rigidity file (default: the one it records)")
+    s.add_argument("--solution", type=_option(lambda v, name: checks.count(v, name, minimum=0)), default=0,
+                   help="which stored solution of a force file (default 0)")
+    s.add_argument("-o", "--output", help="the picture (.png; default FILE-STEM_frameK.png here)")
+    s.set_defaults(func=cmd_plot)
+
     s = sub.add_parser("series", help="Z (rattlers removed) and stress per frame -> CSV")
     s.add_argument("network")
     s.add_argument("-o", "--output", required=True)
+    s.add_argument("--quiet", action="store_true", help="no progress bar and no per-frame lines")
     s.set_defaults(func=cmd_series)
     s = sub.add_parser("contact-scan", help="Z_all per frame at each contact gap h, from the "
                                             "stored positions -> CSV")
@@ -798,6 +879,7 @@ def build_parser():
                    help="also compute D_ns by a dense SVD (always done by --method nullspace)")
     s.add_argument("--strict", action="store_true",
                    help="exit 1 if a frame's status is not solved (unjammed, infeasible or numerical-failure)")
+    s.add_argument("--quiet", action="store_true", help="no progress bar and no per-frame lines")
     s.set_defaults(func=cmd_forces)
 
     s = sub.add_parser("rigidity", help="2D (3,3) pebble game: rigid clusters, percolation -> HDF5")
@@ -808,6 +890,7 @@ def build_parser():
     s.add_argument("--mu", type=_option(checks.friction),
                    help="friction coefficient of --forces (default: the one recorded in it; if given, "
                         "it must be that one)")
+    s.add_argument("--quiet", action="store_true", help="no progress bar and no per-frame lines")
     s.set_defaults(func=cmd_rigidity)
 
     s = sub.add_parser("backbone", help="load-bearing backbone: contacts that can carry force -> HDF5")
@@ -819,6 +902,7 @@ def build_parser():
                    help="3D Coulomb condition: exact second-order cone or the paper's linearisation")
     s.add_argument("--frames", default="all", help="all | last | every:K | K,K,... (network frame indices)")
     s.add_argument("--strict", action="store_true", help="exit 1 if a frame is a numerical-failure")
+    s.add_argument("--quiet", action="store_true", help="no progress bar and no per-frame lines")
     s.set_defaults(func=cmd_backbone)
 
     s = sub.add_parser("percolation", help="percolation probabilities over configurations -> CSV")

@@ -17,6 +17,22 @@ def run_cli(*args, cwd=None):
                           capture_output=True, text=True)
 
 
+def run_main(*argv):
+    """(exit code, stderr lines) of ``python -m analysis ARGV`` run in this process (the
+    same code, without a new interpreter per case)."""
+    import contextlib
+    import io
+
+    from analysis.cli import main
+    err, out = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+        try:
+            code = main([str(a) for a in argv])
+        except SystemExit as exc:          # argparse
+            code = exc.code
+    return code, err.getvalue().splitlines()
+
+
 def run_lammps(outdir, outputs, *lammps_args, log=None, launch="lmp"):
     """Run LAMMPS through the workflow's wrapper (the same call the rules make)."""
     log = log or Path(outdir) / "log.txt"

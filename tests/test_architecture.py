@@ -17,7 +17,7 @@ ALLOWED = {
     "rigidity": {"io"},
     "observables": {"io", "forces", "rigidity"},
     "figures": {"io", "forces", "rigidity", "observables"},
-    "cli": {"io", "forces", "rigidity", "observables"},
+    "cli": {"io", "forces", "rigidity", "observables", "figures"},   # figures: `plot` only
     "__main__": {"cli"},
     "__init__": set(),
 }

@@ -7,8 +7,6 @@ and run the command line in this process (``analysis.cli.main``: the same code a
 ``python -m analysis``, without a new interpreter per case).
 """
 
-import contextlib
-import io
 import multiprocessing
 import os
 import subprocess
@@ -21,10 +19,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from analysis.cli import main
 from analysis.io.arrays import make_network, network_frame
 from analysis.io.checks import OptionError
 from analysis.io.network import NetworkFormatError, read_network, write_network
+from tests.conftest import run_main
 from tests.networks import triangular_lattice
 
 COMMANDS = ("info", "series", "forces", "backbone", "rigidity")
@@ -42,15 +40,7 @@ def _network(n_frames=2):
     return make_network(frames)
 
 
-def run(*argv):
-    """(exit code, stderr lines) of ``python -m analysis ARGV`` run in this process."""
-    err, out = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
-        try:
-            code = main([str(a) for a in argv])
-        except SystemExit as exc:          # argparse
-            code = exc.code
-    return code, err.getvalue().splitlines()
+run = run_main      # python -m analysis ARGV in this process: (exit code, stderr lines)
 
 
 def _snapshot(folder):
@@ -556,9 +546,14 @@ def foreign_files(tmp_path_factory):
     f.configuration.dimensions = 2
     with gsd.hoomd.open(str(folder / "last.gsd"), "w") as traj:
         traj.append(f)
+    # and as extended XYZ (the cell's vectors a, b, c in Lattice=, the radii a column)
+    xyz = [str(last.n_particles), f'Lattice="{float(lx)!r} 0 0 {float(last.box_tilt)!r} {float(ly)!r} 0 0 0 1" '
+                                  f'Properties=species:S:1:pos:R:3:radius:R:1']
+    xyz += [f"A {x!r} {y!r} 0 {r!r}" for (x, y), r in zip(last.position.tolist(), last.radius.tolist())]
     return _Files({"init.data": (folder / "init.data").read_bytes(),
                    "atoms.lammpstrj": ("ITEM: TIMESTEP" + "ITEM: TIMESTEP".join(frames)).encode(),
-                   "last.gsd": (folder / "last.gsd").read_bytes()})
+                   "last.gsd": (folder / "last.gsd").read_bytes(),
+                   "last.xyz": ("\n".join(xyz) + "\n").encode()})
 
 
 class _Files(dict):
@@ -575,9 +570,9 @@ def import_network_for_gsd(folder):
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(data=st.data(), name=st.sampled_from(["init.data", "atoms.lammpstrj", "last.gsd"]))
+@given(data=st.data(), name=st.sampled_from(["init.data", "atoms.lammpstrj", "last.gsd", "last.xyz"]))
 def test_a_mutated_foreign_file_is_refused_in_one_line_or_imported(tmp_path_factory, foreign_files, data, name):
-    """`import` reads other codes' files through MDAnalysis and gsd: whatever the damage
+    """`import` reads other codes' files through MDAnalysis, gsd and its XYZ reader: whatever the damage
     (text: truncated, lines deleted, duplicated, garbled, bad tokens, bytes that are not
     text; GSD: truncated, bytes overwritten), it gives a valid network file or is refused
     with exit 2 and one line naming the file, the input unchanged and nothing left behind."""

@@ -332,12 +332,13 @@ class _XYZFrames:
 
 
 def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=1e-5,
-                        strain_step=None, atom_style=None, radius_column=None, box=None):
+                        strain_step=None, atom_style=None, radius_column=None, box=None, progress=None):
     """A validated Network of the configurations in ``path`` (frames: indices, default all;
     radius: None (the file's), a number or {type: R}; ``radius_column``: a LAMMPS dump's
     column to read it from (default its ``radius`` or ``diameter``); strain of frame k:
     k * strain_step, or, without it, the cell's shear tilt over its height; ``box``: the
-    cell (:func:`parse_box`) of a file that has none, e.g. plain XYZ)."""
+    cell (:func:`parse_box`) of a file that has none, e.g. plain XYZ); ``progress``: a
+    wrapper of the list of frame indices (a progress bar), applied as they are read)."""
     input_file(path)
     fmt = file_format(path, fmt)
     gap = checks.gap(gap, "gap")
@@ -362,7 +363,7 @@ def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=
     if indices != sorted(indices):
         raise checks.OptionError("--frames", ",".join(map(str, frames)), "frames in increasing order")
     out = []
-    for k in indices:
+    for k in (progress or iter)(indices):
         where = f"{path}: frame {k}"
         position, radii, cell = source.frame(k)
         if cell is None and box is None:

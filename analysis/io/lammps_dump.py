@@ -15,7 +15,6 @@ float32, which would destroy the ~1e-14 overlaps that define contacts below jamm
 
 import itertools
 import warnings
-from pathlib import Path
 
 import numpy as np
 

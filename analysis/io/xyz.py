@@ -21,7 +21,7 @@ import numpy as np
 from analysis.io.network import NetworkFormatError
 from analysis.io.paths import input_file
 
-_WIDTH = {"S": None, "R": float, "I": int, "L": None}
+_TYPES = "SRIL"              # string, real, integer, logical
 
 
 @dataclass
@@ -60,7 +60,7 @@ def _columns(properties, where):
         _fail(where, f"Properties={properties!r}: expected name:type:count triples")
     out, col = {}, 0
     for name, kind, count in zip(parts[0::3], parts[1::3], parts[2::3]):
-        if kind.upper() not in _WIDTH or not count.isdigit():
+        if kind.upper() not in _TYPES or len(kind) != 1 or not count.isdigit():
             _fail(where, f"Properties={properties!r}: {name}:{kind}:{count} is not name:S|R|I|L:count")
         out[name.lower()] = (col, int(count), kind.upper())
         col += int(count)
@@ -94,7 +94,7 @@ def _frame(lines, path, k, first_line):
                      f"({'the Properties' if 'properties' in fields else 'species x y z'})")
     table = np.array([r[:width] for r in rows], dtype=object).reshape(n, width)
 
-    def numbers(name, count_expected=None):
+    def numbers(name):
         col, count, _ = columns[name]
         try:
             values = table[:, col:col + count].astype(float)

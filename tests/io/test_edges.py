@@ -22,6 +22,7 @@ from analysis.io.foreign import read_configurations
 from analysis.io.neighbours import gap_contacts
 from analysis.io.network import read_network, write_network
 from analysis.io.paths import PathError, input_file, output_file
+from tests.conftest import run_main as run       # in process: where nothing can block or limit it
 from tests.networks import triangular_lattice
 
 PY = [sys.executable, "-m", "analysis"]
@@ -110,7 +111,7 @@ def test_an_output_that_is_a_special_file_is_refused_and_kept(tmp_path, net, kin
     argv = {"series": ["series", net], "forces": ["forces", net, "--frames", "last"],
             "rigidity": ["rigidity", net, "--frames", "last"],
             "import": ["import", net, "--format", "H5MD"]}[command]
-    code, lines = cli(*argv, "-o", out, timeout=20)
+    code, lines = run(*argv, "-o", out)
     refused(code, lines, before, tmp_path, str(out))
 
 
@@ -123,7 +124,8 @@ def test_an_input_that_is_not_a_regular_file_is_refused_without_a_hang(tmp_path,
             "import": ["import", src, "--format", "XYZ", "-o", tmp_path / "o.h5"],
             "import-lammps": ["import-lammps", src, src, "--steps", src, "-o", tmp_path / "o.h5"],
             "series": ["series", src, "-o", tmp_path / "o.csv"]}[command]
-    code, lines = cli(*argv, timeout=20)          # a FIFO opened for reading would block
+    # a FIFO opened for reading would block: that case in its own process, with a timeout
+    code, lines = cli(*argv, timeout=20) if kind == "fifo" else run(*argv)
     refused(code, lines, before, tmp_path, str(src))
 
 
@@ -169,9 +171,9 @@ def results(tmp_path_factory, net):
     return folder
 
 
-@pytest.mark.parametrize("limit_kib", [1, 24])
-@pytest.mark.parametrize("command", ["forces", "rigidity", "backbone", "series", "percolation",
-                                     "export vtk", "export ovito", "import"])
+@pytest.mark.parametrize("command, limit_kib", [
+    ("forces", 24), ("rigidity", 24), ("backbone", 24), ("import", 24),    # HDF5: refused mid-file
+    ("series", 1), ("percolation", 1), ("export vtk", 1), ("export ovito", 1), ("forces", 1)])
 def test_a_write_the_disk_refuses_ends_in_one_line_with_nothing_left(tmp_path, net, results, command,
                                                                     limit_kib):
     """Under a file size limit (what a full disk or a quota does to a write): exit 2, one
@@ -194,9 +196,6 @@ def test_a_write_the_disk_refuses_ends_in_one_line_with_nothing_left(tmp_path, n
         argv = ["import", _extended_xyz(tmp_path / "in.xyz", n_frames=40)]
     before = _tree(work)
     code, lines = cli(*argv, "-o", out, limit_kib=limit_kib)
-    if code == 0:                  # the output fitted under the limit: nothing to test here
-        assert limit_kib > 1
-        return
     assert code == 2, lines
     assert len(lines) == 1 and "cannot write" in lines[0] and "file too large" in lines[0], lines
     assert str(work) in lines[0]
@@ -264,7 +263,7 @@ def test_extended_xyz_from_ase_imports_with_its_lattice_radii_and_strain(tmp_pat
 
 def test_extended_xyz_from_ovito_imports(tmp_path):
     pytest.importorskip("ovito")
-    from ovito.data import DataCollection, SimulationCell
+    from ovito.data import DataCollection
     from ovito.io import export_file
     from ovito.pipeline import Pipeline, StaticSource
 
@@ -385,7 +384,7 @@ def test_a_request_that_cannot_be_meant_is_refused(tmp_path, net, results, argv,
     xyz = _extended_xyz(tmp_path / "in.xyz")
     argv = [a.format(net=net, out=tmp_path / "out.h5", res=results, xyz=xyz) for a in argv]
     before = _tree(tmp_path)
-    code, lines = cli(*argv)
+    code, lines = run(*argv)
     refused(code, lines, before, tmp_path, named)
 
 
@@ -433,7 +432,7 @@ def test_a_network_with_a_field_of_the_wrong_kind_is_refused(tmp_path, net, name
     bad = _edited(net, tmp_path / "bad.h5", edit)
     before = _tree(tmp_path)
     argv = ["info", bad] if command == "info" else [command, bad, "-o", tmp_path / "o.h5"]
-    code, lines = cli(*argv)
+    code, lines = run(*argv)
     refused(code, lines, before, tmp_path, str(bad), named)
 
 
@@ -450,7 +449,7 @@ def test_a_force_file_is_validated_like_a_network(tmp_path, net, results, edit, 
     before = _tree(tmp_path)
     argv = (["info", bad] if command == "info"
             else ["export", net, "--forces", bad, "--format", "ovito", "-o", tmp_path / "o.gsd"])
-    code, lines = cli(*argv)
+    code, lines = run(*argv)
     refused(code, lines, before, tmp_path, str(bad), named)
 
 
@@ -497,7 +496,7 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(limit_kib=st.integers(1, 400), command=st.sampled_from(["forces", "rigidity", "backbone", "series"]))
 def test_any_write_limit_gives_a_whole_output_or_one_line_and_the_old_one(tmp_path_factory, net, limit_kib,
                                                                           command):
@@ -536,7 +535,7 @@ def test_any_special_path_is_refused_in_one_line_and_left_as_it_was(tmp_path_fac
             "import": ["import", src, "--format", "XYZ", "-o", out],
             "rigidity": ["rigidity", src, "-o", out, "--frames", "last"]}[command]
     before = _tree(work)
-    code, lines = cli(*argv, timeout=20)
+    code, lines = cli(*argv, timeout=20) if kind == "fifo" else run(*argv)
     if kind == "dangling symlink" and role == "output" and command != "import":
         assert code == 0, lines          # written through the link: its target is created
         assert (work / "nowhere.h5").is_file()

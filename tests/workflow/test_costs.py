@@ -137,6 +137,7 @@ def test_every_per_run_job_of_the_slurm_profile_asks_what_the_model_says(tmp_pat
     scene = yaml.safe_load((ROOT / "workflow/scenes/test.yaml").read_text())
     scene["scene"] = "costcheck"
     scene["systems"]["3d"]["N"] = 2000000
+    scene["allow_large"] = True               # above the sanity bound of workflow/scene.py: meant here
     scene["lammps"] = {"mpi_ranks": 4, "atoms_per_rank": 5000}  # 2D small on 1 rank, 3D on 4
     path = tmp_path / "costcheck.yaml"
     path.write_text(yaml.safe_dump(scene))

@@ -62,7 +62,8 @@ def _refused_in_one_line(r, named):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("case", sorted(ABSURD))
+@pytest.mark.parametrize("case", ["a billion particles", "1e9 strain steps", "jammed before shear",
+                                  "an unknown key"])      # every case in process below
 def test_an_absurd_scene_is_refused_in_one_line_before_the_dag(workdir, case):
     edit, named = ABSURD[case]
     name = "absurd" + str(sorted(ABSURD).index(case))
