@@ -16,6 +16,7 @@ Bounds on the plan (each names the scene key that lifts it):
   balance allows (analysis.forces.ensemble.MAX_SOLUTIONS): always refused.
 """
 
+import functools
 import math
 from pathlib import Path
 
@@ -102,13 +103,17 @@ def _with_defaults(validator_class):
     return validators.extend(validator_class, {"properties": properties})
 
 
+@functools.lru_cache(maxsize=4)
+def _validator(schema_path):
+    from jsonschema import Draft202012Validator
+    return _with_defaults(Draft202012Validator)(yaml.safe_load(Path(schema_path).read_text()))
+
+
 def validate(config, schema_path):
     """Validate ``config`` in place (defaults filled in); the first error as one line."""
-    from jsonschema import Draft202012Validator
     from jsonschema.exceptions import best_match
 
-    schema = yaml.safe_load(Path(schema_path).read_text())
-    error = best_match(_with_defaults(Draft202012Validator)(schema).iter_errors(config))
+    error = best_match(_validator(str(schema_path)).iter_errors(config))
     if error is None:
         return config
     where = ".".join(str(p) for p in error.absolute_path) or "top level"
@@ -120,14 +125,28 @@ def validate(config, schema_path):
     raise SceneError(f"scene {config.get('scene')}: {where}: {message}")
 
 
+def _n_seeds(seeds):
+    """How many seeds: a list, or a count (JSON Schema takes 5.0 as the integer 5)."""
+    return int(seeds) if isinstance(seeds, (int, float)) else len(seeds)
+
+
+def seed_list(seeds, config, where):
+    """A system's seeds as a list (a count n: 1..n), refused above MAX_RUNS before the
+    list is made (``seeds: 1e12`` must not fill the memory)."""
+    n = _n_seeds(seeds)
+    if n > MAX_RUNS and not config.get("allow_large", False):
+        raise SceneError(f"scene {config['scene']}: {where}: {n:,} seeds, above {MAX_RUNS:,} runs: "
+                         f"set allow_large: true if this is meant")
+    return list(range(1, n + 1)) if isinstance(seeds, (int, float)) else list(seeds)
+
+
 def _runs(systems):
     """(dim, N, number of runs) per system size."""
     out = []
     for dim, s in systems.items():
         for size in [s, *s.get("sizes", [])]:
             n_phi = len(size.get("phi", s["phi"]))
-            seeds = size["seeds"]            # a list, or a count (seeds 1..n)
-            out.append((dim, int(size["N"]), n_phi * (seeds if isinstance(seeds, int) else len(seeds))))
+            out.append((dim, int(size["N"]), n_phi * _n_seeds(size["seeds"])))
     return out
 
 
@@ -188,6 +207,5 @@ def simulation_hours(systems, seconds_of):
                     secs = seconds_of(stage, dim, size["N"], phi)
                     if secs is None:
                         return None
-                    seeds = size["seeds"]
-                    total += secs * (seeds if isinstance(seeds, int) else len(seeds))
+                    total += secs * _n_seeds(size["seeds"])
     return total / 3600 if math.isfinite(total) else None

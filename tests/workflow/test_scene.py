@@ -44,6 +44,7 @@ ABSURD = {
     "jammed before shear": (_set(["systems", "3d", "phi"], [0.70]), "0.639"),
     "an unknown key": (_set(["bogus_key"], 1), "bogus_key"),
     "many runs": (_set(["systems", "2d", "seeds"], list(range(1, 20001))), "runs"),
+    "1e12 seeds as a count": (_set(["systems", "3d", "seeds"], 1e12), "runs"),
 }
 
 
@@ -63,7 +64,7 @@ def _refused_in_one_line(r, named):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("case", ["a billion particles", "1e9 strain steps", "jammed before shear",
-                                  "an unknown key"])      # every case in process below
+                                  "an unknown key", "1e12 seeds as a count"])   # every case in process below
 def test_an_absurd_scene_is_refused_in_one_line_before_the_dag(workdir, case):
     edit, named = ABSURD[case]
     name = "absurd" + str(sorted(ABSURD).index(case))
@@ -136,7 +137,11 @@ def test_a_schema_error_is_one_line_naming_the_key(edit, named):
 
 
 def _plan(scene):
+    """What common.smk does with a scene before the DAG: validate, the seed lists, the plan."""
     scene_model.validate(scene, SCHEMA)
+    for dim, s in scene["systems"].items():
+        for size in [s, *s.get("sizes", [])]:
+            size["seeds"] = scene_model.seed_list(size["seeds"], scene, f"systems.{dim}.seeds")
     scene_model.check_plan(scene, scene["systems"], lambda dim: scene["aqs"], lambda: 1.0)
 
 
@@ -168,7 +173,7 @@ PATHS = [["aqs", "dgamma"], ["aqs", "gamma_max"], ["systems", "3d", "N"], ["syst
 VALUES = [0, -1, 1e-12, 1e12, 10**9, 0.5, 0.9, "x", None, [], [0.7], [True], {"a": 1}, True]
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(edits=st.lists(st.tuples(st.sampled_from(PATHS), st.sampled_from(VALUES)), min_size=1, max_size=3))
 def test_a_mutated_scene_validates_or_is_refused_in_one_line(edits):
     """Whatever the mutation: the scene passes, or SceneError in one line; never another

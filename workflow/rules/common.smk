@@ -96,10 +96,12 @@ def _apply_overrides(cfg):
         systems = {d: s for d, s in systems.items() if d in cfg["dims"]}
     if "phi" in cfg:
         systems = {d: {**s, "phi": list(cfg["phi"])} for d, s in systems.items()}
-    for s in systems.values():
+    for dim, s in systems.items():
         for size in [s, *s.get("sizes", [])]:
-            if isinstance(size["seeds"], int):
-                size["seeds"] = list(range(1, size["seeds"] + 1))
+            try:     # a count of seeds (1..n) becomes the list, once checked against the bound
+                size["seeds"] = scene_model.seed_list(size["seeds"], cfg, f"systems.{dim}.seeds")
+            except scene_model.SceneError as err:
+                _refuse(err)
         if any(size["N"] == s["N"] for size in s.get("sizes", [])):
             _refuse(f"scene {cfg['scene']}: sizes repeats the system's own N = {s['N']}")
     return systems
