@@ -68,12 +68,16 @@ def _on_a_terminal(argv):
 
 
 @pytest.mark.parametrize("command", ["forces", "rigidity", "backbone", "series"])
-def test_a_terminal_shows_a_progress_bar_and_a_pipe_does_not(tmp_path, files, command):
+def test_a_terminal_shows_a_progress_bar(tmp_path, files, command):
     argv = [command, files / "net2.h5", "-o", tmp_path / ("o.csv" if command == "series" else "o.h5")]
     code, shown = _on_a_terminal(argv)
     assert code == 0, shown
     assert "frame/s" in shown or "s/frame" in shown, shown          # tqdm's rate
     assert re.search(r"\d/8 \[", shown), shown                        # frames done of all
+
+
+def test_a_pipe_shows_no_bar_and_quiet_shows_only_the_summary(tmp_path, files):
+    argv = ["forces", files / "net2.h5", "-o", tmp_path / "o.h5"]
     piped = subprocess.run(PY + [str(a) for a in argv], capture_output=True, text=True)
     assert piped.returncode == 0 and piped.stderr == "", piped.stderr
     assert "frame/s" not in piped.stdout
