@@ -29,3 +29,7 @@ rule all:
     input:
         scene_targets(),
     default_target: True
+
+
+onstart:
+    check_submissions_fit()       # no submission larger than one node (a cluster profile's resources)

@@ -320,3 +320,26 @@ def request(model, scene, stage, dim, N, phi, attempt=1, ranks=1):
         mem += m0 * (ranks - 1)
     memory = None if mem is None else max(MIN_MEM_MB, math.ceil(MEMORY_SAFETY * mem))
     return runtime, memory
+
+
+# One node of the cluster, as the SLURM profile declares it (its `resources:`, which
+# Snakemake also uses to fit a group's jobs side by side): no submission may ask for more.
+# Snakemake itself would cap a larger request at these limits without a word (a 92 GB job
+# asking for 64 GB), and SLURM leaves a request beyond its partition pending for ever.
+NODE_KEYS = {"runtime": "minutes", "mem_mb": "MB", "cpus_per_task": "CPUs"}
+
+
+def oversized(asked, node):
+    """What a submission asks beyond one node: [(key, asked, limit)] for each key of
+    NODE_KEYS that ``node`` limits (None: no limit) and ``asked`` exceeds."""
+    return [(key, asked[key], node[key]) for key in NODE_KEYS
+            if node.get(key) is not None and asked.get(key) is not None and asked[key] > node[key]]
+
+
+def oversize_message(what, excess):
+    """One line: a submission (``what``: rule and wildcards, or a group) and its excess."""
+    parts = "; ".join(f"{key}={value} {NODE_KEYS[key]}, one node has {limit}" for key, value, limit in excess)
+    return (f"{what} asks for more than one node: {parts} (the SLURM profile's `resources:`). "
+            f"Raise them where the partition allows (profiles/slurm/config.yaml, or "
+            f"--resources KEY=VALUE), or make the job smaller (N, lammps.atoms_per_rank, "
+            f"the profile's group-components)")

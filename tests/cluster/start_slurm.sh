@@ -17,10 +17,16 @@
 # stop_slurm.sh ends every daemon by PID and removes the configuration it wrote.
 set -euo pipefail
 DIR=$(realpath -m "${1:?usage: start_slurm.sh DIR}")
+if [ "$(id -u)" != 0 ]; then
+    echo "start_slurm: needs root (it writes /etc/slurm/slurm.conf and runs the daemons as root)" >&2
+    exit 3
+fi
 mkdir -p "$DIR"/{state,spool,munge}
 if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
-    if [ "$(id -u)" != 0 ]; then echo "start_slurm: slurm-wlm is not installed and this is not root" >&2; exit 3; fi
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurmctld slurmd slurm-client munge >"$DIR/apt.log" 2>&1 \
+    command -v apt-get >/dev/null || { echo "start_slurm: slurm-wlm is not installed and there is no apt-get" >&2; exit 3; }
+    # the machine's package lists first; if they are stale (a package not found), fetch them
+    install() { DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurmctld slurmd slurm-client munge >>"$DIR/apt.log" 2>&1; }
+    install || { apt-get update -q >>"$DIR/apt.log" 2>&1 && install; } \
         || { echo "start_slurm: apt-get install slurm-wlm failed (see $DIR/apt.log)" >&2; exit 3; }
 fi
 HOST=$(hostname -s)
@@ -61,7 +67,7 @@ AccountingStorageType=accounting_storage/none
 JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/filetxt
 JobCompLoc=$DIR/jobcomp.txt
-MinJobAge=300
+MinJobAge=86400
 NodeName=$HOST CPUs=$CPUS RealMemory=$MEM_MB State=UNKNOWN
 PartitionName=local Nodes=$HOST Default=YES MaxTime=INFINITE State=UP
 CONF

@@ -141,7 +141,9 @@ def test_every_per_run_job_of_the_slurm_profile_asks_what_the_model_says(tmp_pat
     scene["lammps"] = {"mpi_ranks": 4, "atoms_per_rank": 5000}  # 2D small on 1 rank, 3D on 4
     path = tmp_path / "costcheck.yaml"
     path.write_text(yaml.safe_dump(scene))
-    r = subprocess.run(["snakemake", "-n", "-p", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path)],
+    # a node large enough for the 3D force balance (up to 10 days and 292 GB: the profile's node refuses it)
+    r = subprocess.run(["snakemake", "-n", "-p", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path),
+                        "--resources", "runtime=100000", "mem_mb=1000000"],
                        cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     model, checked, rank_counts = costs.CostModel.load(), 0, set()
@@ -162,6 +164,34 @@ def test_every_per_run_job_of_the_slurm_profile_asks_what_the_model_says(tmp_pat
             assert int(res["runtime"]) > costs.MIN_RUNTIME_MIN
     assert checked >= 10 and rank_counts == {1, 4}
     assert "mpirun -np 4 lmp" in r.stdout and "-np 1 " not in r.stdout   # one rank: plain lmp
+
+
+def test_a_job_larger_than_the_node_is_refused_with_its_rule_and_number(tmp_path):
+    """A node of 64 GB and 2 days: the 3D N = 2 * 10^6 force balance (the model's request:
+    over 64 GB and over 2 days) is refused during planning, naming the rule, its
+    wildcards and the number, instead of being capped by Snakemake at the node's size."""
+    scene = yaml.safe_load((ROOT / "workflow/scenes/test.yaml").read_text())
+    scene.update(scene="costcheck", allow_large=True)
+    scene["systems"]["3d"]["N"] = 2000000
+    path = tmp_path / "costcheck.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    model = costs.CostModel.load()
+    runtime, mem = costs.request(model, scene, "forces_mu1", "3d", 2000000, 0.62)
+    assert mem > 64000 and runtime > 2880          # the premise, from the model
+    r = subprocess.run(["snakemake", "-n", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path),
+                        "--resources", "mem_mb=64000", "runtime=100000"],
+                       cwd=ROOT, capture_output=True, text=True)
+    out = r.stdout + r.stderr
+    assert r.returncode != 0
+    assert f"mem_mb={mem} MB, one node has 64000" in out and "N=2000000" in out and "rule forces" in out
+
+
+def test_oversized_names_each_limit_a_request_exceeds():
+    node = {"runtime": 60, "mem_mb": 1000, "cpus_per_task": None}
+    assert costs.oversized({"runtime": 60, "mem_mb": 1000, "cpus_per_task": 64}, node) == []
+    assert costs.oversized({"runtime": 61, "mem_mb": 1001, "cpus_per_task": 1}, node) == [
+        ("runtime", 61, 60), ("mem_mb", 1001, 1000)]
+    assert costs.oversized({"runtime": None, "mem_mb": 10, "cpus_per_task": 1}, node) == []
 
 
 def test_ranks_follow_atoms_per_rank_within_one_and_mpi_ranks():

@@ -110,6 +110,22 @@ def test_failed_run_leaves_no_data_file(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["log.txt"]
 
 
+def test_a_launcher_that_starts_separate_one_rank_copies_is_refused(tmp_path):
+    """What `srun -n 2 lmp` does where SLURM's PMI is not the wheel's MPICH's
+    (tests/cluster shows it on a real allocation): two LAMMPS of one rank each on the same
+    run. A stand-in launcher does the same here; the wrapper refuses the run with the
+    reason and keeps no initial state."""
+    fake = tmp_path / "fakesrun"
+    fake.write_text('#!/bin/sh\nshift 2\n"$@" & "$@"\nwait\n')      # drops "-n 2", runs the rest twice
+    fake.chmod(0o755)
+    out = tmp_path / "run"
+    r = run_lammps(out, ["init.data"], "-in", TEMPLATES / "init.lmp", "-var", "minimize",
+                   TEMPLATES / "minimize.lmp", "-var", "N", 64, launch=f"{fake} -n 2 lmp")
+    assert r.returncode != 0
+    assert "LAMMPS ran on 1 MPI rank(s), not the 2 asked" in r.stderr and "--mpi=pmi2" in r.stderr
+    assert not (out / "init.data").exists()
+
+
 def test_unconverged_minimisation_fails_the_run(tmp_path):
     r = run_lammps(tmp_path, ["init.data"], "-in", TEMPLATES / "init.lmp",
                    "-var", "minimize", TEMPLATES / "minimize.lmp", "-var", "N", 64,

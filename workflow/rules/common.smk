@@ -337,17 +337,35 @@ def lammps_ranks(w):
 
 
 def lammps_job(rule):
-    """{runtime, mem_mb, tasks} of a LAMMPS rule: its requests at its own rank count."""
-    return {**job_resources(rule, ranks=lammps_ranks), "tasks": lammps_ranks}
+    """{runtime, mem_mb, tasks, mpi} of a LAMMPS rule: its requests at its own rank count.
+    `mpi` (only where ranks > 1: the executor refuses it with one task) tells the SLURM
+    executor that the job starts its own ranks: it runs the job's command in the
+    allocation as it is, instead of inside an `srun -n 1` step of one CPU."""
+    def mpi(wildcards):
+        return lammps_launch(wildcards).split()[0] if lammps_ranks(wildcards) > 1 else None
+
+    return {**job_resources(rule, ranks=lammps_ranks), "tasks": lammps_ranks, "mpi": mpi}
+
+
+# One node of the cluster: the `resources:` of the SLURM profile (or --resources); a local
+# run has none.  Every per-run job is checked against it when its request is made, and
+# every submission (a group too) once the DAG is built (`check_submissions_fit`).
+NODE = {key: workflow.global_resources.get(key).value for key in cost_model.NODE_KEYS}
 
 
 def job_resources(rule, ranks=None):
     """{runtime, mem_mb} of a per-run rule, as functions of each job's wildcards
-    (``ranks``: a function of the wildcards, for the LAMMPS rules)."""
+    (``ranks``: a function of the wildcards, for the LAMMPS rules).  A first request
+    larger than one node is refused; a retry's doubled time is capped at the node's."""
     def _request(w, attempt):
         stage = cost_model.STAGE[rule].format(**w)
-        return cost_model.request(COSTS, config, stage, w.dim, w.N, w.phi, attempt,
-                                  ranks(w) if ranks else 1)
+        cpus = ranks(w) if ranks else 1
+        runtime, mem_mb = cost_model.request(COSTS, config, stage, w.dim, w.N, w.phi, attempt, cpus)
+        if attempt == 1:
+            excess = cost_model.oversized({"runtime": runtime, "mem_mb": mem_mb, "cpus_per_task": cpus}, NODE)
+            if excess:
+                raise ValueError(cost_model.oversize_message(f"rule {rule} ({_wildcard_text(w)})", excess))
+        return runtime, mem_mb
 
     def runtime(wildcards, attempt):
         return _request(wildcards, attempt)[0] or UNMEASURED["runtime"] * attempt
@@ -356,6 +374,39 @@ def job_resources(rule, ranks=None):
         return _request(wildcards, attempt)[1] or UNMEASURED["mem_mb"]
 
     return {"runtime": runtime, "mem_mb": mem_mb}
+
+
+def _wildcard_text(w):
+    return ", ".join(f"{k}={v}" for k, v in w.items())
+
+
+def check_submissions_fit():
+    """Before the first submission (onstart): every job and group the executor will
+    submit asks for no more than one node.  A group's time is the sum of its layers
+    (Snakemake fits side by side what fits the node and runs the rest in series), so a
+    group of jobs that each fit may not.  Uses the DAG Snakemake has built (its
+    `get_job_group`); the cluster tests run this path."""
+    if all(limit is None for limit in NODE.values()):
+        return
+    dag = workflow.dag
+    problems, seen = [], set()
+    for job in dag.needrun_jobs():
+        group = dag.get_job_group(job)
+        if group is None:
+            what, asked = f"rule {job.rule.name} ({_wildcard_text(job.wildcards_dict)})", job.resources
+        elif id(group) not in seen:
+            seen.add(id(group))
+            what, asked = f"group {group.groupid} ({len(group.jobs)} jobs)", group.resources
+        else:
+            continue
+        cpus = (asked.get("tasks") or 1) * (asked.get("cpus_per_task") or 1)
+        excess = cost_model.oversized({"runtime": asked.get("runtime"), "mem_mb": asked.get("mem_mb"),
+                                       "cpus_per_task": cpus}, NODE)
+        if excess:
+            problems.append(cost_model.oversize_message(what, excess))
+    if problems:
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        _refuse(problems[0] + more)
 
 
 def lammps_launch(w):

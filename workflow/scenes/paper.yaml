@@ -89,7 +89,7 @@ dem_shear:
 lammps:            # one rank per 20 000 particles, up to 16: N <= 20 000 on 1 (a one-core
   mpi_ranks: 16    # job pays no MPI overhead; the longest, AQS at 20 000, ~20 min),
   atoms_per_rank: 20000   # 10^5 on 5, 10^6 on 16
-  launcher: "srun -n {ranks}"
+  launcher: "srun --mpi=pmi2 -n {ranks}"   # the PMI the lammps[mpi] wheel's MPICH speaks (bare srun: separate 1-rank copies)
 # the dumps are deleted once imported (the network files hold every frame)
 storage:
   keep_aqs_dumps: false

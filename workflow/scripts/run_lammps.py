@@ -15,10 +15,18 @@ while a long job runs would otherwise feed that job half of each version.  LAMMP
 with OMP_NUM_THREADS=1: its parallelism here is MPI ranks, and a Snakemake job with
 `threads: R` exports OMP_NUM_THREADS=R, which would give each rank R more threads than
 cores (2D N = 10^5 MD, 2 ranks: 20.0 s against 17.0 s per 2000 steps; docs/performance.md).
+
+The log must show one LAMMPS on the ranks the launcher was asked for (`-np K`, `-n K`,
+`--ntasks K`; its processor grid). A launcher whose
+ranks do not find each other (`srun -n 2` where SLURM's default PMI is not the one the
+`lammps[mpi]` wheel's MPICH speaks) starts separate one-rank copies of the same run,
+all writing the same outputs; that is refused here, not taken as a result.
 """
 
 import argparse
+import math
 import os
+import re
 import shlex
 import shutil
 import subprocess
@@ -35,6 +43,31 @@ def reason_from_log(log_text):
         if line.startswith("ERROR"):
             return line.strip()
     return None
+
+
+def asked_ranks(launch):
+    """The ranks a launch command asks for: the count after -np, -n or --ntasks (mpirun,
+    mpiexec, srun), 1 for plain `lmp`, None where it cannot be read."""
+    words = shlex.split(launch)
+    if len(words) == 1:
+        return 1
+    for flag, value in zip(words, words[1:]):
+        if flag in ("-np", "-n", "--np", "--ntasks") and value.isdigit():
+            return int(value)
+    m = re.search(r"--ntasks=(\d+)", launch)
+    return int(m.group(1)) if m else None
+
+
+def rank_problem(log_text, ranks):
+    """Why the log does not show one LAMMPS run on ``ranks`` MPI ranks (None: it does, or
+    the ranks asked for are unknown)."""
+    grids = [math.prod(int(n) for n in g) for g in re.findall(r"(\d+) by (\d+) by (\d+) MPI processor grid", log_text)]
+    if ranks is None or not grids or all(g == ranks for g in grids):
+        return None
+    return (f"LAMMPS ran on {min(grids)} MPI rank(s), not the {ranks} asked (processor grids "
+            f"{sorted(set(grids))}): the launcher started separate copies whose ranks do not "
+            f"see each other. With srun, name the PMI the lammps[mpi] wheel's MPICH speaks: "
+            f"lammps.launcher: \"srun --mpi=pmi2 -n {{ranks}}\", or use mpirun")
 
 
 def frozen_inputs(lammps_args, folder):
@@ -81,7 +114,7 @@ def main():
         text = tmp_log.read_text() if tmp_log.exists() else ""
         asked = shlex.split(args.launch) + lammps_args + tail        # the templates' own paths
         log.write_text(" ".join(shlex.quote(c) for c in asked) + "\n" + text + proc.stdout)
-        reason = reason_from_log(text + proc.stdout)
+        reason = reason_from_log(text + proc.stdout) or rank_problem(text, asked_ranks(args.launch))
         missing = [name for name in args.outputs if not (tmp / name).exists()]
         if proc.returncode != 0 or reason or missing:
             why = reason or (f"outputs {missing} not written" if missing else "no ERROR line")
