@@ -113,14 +113,18 @@ def value_verdict(est, paper, resolution=0.0, n_min=N_MIN):
     return AGREES if abs(est.value - paper) <= SIGMAS * err + resolution else DIFFERS
 
 
-def order_verdict(difference, resolution=0.0, n_min=N_MIN):
-    """Verdict on "A precedes B" from the estimate of B - A."""
+def order_verdict(difference, resolution=0.0, n_min=N_MIN, predicted_gap=None):
+    """Verdict on "A precedes B" from the estimate of B - A. Within the error the order is
+    undecided, unless the paper predicts a gap of a size (``predicted_gap`` > 0) that the
+    error excludes: a gap predicted and absent differs."""
     if not _decidable(difference, n_min):
         return UNDECIDED
     margin = SIGMAS * np.nan_to_num(difference.error) + resolution
     if difference.value > margin:
         return AGREES
     if difference.value < -margin:
+        return DIFFERS
+    if predicted_gap is not None and difference.value + margin < predicted_gap:
         return DIFFERS
     return UNDECIDED
 
@@ -191,7 +195,8 @@ def steady_window(strain, fraction=STEADY_FRACTION):
 
 
 def steady_state(runs, column="z_all", fraction=STEADY_FRACTION):
-    """Is Z flat over the last ``fraction`` of the strain of these runs (one density)?"""
+    """Has Z stopped rising over the last ``fraction`` of the strain of these runs (one
+    density)?"""
     n = min(len(r.series["strain"]) for r in runs)
     strain = np.asarray(runs[0].series["strain"][:n], float)
     window = steady_window(strain, fraction)
@@ -200,10 +205,11 @@ def steady_state(runs, column="z_all", fraction=STEADY_FRACTION):
     x = strain[window]
     if x.size < 3:
         return SteadyState(per_seed, float("nan"), False)
-    # each seed's drift across the window (line fit); Z still moves when the mean drift
-    # is both beyond its own noise and larger than the uncertainty of Z itself
+    # each seed's drift across the window (line fit). Steady means no longer rising
+    # (docs/claims.md): Z still rises when the mean drift is positive beyond its own noise
+    # and beyond the uncertainty of Z itself; a falling Z is not rising
     drifts = Estimate.of([np.polyfit(x, zk, 1)[0] * (x[-1] - x[0]) for zk in z[:, window]])
-    moving = (abs(drifts.value) > SIGMAS * drifts.error and abs(drifts.value) > SIGMAS * per_seed.error)
+    moving = drifts.value > SIGMAS * drifts.error and drifts.value > SIGMAS * per_seed.error
     # one seed: no spread to compare with, so never called steady
     steady = bool(np.isfinite(drifts.error) and not moving)
     return SteadyState(per_seed, drifts.value, steady)
@@ -239,6 +245,9 @@ def jamming_claims(runs, dim, N, mus):
             if not rs:
                 continue
             gj, zj, frac, per_run = jamming_strains(rs, mu)
+            if mu != "inf":      # the paper's Z at finite mu: contacts that carry force (Fig. 2)
+                zj = Estimate.of([_value_at(r.forces[mu]["strain"], r.forces[mu]["z_load_bearing"], g)
+                                  for r, g in zip(rs, per_run)], len(rs))
             jammed[phi] = frac
             steady[phi] = steady_state(rs).steady
             # resolution in Z: what Z_all changes over one force-balance step at gamma_J
@@ -246,10 +255,11 @@ def jamming_claims(runs, dim, N, mus):
             dz = Estimate.of([_value_at(r.series["strain"], r.series["z_all"], g) -
                               _value_at(r.series["strain"], r.series["z_all"], g - step)
                               for r, g in zip(rs, per_run)]).value
+            z_name = "Z_all" if mu == "inf" else "Z of force-carrying contacts"
             out.append(_claim("z_at_jamming", "Fig. 1(d), 5(a), S10(a)",
-                              f"Z_all at the BCM jamming strain, {sys}, mu = {mu}, phi = {phi:g}",
+                              f"{z_name} at the BCM jamming strain, {sys}, mu = {mu}, phi = {phi:g}",
                               dim + 1, zj, value_verdict(zj, dim + 1, np.nan_to_num(abs(dz))),
-                              "value", f"gamma_J = {gj.text()}; resolution: Z change over one BCM step",
+                              "value", f"gamma_J = {gj.text()}; resolution: Z_all change over one BCM step",
                               np.nan_to_num(abs(dz))))
             if dim == 3 and mu == "inf" and abs(phi - 0.61) < 1e-9:
                 p, src = PAPER["gamma_J_061"]
@@ -484,19 +494,20 @@ def saturation_strain(strain, values, fraction=SATURATION):
 
 
 def anisotropy_claims(runs, dim, N):
-    """Fig. 3(b): the stress anisotropy (BCM, mu = inf) saturates where Z = D + 1."""
+    """Fig. 3(b) (3D; S14 in 2D): the stress anisotropy's magnitude (BCM, mu = inf)
+    saturates where Z = D + 1."""
     out = []
     for phi, rs in _groups(runs, dim=dim, N=N).items():
         rs = [r for r in rs if "inf" in r.forces]
         if not rs:
             continue
         diffs = []
-        for r in rs:
-            sat = saturation_strain(r.forces["inf"]["strain"], r.forces["inf"]["stress_anisotropy"])
+        for r in rs:       # its magnitude: the 2D definition (SI, as printed) is <= 0
+            sat = saturation_strain(r.forces["inf"]["strain"], np.abs(np.asarray(r.forces["inf"]["stress_anisotropy"], float)))
             iso = isostatic_transition(r.series["strain"], r.series["z_all"], dim)
             diffs.append(sat - iso.strain if iso.kind == "found" else float("nan"))
         est = Estimate.of(diffs)
-        out.append(_claim("anisotropy", "Fig. 3(b)",
+        out.append(_claim("anisotropy", "Fig. 3(b)" if dim == 3 else "S14",
                           f"strain of stress-anisotropy saturation minus strain of Z_all = D + 1, "
                           f"{dim}D N = {N}, phi = {phi:g}", 0.0, est,
                           value_verdict(est, 0.0, _force_step(rs, "inf")), "value",
@@ -564,16 +575,25 @@ def percolation_claims(percolation, runs, N, rigidity_step):
                           f"Z_all = 3 at strain {iso.text()}", rigidity_step))
         bcm = [r for r in rs if "inf" in r.forces]
         if bcm:
-            gj = jamming_strains(bcm, "inf")[0]
+            gj, _, jam_fraction, _ = jamming_strains(bcm, "inf")
             d = _difference(gj, g_stress)
+            verdict = value_verdict(d, 0.0, _force_step(bcm, "inf"))
+            note = f"rigid + stress {g_stress.text()}, gamma_J {gj.text()}"
+            # the paper has them together: one without the other (in half the runs) differs
+            percolates = bool(np.isfinite(g_stress.value))
+            if n >= N_MIN and len(bcm) >= N_MIN and percolates != (jam_fraction >= 0.5):
+                verdict = DIFFERS
+                note += (f"; rigid + stress percolates, BCM jams in {jam_fraction:.0%} of the runs" if percolates
+                         else f"; BCM jams in {jam_fraction:.0%} of the runs, rigid + stress does not percolate")
             out.append(_claim("stress_at_jamming", "Fig. 5(a)",
                               f"rigid + stress percolation strain minus BCM jamming strain, {sys}", 0.0, d,
-                              value_verdict(d, 0.0, _force_step(bcm, "inf")), "value",
-                              f"rigid + stress {g_stress.text()}, gamma_J {gj.text()}", _force_step(bcm, "inf")))
+                              verdict, "value", note, _force_step(bcm, "inf")))
+        gap = PAPER["z_c_stressed"][0] - PAPER["z_c_rigid"][0]
         out.append(_claim("intermediate_phase", "Fig. 5(b)", f"Z_c(rigid) < Z_c(rigid + stress), {sys}",
-                          "2.89 < 3.0", _difference(z_rigid, z_stress),
-                          order_verdict(_difference(z_rigid, z_stress)), "order",
-                          f"Z_c rigid {z_rigid.text()}, rigid + stress {z_stress.text()}"))
+                          f"{PAPER['z_c_rigid'][0]} < {PAPER['z_c_stressed'][0]}", _difference(z_rigid, z_stress),
+                          order_verdict(_difference(z_rigid, z_stress), predicted_gap=gap), "order",
+                          f"Z_c rigid {z_rigid.text()}, rigid + stress {z_stress.text()}; "
+                          f"the paper's gap {gap:.2g}: absent beyond the error differs"))
         for key, est, strain in (("z_c_rigid", z_rigid, g_rigid), ("z_c_stressed", z_stress, g_stress)):
             p, src = PAPER[key]
             out.append(_claim(key, src, f"percolation threshold Z_c ({key[4:]}), {sys}", p, est,

@@ -12,14 +12,17 @@ from analysis.observables.claims import (
     AGREES,
     DIFFERS,
     UNDECIDED,
+    Z_CONVENTIONS,
     Estimate,
     Run,
+    anisotropy_claims,
     jamming_claims,
     ensemble_claims,
     fig5c_claim,
     limit_claim,
     marginal_claims,
     order_verdict,
+    percolation_claims,
     pooled_threshold,
     saturation_strain,
     steady_state,
@@ -44,6 +47,16 @@ def test_order_verdict_is_three_way():
     assert order_verdict(Estimate(0.25, 0.1, 5), resolution=0.1) == UNDECIDED
 
 
+def test_an_order_whose_predicted_gap_is_absent_beyond_the_error_differs():
+    """The intermediate phase: the paper's gap 3.0 - 2.89; ours 0.000 +- 0.007 lies 15
+    errors below it: the gap is absent, which is a disagreement, not an undecided order."""
+    absent = Estimate(0.0, 0.007, 4)
+    assert order_verdict(absent) == UNDECIDED                      # no size predicted
+    assert order_verdict(absent, predicted_gap=0.11) == DIFFERS
+    assert order_verdict(Estimate(0.05, 0.03, 4), predicted_gap=0.11) == UNDECIDED   # 0.11 within reach
+    assert order_verdict(Estimate(0.2, 0.03, 4), predicted_gap=0.11) == AGREES
+
+
 def _runs(z_of_strain, n_seeds=4, noise=0.02, jump_at=None, dim=3, phi=0.6, n=201, seed=0):
     """Runs whose Z_all follows ``z_of_strain`` (plus noise) and whose <f_c> jumps at
     ``jump_at`` (per seed, a list)."""
@@ -65,6 +78,8 @@ def _runs(z_of_strain, n_seeds=4, noise=0.02, jump_at=None, dim=3, phi=0.6, n=20
 def test_steady_state_tells_flat_from_rising():
     assert steady_state(_runs(lambda g: 4.5 + 0 * g)).steady
     assert not steady_state(_runs(lambda g: 3.0 + 2.0 * g)).steady
+    # steady means no longer rising (docs/claims.md): a falling Z is steady
+    assert steady_state(_runs(lambda g: 5.0 - 2.0 * g)).steady
     # one seed has no spread to compare the drift with
     assert not steady_state(_runs(lambda g: 4.5 + 0 * g, n_seeds=1)).steady
 
@@ -145,3 +160,76 @@ def test_fig5c_point_is_z_all_at_its_strain_and_density():
     near = _runs(lambda g: 2.108 + 10.0 * g, dim=2, phi=0.82, noise=0.01)
     assert fig5c_claim(near, 100)[0].verdict == AGREES
     assert fig5c_claim(_runs(lambda g: 2.0 + 10.0 * g, dim=2, phi=0.80), 100) == []
+
+
+def test_z_at_jamming_at_finite_mu_counts_the_contacts_that_carry_force():
+    """mu = 1: the paper's Z counts force-carrying contacts (Fig. 2's caption). Z_all is
+    3.5 at the jump and the load-bearing Z is 4.0: the row reads the latter."""
+    runs = _runs(lambda g: 3.0 + 1.0 * g, jump_at=[0.5] * 4)
+    for r in runs:
+        fs = r.forces.pop("inf")
+        r.forces["1"] = Table({**{k: fs[k] for k in ("strain", "mean_force", "stress_anisotropy")},
+                               "z_load_bearing": np.where(np.asarray(fs["mean_force"]) > 0, 4.0, 0.0)})
+    (row,) = [c for c in jamming_claims(runs, 3, 100, ["1"]) if c.key == "z_at_jamming"]
+    assert row.value == pytest.approx(4.0) and row.verdict == AGREES
+    assert "force-carrying" in row.statement
+
+
+def test_the_2d_anisotropy_saturation_uses_its_magnitude():
+    """The SI's 2D anisotropy (P2 - P1) / (P1 + P2) is <= 0: a plateau at -0.5 from the
+    strain where Z_all = 3 saturates there (a plateau above 0 is never found)."""
+    runs = _runs(lambda g: 2.0 + 2.0 * g, dim=2, jump_at=[0.5] * 4, noise=0.0)
+    for r in runs:
+        r.forces["inf"] = Table({"strain": r.forces["inf"]["strain"], "mean_force": r.forces["inf"]["mean_force"],
+                                 "stress_anisotropy": -np.asarray(r.forces["inf"]["stress_anisotropy"])})
+    (row,) = anisotropy_claims(runs, 2, 100)
+    assert row.source == "S14" and row.value == pytest.approx(0.0, abs=0.011) and row.verdict == AGREES
+
+
+def _percolation(strain_at, z_at, n=30):
+    """Pooled P(strain) and P(Z) tables: rigid and rigid + stress step up at the given
+    strains and Z (None: never)."""
+    x = np.linspace(0, 1, 101)
+    z = np.linspace(2.0, 4.0, 101)
+    step = lambda grid, at: np.zeros_like(grid) if at is None else np.clip((grid - at) / 0.02 + 0.5, 0, 1)
+    by_strain = Table({"strain": x, "percolates_rigid_all": step(x, strain_at[0]),
+                       "percolates_stressed_all": step(x, strain_at[1])})
+    by_z = Table({"z": z, "percolates_rigid_all": step(z, z_at[0]), "percolates_stressed_all": step(z, z_at[1])})
+    return {0.8: (by_strain, by_z, n)}
+
+
+def _claim_of(rows, key):
+    return next(c for c in rows if c.key == key)
+
+
+def _2d_runs(jump_at):
+    """2D runs with Z_all = 2 + 2 gamma, and every Z convention of the table in their series."""
+    runs = _runs(lambda g: 2.0 + 2.0 * g, dim=2, phi=0.8, jump_at=jump_at)
+    for r in runs:
+        r.series = Table({**r.series.columns, **{c: r.series["z_all"] for c in Z_CONVENTIONS}})
+    return runs
+
+
+def test_rigid_stress_percolation_without_jamming_differs():
+    """Fig. 5(a) has rigid + stress percolation at the jamming strain: where it percolates
+    in every run and BCM never jams, that is a disagreement (2D phi 0.79, 0.81), not an
+    undecidable difference of a missing strain."""
+    never = _2d_runs([5.0] * 4)
+    rows = percolation_claims(_percolation((0.2, 0.3), (2.9, 3.0), n=4), never, 100, 0.01)
+    row = _claim_of(rows, "stress_at_jamming")
+    assert row.verdict == DIFFERS and "BCM jams in 0% of the runs" in row.note
+    together = _2d_runs([0.3] * 4)
+    rows = percolation_claims(_percolation((0.2, 0.3), (2.9, 3.0), n=4), together, 100, 0.01)
+    assert _claim_of(rows, "stress_at_jamming").verdict == AGREES
+
+
+def test_an_absent_intermediate_phase_differs():
+    """Z_c(rigid) = Z_c(rigid + stress) to within a binomial band much smaller than the
+    paper's gap of 0.11: differs; a gap of 0.1 agrees."""
+    runs = _2d_runs([0.3] * 4)
+    absent = _claim_of(percolation_claims(_percolation((0.2, 0.3), (3.0, 3.0), n=300), runs, 100, 0.01),
+                       "intermediate_phase")
+    assert absent.verdict == DIFFERS and abs(absent.value) < 1e-9
+    present = _claim_of(percolation_claims(_percolation((0.2, 0.3), (2.9, 3.0), n=300), runs, 100, 0.01),
+                        "intermediate_phase")
+    assert present.verdict == AGREES
