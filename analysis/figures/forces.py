@@ -148,20 +148,22 @@ def stress_correlation_figure(by_phi, planes_phi, planes, dim, png, table):
     shear = "xz" if dim == 3 else "xy"
     for color, (phi, c) in zip(colors, sorted(by_phi.items())):
         ax_a.plot(c.distance, c.correlation, "o-", ms=3, color=color, label=f"$\\phi$ = {phi:.3f}")
-        rows += [[phi, shear, c.distance[k], c.correlation[k], c.n_pairs[k]] for k in range(c.distance.size)]
+        ax_a.plot(c.distance, c.connected, ":", lw=1, color=color)
+        rows += [[phi, shear, c.distance[k], c.correlation[k], c.n_pairs[k], c.connected[k]]
+                 for k in range(c.distance.size)]
     for plane, c in planes.items():
         ax_b.plot(c.distance, c.correlation, "o-", ms=3, label=plane + (" (shear plane)" if plane == shear else ""))
-        rows += [[planes_phi, plane, c.distance[k], c.correlation[k], c.n_pairs[k]]
+        rows += [[planes_phi, plane, c.distance[k], c.correlation[k], c.n_pairs[k], c.connected[k]]
                  for k in range(c.distance.size)]
     for ax in (ax_a, ax_b):
         ax.axhline(0, color="grey", lw=0.8)
         ax.set_xlabel("separation X of the contacts (units of the small diameter)")
         ax.set_ylabel(r"$C_{ab}(X)$")
         ax.legend(fontsize=7)
-    ax_a.set_title(f"bond stress {shear}, steady state, BCM mu = inf", fontsize=9)
+    ax_a.set_title(f"bond stress {shear}, steady state, BCM mu = inf (dotted: mean taken off)", fontsize=9)
     ax_b.set_title(f"planes at $\\phi$ = {planes_phi:.3f}", fontsize=9)
     fig.suptitle(f"{dim}D spatial correlation of the contact stress")
-    save_figure(plt, fig, png, table, ["phi", "plane", "distance", "correlation", "n_pairs"], rows)
+    save_figure(plt, fig, png, table, ["phi", "plane", "distance", "correlation", "n_pairs", "connected"], rows)
 
 
 def methods_figure(by_method, dim, png, table):

@@ -1,13 +1,19 @@
 """Spatial correlation of the contact stress (SI Fig. S8).
 
 Each contact c carries the bond stress s_c = b_a F_b (component ab of b (x) F_c, b the
-branch vector, F_c the force on the first particle) at the contact point.  The
-correlation at separation X is
+branch vector, F_c the force on the first particle) at the contact point.  The paper's
+correlation (SI, "Spatial Correlations of Stress": C = < sum_k s^(0) s^(k) delta(X^(0) -
+X^(k) - X) >, no mean taken off) at separation X, normalised to 1 at X = 0:
 
-    C_ab(X) = < (s_c - <s>) (s_c' - <s>) >_{pairs |x_c - x_c'| in bin X} / Var(s),
+    C_ab(X) = < s_c s_c' >_{pairs |x_c - x_c'| in bin X} / < s^2 >
 
-so C = 1 at X = 0 and C = 0 for an uncorrelated field.  ab = xz (3D) / xy (2D) is the
-shear plane; the other planes are the references of Fig. S8(b).
+Far away it tends to <s>^2 / <s^2>: finite in the shear plane, where the bonds carry a
+mean shear stress, and ~0 in the other planes (the paper's reading of Fig. S8). The
+connected correlation, with the mean taken off and divided by the variance, is kept
+beside it (``connected``): it tends to 0 far away for any field, so it cannot show
+the paper's effect, and it says how far the fluctuations reach.
+ab = xz (3D) / xy (2D) is the shear plane; the other planes are the references of
+Fig. S8(b).
 """
 
 from dataclasses import dataclass
@@ -26,8 +32,9 @@ PLANES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 @dataclass(frozen=True)
 class StressCorrelation:
     distance: np.ndarray    # bin centres
-    correlation: np.ndarray
+    correlation: np.ndarray  # the paper's: <s s'> / <s^2>
     n_pairs: np.ndarray     # pairs per bin
+    connected: np.ndarray   # <(s - <s>)(s' - <s>)> / Var(s)
 
 
 def bond_stress(branch, force_on_i, plane):
@@ -44,22 +51,25 @@ def contact_points(position, contacts, branch, radius):
 
 
 def stress_correlation(points, values, box_lengths, box_tilt, r_max, bins=20):
-    """C(X) of ``values`` sitting at ``points`` in the periodic box, X up to r_max."""
+    """C(X) of ``values`` sitting at ``points`` in the periodic box, X up to r_max: the
+    paper's (no mean taken off) and the connected one (module docstring)."""
     s = np.asarray(values, float)
-    s = s - s.mean()
-    var = s.var()
+    d = s - s.mean()
+    square, var = float(np.mean(s * s)), float(d.var())
     edges = np.linspace(0.0, r_max, bins + 1)
     centres = 0.5 * (edges[1:] + edges[:-1])
-    if not var > 0:
-        return StressCorrelation(centres, np.full(bins, np.nan), np.zeros(bins, np.int64))
+    if not square > 0:
+        none = np.full(bins, np.nan)
+        return StressCorrelation(centres, none, np.zeros(bins, np.int64), none)
     pairs, r = pairs_within(points, box_lengths, box_tilt, r_max)
-    prod = s[pairs[:, 0]] * s[pairs[:, 1]]
     k = np.clip(np.digitize(r, edges) - 1, 0, bins - 1)
     n = np.bincount(k, minlength=bins)
-    total = np.bincount(k, weights=prod, minlength=bins)
+    raw = np.bincount(k, weights=s[pairs[:, 0]] * s[pairs[:, 1]], minlength=bins)
+    centred = np.bincount(k, weights=d[pairs[:, 0]] * d[pairs[:, 1]], minlength=bins)
     with np.errstate(invalid="ignore", divide="ignore"):
-        c = np.where(n > 0, total / n / var, np.nan)
-    return StressCorrelation(centres, c, n)
+        c = np.where(n > 0, raw / n / square, np.nan)
+        connected = np.where((n > 0) & (var > 0), centred / n / var, np.nan)
+    return StressCorrelation(centres, c, n, connected)
 
 
 BINS = 15                 # bins of X in the figure (15 bins up to r_max)
@@ -79,9 +89,13 @@ def shear_plane(dim):
 def pooled(parts):
     """Pair-weighted mean of correlations over frames and solutions (same bins)."""
     n = np.sum([c.n_pairs for c in parts], axis=0)
-    total = np.nansum([c.correlation * c.n_pairs for c in parts], axis=0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return StressCorrelation(parts[0].distance, np.where(n > 0, total / n, np.nan), n)
+
+    def mean(name):
+        total = np.nansum([getattr(c, name) * c.n_pairs for c in parts], axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(n > 0, total / n, np.nan)
+
+    return StressCorrelation(parts[0].distance, mean("correlation"), n, mean("connected"))
 
 
 def solution_correlations(ensemble_path, network_path, dim, bins=BINS, r_max_fraction=R_MAX_FRACTION):
