@@ -46,9 +46,9 @@ SATURATION = 0.9     # stress anisotropy saturated: 90 % of its plateau (median 
 # The paper's numbers (main text, Methods and SI), with where they are stated.
 PAPER = {
     "lower_limit_3d_inf": (0.55, "main text, Fig. 4(a), S3"),
-    "lower_limit_2d_inf": (0.79, "S10 / Fig. 5(a): phi_RLP = 0.79"),
+    "lower_limit_2d_inf": (0.79, "SI, caption of the percolation probability against Z: phi >= phi_RLP = 0.79"),
     "lower_limit_2d_1": (0.81, "S10(a): phi = 0.81 at mu = 1"),
-    "gamma_J_061": (0.088, "S5: Z = 4 = D + 1 at gamma = 0.088, phi = 0.61"),
+    "gamma_J_061": (0.088, "S5, derived: Z = 4 = D + 1 at gamma = 0.088, phi = 0.61 (no gamma_J is stated)"),
     "s5_points": ((0.055, 3.0), (0.088, 4.0), (0.101, 4.3), (0.175, 5.0)),  # (gamma, Z) at 0.61
     "s5_steady_z": 5.175,
     "fig5c_z": ((0.082, 2.928), "Fig. 5(c): Z = 2.928 at phi = 0.82, gamma = 0.082 (2D)"),
@@ -61,6 +61,25 @@ PAPER = {
     "table1": {0.55: (0.4212, None, None), 0.56: (0.4232, 0.404, None), 0.57: (0.4288, 0.925, 0.366),
                0.58: (0.4341, 1.199, 0.435), 0.59: (0.443, 1.3654, 0.571), 0.61: (0.4574, 1.7242, 0.773),
                0.627: (0.46335, 1.9782, 1.164)},
+}
+
+# Where each number stands in the paper's text, verbatim (LaTeX as printed; whitespace
+# aside): tests/observables/test_claims.py finds each quote in the paper and each of its
+# key's numbers in its quote, so a number cannot drift from its source.
+QUOTES = {
+    "lower_limit_3d_inf": "above the density $\\phi=0.55$ which thus marks the lower density limi",
+    "lower_limit_2d_inf": "intermediate phase for all densities $\\phi \\geq \\phi_{RLP}=0.79$",
+    "lower_limit_2d_1": "which indicates that $\\phi=0.81$ is the lower density limit",
+    "gamma_J_061": "{\\bf(b)} $Z = [4 - 4.3]$ and $\\gamma = [0.088 - 0.101]$",
+    "s5_points": "{\\bf(a)} $Z = [3 - 4]$ and $\\gamma = [0.055 - 0.088]$, {\\bf(b)} $Z = [4 - 4.3]$ and "
+                 "$\\gamma = [0.088 - 0.101]$, {\\bf(c)} $Z = [4.3 - 5]$ and $\\gamma = [0.101 - 0.175]$",
+    "s5_steady_z": "{\\bf(d)} $Z = [5 - 5.175 (SS)]$",
+    "fig5c_z": "at $\\phi=0.82,\\gamma = 0.082, Z = 2.928$",
+    "alpha_random_baseline": "$\\alpha_{mean} = 41.4^{\\textdegree}$",
+    "z_c_rigid": "$Z \\approx 2.89$ for rigid",
+    "z_c_stressed": "$Z \\approx 3.0$ for rigid+stress percolatio",
+    "mean_z_c_stressed_one": "$ \\langle Z_c \\rangle = 2.858$",
+    "cluster_exponent": "represents a slope of $-1.75$, shown for reference",
 }
 
 
@@ -651,7 +670,9 @@ def dem_claims(table, dim):
     worst = min(corr) if corr else float("nan")
     verdict = (UNDECIDED if not _decidable(est, N_MIN) else
                AGREES if worst >= DEM_CORRELATION else DIFFERS)
-    return [_claim("dem", "S2", f"correlation of BCM and DEM normal forces, {dim}D",
+    # S2 compares in 3D; the 2D row applies its statement beyond what the paper shows
+    source = "S2" if dim == 3 else "S2's statement (shown there in 3D only)"
+    return [_claim("dem", source, f"correlation of BCM and DEM normal forces, {dim}D",
                    f">= {DEM_CORRELATION} (\"agree very well\")", est, verdict, "threshold",
                    f"worst frame {worst:.3g}; median relative difference "
                    f"{np.nanmedian([float(r['median_rel_normal']) for r in table]) if table else float('nan'):.3g}")]

@@ -3,6 +3,8 @@ known by construction: a jamming strain placed where Z crosses D + 1 or away fro
 steady or a rising Z, a binomial percolation probability."""
 
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,6 +13,8 @@ from analysis.io.table import Table
 from analysis.observables.claims import (
     AGREES,
     DIFFERS,
+    PAPER,
+    QUOTES,
     UNDECIDED,
     Z_CONVENTIONS,
     Estimate,
@@ -233,3 +237,37 @@ def test_an_absent_intermediate_phase_differs():
     present = _claim_of(percolation_claims(_percolation((0.2, 0.3), (2.9, 3.0), n=300), runs, 100, 0.01),
                         "intermediate_phase")
     assert present.verdict == AGREES
+
+
+PAPER_TEXT = Path(__file__).resolve().parents[3] / "shared/seed/000_804155fa9527482c.txt"
+
+
+def _numbers(value):
+    """Every number in a PAPER entry's value (tuples nested), as printed text candidates."""
+    if isinstance(value, (tuple, list)):
+        return [x for v in value for x in _numbers(v)]
+    return [] if value is None else [value]
+
+
+@pytest.mark.skipif(not PAPER_TEXT.exists(), reason=f"the paper's text is not at {PAPER_TEXT}")
+def test_every_paper_number_stands_in_its_quote_and_every_quote_in_the_paper():
+    text = " ".join(PAPER_TEXT.read_text().split())
+    assert set(QUOTES) == set(PAPER) - {"table1"}
+    for key, quote in QUOTES.items():
+        assert " ".join(quote.split()) in text, key
+        value = PAPER[key][0] if key not in ("s5_points", "s5_steady_z") else PAPER[key]
+        for x in _numbers(value):
+            assert re.search(rf"(?<![\d.]){re.escape(f'{x:g}')}(?![\d])", quote) or \
+                   (x == int(x) and re.search(rf"(?<![\d.]){int(x)}(?![\d.])", quote)), (key, x)
+
+
+@pytest.mark.skipif(not PAPER_TEXT.exists(), reason=f"the paper's text is not at {PAPER_TEXT}")
+def test_table1_is_the_papers_table():
+    """PAPER['table1'] against the SI's table of exponents, row by row."""
+    rows = {}
+    for line in PAPER_TEXT.read_text().splitlines():
+        cells = [c.strip().strip("$ ") for c in line.split("\\\\")[0].split("&")]
+        if len(cells) == 6 and re.fullmatch(r"0\.\d+", cells[0]):
+            phi, gamma_g, _, theta, _, theta_b = cells
+            rows[float(phi)] = tuple(None if c == "--" else float(c) for c in (gamma_g, theta, theta_b))
+    assert rows == PAPER["table1"]
