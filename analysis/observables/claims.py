@@ -535,27 +535,25 @@ def anisotropy_claims(runs, dim, N):
     return out
 
 
-def stress_correlation_claims(table, paper_phi=0.61, far=1.0 / 3.0):
-    """S8: the contact-stress correlation stays finite at large distance in the shear
-    plane xz above the lower limit and vanishes in the other planes."""
+def stress_correlation_claims(table, paper_phi=0.61):
+    """S8: the contact-stress correlation (the SI's, no mean taken off) stays finite at
+    large distance in the shear plane xz above the lower limit and vanishes in the other
+    planes. ``table``: each run's far field per plane (`far_field_rows`), so n counts
+    configurations."""
     out = []
     by = {}
     for r in table:
-        by.setdefault((round(float(r["phi"]), 3), r["plane"]), []).append(
-            (float(r["distance"]), float(r["correlation"])))
-    for (phi, plane), pts in sorted(by.items()):
-        d = np.array([p[0] for p in pts])
-        c = np.array([p[1] for p in pts])
-        ok = np.isfinite(c) & (d >= d.max() * (1 - far))
-        est = Estimate.of(c[ok])          # spread over the far distance bins
+        by.setdefault((round(float(r["phi"]), 3), r["plane"]), []).append(float(r["far_correlation"]))
+    for (phi, plane), values in sorted(by.items()):
+        est = Estimate.of(values)          # over the configurations
         if plane == "xz":
             out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in xz > 0, 3D, phi = {phi:g}",
                               "> 0 above 0.55", est, order_verdict(est), "order",
-                              "mean over the outer third of the distances; error from the spread of those bins"))
+                              "each configuration's mean over the outer third of the distances"))
         elif abs(phi - paper_phi) < 1e-9:
             out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in {plane} = 0, 3D, phi = {phi:g}",
                               0.0, est, value_verdict(est, 0.0), "value",
-                              "mean over the outer third of the distances"))
+                              "each configuration's mean over the outer third of the distances"))
     return out
 
 

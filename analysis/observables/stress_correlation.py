@@ -126,14 +126,47 @@ def figure_panels(by_phi_planes, dim):
             by_phi_planes.get(planes_phi, {}))
 
 
-def correlations_by_density(phis, ensembles, networks, dim, bins=BINS, r_max_fraction=R_MAX_FRACTION):
-    """{phi: {plane: C(X) pooled over the density's runs}}, densities with solved frames only."""
+FAR = 1.0 / 3.0           # the far field: the outer third of the distances
+
+
+def far_field(c, far=FAR):
+    """(paper's, connected) correlation averaged over the bins of the outer ``far`` of
+    the distances that have pairs (NaN where none has)."""
+    d = np.asarray(c.distance, float)
+    out = []
+    for values in (c.correlation, c.connected):
+        v = np.asarray(values, float)
+        ok = np.isfinite(v) & (d >= d.max() * (1 - far))
+        out.append(float(v[ok].mean()) if ok.any() else float("nan"))
+    return tuple(out)
+
+
+def correlations_by_run(phis, ensembles, networks, dim, bins=BINS, r_max_fraction=R_MAX_FRACTION):
+    """{phi: [{plane: C(X) pooled over one run's solutions and frames}, one per run with
+    solved frames]}: the configurations behind a density's correlation."""
     out = {}
     for phi, files in group_by_density(phis, zip(ensembles, networks)).items():
-        parts = {p: [] for p in planes_of(dim)}
+        runs = []
         for ens, net in files:
-            for p, cs in solution_correlations(ens, net, dim, bins, r_max_fraction).items():
-                parts[p] += cs
-        if parts[shear_plane(dim)]:
-            out[phi] = {p: pooled(c) for p, c in parts.items()}
+            parts = solution_correlations(ens, net, dim, bins, r_max_fraction)
+            if parts[shear_plane(dim)]:
+                runs.append({p: pooled(c) for p, c in parts.items()})
+        if runs:
+            out[phi] = runs
     return out
+
+
+def pooled_over_runs(by_run):
+    """{phi: {plane: C(X) pooled over the density's runs}} (pair-weighted, as over all
+    their solutions at once) of `correlations_by_run`."""
+    return {phi: {p: pooled([r[p] for r in runs]) for p in runs[0]} for phi, runs in by_run.items()}
+
+
+FAR_FIELD_COLUMNS = ["phi", "run", "plane", "far_correlation", "far_connected"]
+
+
+def far_field_rows(by_run, far=FAR):
+    """Rows of FAR_FIELD_COLUMNS: each run's far field per plane (the claims' samples: n
+    counts configurations, not distance bins)."""
+    return [[phi, k, plane, *far_field(c, far)] for phi, runs in sorted(by_run.items())
+            for k, run in enumerate(runs) for plane, c in run.items()]

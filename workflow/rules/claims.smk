@@ -38,7 +38,7 @@ def _claims_inputs(w):
         "ensemble": [fig + f"ensemble_{d}.csv" for d in dims] if "ensemble" in listed else [],
         "dem": [fig + f"dem_{d}.csv" for d in dims] if "dem" in listed else [],
         "table1": [fig + "force_distributions_3d.csv"] if three and "force_distributions" in listed else [],
-        "stress_correlation": [fig + "stress_correlation_3d.csv"] if three and "stress_correlation" in listed else [],
+        "stress_correlation": [fig + "stress_correlation_3d_runs.csv"] if three and "stress_correlation" in listed else [],
         "windows": [fig + "marginal_stability_3d.csv"] if three and "marginal_stability" in listed else [],
         "z_windows": [fig + "marginal_stability_z_3d.csv"] if three and "marginal_stability" in listed else [],
         "percolation": [d + name for entries in perc.values() for _, d, _ in entries

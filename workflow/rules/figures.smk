@@ -150,6 +150,7 @@ rule figure_stress_correlation:
     output:
         png=fig_report("stress_correlation"),
         csv=FIG + "stress_correlation_{dim}.csv",
+        runs=FIG + "stress_correlation_{dim}_runs.csv",     # each run's far field: the claims' samples
     log:
         FIG_LOG + "stress_correlation_{dim}.log",
     benchmark:
