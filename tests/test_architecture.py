@@ -4,6 +4,7 @@ in analysis/ knows Snakemake."""
 
 import ast
 import importlib
+import re
 from pathlib import Path
 
 import pytest
@@ -95,3 +96,20 @@ def test_workflow_scripts_only_read_call_analysis_and_plot(path):
             names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
             for name in names:
                 assert name in ("sys", "json") or name.startswith("analysis."), f"{where}: imports {name}"
+
+
+REPO = ROOT.parent
+OUTSIDE = sorted([REPO / "Snakefile", *(REPO / "workflow").rglob("*.py"), *(REPO / "workflow").rglob("*.smk"),
+                  *(REPO / "benchmarks").rglob("*.py")])
+PRIVATE_IMPORT = re.compile(r"^\s*from\s+(analysis(?:\.\w+)*)\s+import\s+(.*)$", re.M)
+
+
+@pytest.mark.parametrize("path", OUTSIDE, ids=lambda p: str(p.relative_to(REPO)))
+def test_code_outside_the_package_uses_only_its_public_names(path):
+    """The workflow and the benchmarks import no private name of analysis (a leading
+    underscore): a private name may change without notice; what they need is public."""
+    for module, names in PRIVATE_IMPORT.findall(path.read_text()):
+        imported = [n.split(" as ")[0].strip(" ()") for n in names.split("#")[0].split(",")]
+        private = [n for n in imported if n.startswith("_")]
+        assert not private and not any(p.startswith("_") for p in module.split(".")), \
+            f"{path.relative_to(REPO)}: imports {private or module} from {module}"

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import yaml
 
-from analysis.cli import _parse_value           # KEY=VALUE text -> int, float or str
+from analysis.io.checks import parse_value       # KEY=VALUE text -> int, float or str
 from variants import VARIANT_KEYS, parse_variant
 
 TABLE = Path(__file__).with_name("costs.yaml")
@@ -229,7 +229,7 @@ def scene_of_run(scene, results):
         stage = VARIANT_KEYS[key]
         if stage == "contacts":
             continue                                  # no unit depends on the contact rule
-        key, value = ("protocol" if key == "init" else key), _parse_value(text)
+        key, value = ("protocol" if key == "init" else key), parse_value(text)
         out[stage] = {**(out.get(stage) or {}), key: value}
         for system in out["systems"].values():
             if stage in system:

@@ -6,12 +6,21 @@ flow, across; z, the gradient, up), each sphere a circle of its radius, each con
 branch vector's projection. The box is drawn with its tilt.
 """
 
+import os
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from analysis.figures.common import pyplot
 from analysis.io.atomic import atomic_path
+from analysis.io.checks import OptionError
+from analysis.io.force_file import read_forces
+from analysis.io.frame_analysis import select_frames
+from analysis.io.network import NetworkFormatError, read_network, read_strains
+from analysis.io.paths import check_inputs, check_outputs
+from analysis.io.rigidity_file import read_rigidity
+from analysis.observables.file_summary import file_format
 from analysis.observables.force_network import force_arrays
 from analysis.rigidity.clusters import disc_classes
 
@@ -85,3 +94,40 @@ def save_quicklook(look, png):
     with atomic_path(png) as tmp:
         look.figure.savefig(tmp, dpi=100, format="png")
     plt.close(look.figure)
+
+
+def plot_file(path, frame="last", network=None, solution=0, output=None):
+    """``python -m analysis plot``: frame ``frame`` of a network, force or rigidity file
+    (``network``: a result file's network, default the one it records) drawn to
+    ``output`` (default FILE-STEM_frameK.png here).  Returns (png path, file frame
+    index, network Frame, QuickLook)."""
+    check_inputs(path, network)
+    fmt = file_format(path)
+    readers = {"shearjam-forces": read_forces, "shearjam-rigidity": read_rigidity}
+    if fmt in (None, "shearjam-network"):
+        _, _, strains = read_strains(path)
+        k = select_frames(frame, len(strains), path)[0]
+        network, network_frame, result = path, k, None
+    elif fmt in readers:
+        result_file = readers[fmt](path)
+        k = select_frames(frame, len(result_file.frames), path)[0]
+        result = result_file.frames[k]
+        network, network_frame = network or result_file.attrs.get("network", ""), result.network_frame
+        if not network or not os.path.isfile(network):
+            raise OptionError("--network", network, "the network file the results were computed on",
+                              f"{path}: its network {network!r} is not at hand: give it with --network")
+    else:
+        raise NetworkFormatError(f"{path}: root attribute 'format' = {fmt!r}: plot draws a network, "
+                                 f"a force file or a rigidity file")
+    out = Path(output or f"{Path(path).stem}_frame{k}.png")
+    check_outputs([out], [path, network])
+    drawn = read_network(network, frames=[network_frame]).frames[0]
+    if result is not None and (len(result.contacts) != drawn.n_contacts or np.any(result.contacts != drawn.contacts)):
+        raise NetworkFormatError(f"{path}: frame {k}: contacts differ from {network} frame {network_frame}")
+    if result is not None and fmt == "shearjam-forces" and len(result.normal) and solution >= len(result.normal):
+        raise OptionError("--solution", solution, f"a stored solution, 0..{len(result.normal) - 1}")
+    title = f"{path}, frame {k}: strain {drawn.strain:.4g}, N = {drawn.n_particles}, C = {drawn.n_contacts}"
+    look = quicklook(drawn, forces=result if fmt == "shearjam-forces" else None,
+                     rigidity=result if fmt == "shearjam-rigidity" else None, solution=solution, title=title)
+    save_quicklook(look, out)
+    return out, k, drawn, look

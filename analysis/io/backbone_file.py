@@ -43,8 +43,9 @@ class BackboneFrame(ResultFrame):
 
 
 def write_backbone(path, dim, frames, attrs):
-    """``frames``: list of (network_frame_index, strain, contacts, Backbone, flags dict)."""
-    write_frames_file(path, FORMAT, VERSION, {"dim": dim, **attrs}, frames, "backbone", _fill)
+    """``frames``: iterable of (network_frame_index, strain, contacts, Backbone, flags dict);
+    returns the number written."""
+    return write_frames_file(path, FORMAT, VERSION, {"dim": dim, **attrs}, frames, "backbone", _fill)
 
 
 def _fill(f, contacts, bb, flags):

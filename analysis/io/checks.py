@@ -97,3 +97,53 @@ def choice(value, name, choices):
     if value not in choices:
         raise OptionError(name, value, "one of " + ", ".join(map(str, choices)))
     return value
+
+
+def parse_value(text):
+    """KEY=VALUE text -> an int, a float, or the text itself (--meta, run variants)."""
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return text
+
+
+# root attributes the importer itself records: --meta may not set them
+RESERVED_META = ("format", "version", "dim", "contact_rule", "contact_gap", "contact_overlap_min", "N")
+
+
+def meta(items, name="--meta"):
+    """KEY=VALUE items -> {KEY: value}: metadata a user stores as root attributes (none of
+    the attributes the importer records itself)."""
+    out = {}
+    for item in items or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise OptionError(name, item, "KEY=VALUE")
+        if key in RESERVED_META:
+            raise OptionError(name, item, f"a KEY other than {', '.join(RESERVED_META)} "
+                              f"(recorded by the importer itself)")
+        out[key] = parse_value(value)
+    return out
+
+
+def gaps(value, name="--gaps"):
+    """'0,1e-5,3e-4' -> sorted distinct gaps, each a finite number >= 0."""
+    parts = [p.strip() for p in str(value).split(",")]
+    if any(not p for p in parts):
+        raise OptionError(name, value, "comma-separated gaps, e.g. 0,1e-5,3e-4")
+    out = [gap(p, name) for p in parts]
+    if len(set(out)) != len(out):
+        raise OptionError(name, value, "each gap once")
+    return sorted(out)
+
+
+def frame_list(value, name="--frames"):
+    """last, or K,K,... (negative K counts from the end) -> a list of ints."""
+    if value == "last":
+        return [-1]
+    try:
+        return [int(x) for x in str(value).split(",")]
+    except ValueError:
+        raise OptionError(name, value, "all, last or K,K,... (frame indices; -1: the last)") from None

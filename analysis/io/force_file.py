@@ -63,8 +63,9 @@ for _name in PER_SOLUTION:
 
 
 def write_forces(path, dim, frames, attrs):
-    """``frames``: list of (network_frame_index, strain, contacts, FrameForces)."""
-    write_frames_file(path, FORMAT, VERSION, {"dim": dim, **attrs}, frames, "forces", _fill)
+    """``frames``: iterable of (network_frame_index, strain, contacts, FrameForces); returns
+    the number written."""
+    return write_frames_file(path, FORMAT, VERSION, {"dim": dim, **attrs}, frames, "forces", _fill)
 
 
 def _fill(f, contacts, ff):

@@ -30,8 +30,8 @@ import numpy as np
 
 from analysis.io import checks
 from analysis.io.arrays import make_network, network_frame
-from analysis.io.network import NetworkFormatError
-from analysis.io.paths import input_file
+from analysis.io.network import NetworkFormatError, write_network
+from analysis.io.paths import check_inputs, check_outputs, input_file
 
 # file extension -> MDAnalysis format name
 FORMATS = {".gsd": "GSD", ".data": "DATA", ".lmp": "DATA", ".dump": "LAMMPSDUMP",
@@ -329,6 +329,22 @@ class _XYZFrames:
                              "column): give --radius R or --radius TYPE:R,...")
         cell = None if f.cell is None else _matrix_cell(f.cell, f"{where}: Lattice")
         return f.position, radii, cell
+
+
+def import_file(path, output, frames="all", attrs=None, radius=None, box=None, box_tilt=0.0, progress=None,
+                **options):
+    """``python -m analysis import``: :func:`read_configurations` of ``path`` (``frames``:
+    all, last or K,K,...; ``radius`` and ``box`` as text, :func:`parse_radius`,
+    :func:`parse_box`; ``options``: its other arguments) written to the network file
+    ``output`` with ``attrs`` among its root attributes; returns the Network."""
+    check_inputs(path)
+    check_outputs([output], [path])
+    indices = None if frames in (None, "all") else checks.frame_list(frames)
+    net = read_configurations(path, frames=indices, radius=parse_radius(radius), box=parse_box(box, box_tilt),
+                              progress=progress, **options)
+    net.attrs.update(attrs or {})
+    write_network(output, net)
+    return net
 
 
 def read_configurations(path, fmt=None, frames=None, dim=None, radius=None, gap=1e-5,

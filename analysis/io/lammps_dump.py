@@ -15,6 +15,7 @@ float32, which would destroy the ~1e-14 overlaps that define contacts below jamm
 
 import itertools
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -22,8 +23,8 @@ from analysis.io import checks
 from analysis.io.arrays import check_search_input
 from analysis.io.geometry import wrap_positions
 from analysis.io.neighbours import gap_contacts
-from analysis.io.network import Frame, Network, NetworkFormatError, validate_frame
-from analysis.io.paths import input_file
+from analysis.io.network import Frame, Network, NetworkFormatError, validate_frame, write_network_frames
+from analysis.io.paths import check_inputs, check_outputs, input_file
 
 
 class DumpFormatError(NetworkFormatError):
@@ -138,6 +139,13 @@ def _read_frame(reader, path):
     return frame
 
 
+def dump_dim(atoms_path):
+    """2 when every atom of the first frame has z = 0 (a 2D run, fix enforce2d), else 3."""
+    first = next(iter_dump(atoms_path))
+    z = first["data"][:, first["columns"].index("z")] if "z" in first["columns"] else None
+    return 2 if z is not None and not np.any(z) else 3
+
+
 def read_steps(path):
     """Read the per-step table written by the templates; returns {column: array}."""
     path = input_file(path)
@@ -224,6 +232,26 @@ def import_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, g
     """
     attrs, frames = stream_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min, gap, attrs)
     return Network(dim=dim, frames=list(frames), attrs=attrs)
+
+
+def import_lammps_files(atoms_path, contacts_path, output, steps_path=None, dim=None, overlap_min=None,
+                        gap=None, attrs=None, progress=None):
+    """``python -m analysis import-lammps``: the three AQS files (``steps_path``: default
+    steps.txt beside the atoms dump; ``dim``: default :func:`dump_dim`) streamed into the
+    network file ``output`` (``progress(frames, total)`` wraps them).  Returns (dim, root
+    attributes, frames written)."""
+    if gap is not None and overlap_min is not None:
+        raise checks.OptionError("--gap", gap, "no --overlap-min with it",
+                                 "--gap and --overlap-min are two contact rules: give one")
+    steps_path = Path(steps_path) if steps_path else Path(atoms_path).with_name("steps.txt")
+    check_inputs(atoms_path, contacts_path, steps_path)
+    check_outputs([output], [atoms_path, contacts_path, steps_path])
+    dim = dim or dump_dim(atoms_path)
+    attrs, frames = stream_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=overlap_min or 0.0,
+                                  gap=gap, attrs=attrs)
+    if progress:
+        frames = progress(frames, len(read_steps(steps_path)["k"]))
+    return dim, attrs, write_network_frames(output, dim, attrs, frames)
 
 
 def stream_lammps(atoms_path, contacts_path, steps_path, dim, overlap_min=0.0, gap=None, attrs=None):

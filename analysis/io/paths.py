@@ -80,3 +80,30 @@ def output_file(path):
                 raise PathError(f"{path}: cannot write ({parent} is not a directory)")
             break
     return target
+
+
+def check_inputs(*paths):
+    """Each input (None: not given) is a regular file: PathError naming it otherwise."""
+    for path in paths:
+        if path is not None:
+            input_file(path)
+
+
+def check_outputs(outputs, inputs):
+    """No output is (or resolves to, through links or '..') one of the inputs, and each
+    can be a file to write: refused before any work, so a user's file is never written over."""
+    from analysis.io.checks import OptionError
+
+    for out in outputs:
+        output_file(out)
+        for src in inputs:
+            if src is None:
+                continue
+            same = Path(out).resolve() == Path(src).resolve()
+            try:
+                same = same or (os.path.exists(out) and os.path.samefile(out, src))
+            except OSError:
+                pass
+            if same:
+                raise OptionError("-o", str(out), "an output path other than the inputs",
+                                  f"-o {out} is the input {src}: refusing to write over it")

@@ -15,7 +15,11 @@ agreement without turning an agreeing claim into a difference.
 
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
+from analysis.io.atomic import atomic_path
+from analysis.io.checks import OptionError
+from analysis.io.paths import check_inputs, check_outputs
 from analysis.observables.claims import AGREES, DIFFERS, UNDECIDED
 
 _SIZE = re.compile(r" N = \d+")
@@ -38,6 +42,18 @@ def read_claims_markdown(text):
             raise ValueError(f"claims table row {cells[1]!r}: verdict {cells[4]!r} is not one of "
                              f"{AGREES!r}, {DIFFERS!r}, {UNDECIDED!r}")
         rows.append(dict(zip(("source", "statement", "paper", "ours", "verdict", "note"), cells[:4] + [verdict, cells[5]])))
+    return rows
+
+
+def read_claims_file(path):
+    """The rows of a claims table file; OptionError naming the file when it is none."""
+    try:
+        rows = read_claims_markdown(Path(path).read_text())
+    except (UnicodeDecodeError, ValueError) as err:
+        raise OptionError("table", str(path), "a claims table (claims.md)", f"{path}: {err}") from None
+    if not rows:
+        raise OptionError("table", str(path), "a claims table (claims.md)",
+                          f"{path}: no claims-table row (| source | claim | paper | ours | verdict | note |)")
     return rows
 
 
@@ -142,3 +158,14 @@ def markdown(comparison, label_a, label_b):
               "|---|---|---|---|---|---|"]
     lines += ["| " + " | ".join(r) + " |" for r in c.rows]
     return "\n".join(lines) + "\n"
+
+
+def compare_files(before, after, output, labels=("before", "after")):
+    """``python -m analysis claims-compare``: two claims table files compared, the Markdown
+    written to ``output``; returns the Comparison."""
+    check_inputs(before, after)
+    check_outputs([output], [before, after])
+    result = compare(read_claims_file(before), read_claims_file(after))
+    with atomic_path(output) as tmp:
+        Path(tmp).write_text(markdown(result, *labels))
+    return result

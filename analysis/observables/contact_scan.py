@@ -16,6 +16,8 @@ from types import SimpleNamespace
 import numpy as np
 
 from analysis.io.neighbours import pair_vectors
+from analysis.io.network import iter_network, read_strains
+from analysis.io.paths import check_inputs, check_outputs
 from analysis.io.table import table_of
 from analysis.observables.claims import Estimate, steady_state, steady_window
 
@@ -182,3 +184,14 @@ def steady_at_gap(tables, gap):
     """The claims table's steady state (per-seed mean and drift rule) of Z_all at ``gap``."""
     return steady_state([SimpleNamespace(series={"strain": np.asarray(t["strain"], float),
                                                  "z_all": z_at_gap(t, gap)}) for t in tables])
+
+
+def scan_file(network, output, gaps=SCAN_GAPS):
+    """``python -m analysis contact-scan``: the scan of a network file, its frames read
+    one at a time, written to ``output``; returns it."""
+    check_inputs(network)
+    check_outputs([output], [network])
+    read_strains(network)                      # the root and the strain order first
+    scan = contact_scan(iter_network(network), gaps)
+    scan.write_csv(output)
+    return scan

@@ -4,6 +4,8 @@ written as series.csv)."""
 
 import numpy as np
 
+from analysis.io.network import Network, iter_network, read_strains
+from analysis.io.paths import check_inputs, check_outputs
 from analysis.io.table import table_of
 from analysis.observables.contacts import contact_number, fabric_anisotropy
 
@@ -42,3 +44,16 @@ def strain_series(net):
             rows["mean_force"].append(np.nan)
             rows["mean_normal"].append(np.nan)
     return table_of(rows)
+
+
+def series_file(network, output, progress=None):
+    """``python -m analysis series``: the series of a network file, its frames read one at
+    a time (``progress(frames, total)`` wraps them), written to ``output``; returns it."""
+    check_inputs(network)
+    check_outputs([output], [network])
+    dim, attrs, strains = read_strains(network)      # the root and the strain order first
+    frames = iter_network(network)
+    series = strain_series(Network(dim=dim, frames=progress(frames, len(strains)) if progress else frames,
+                                   attrs=attrs))
+    series.write_csv(output)
+    return series

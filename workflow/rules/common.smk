@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from analysis.cli import _parse_value as _value     # KEY=VALUE text -> int, float or str
+from analysis.io.checks import parse_value as _value     # KEY=VALUE text -> int, float or str
 from analysis.forces import methods as force_methods
 
 SCENE_DIR = Path("workflow/scenes")
