@@ -29,6 +29,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow"))
 import costs  # noqa: E402  (workflow/costs.py)
+import scene as scene_model  # noqa: E402  (workflow/scene.py: the one scene resolver)
 
 
 def dag_jobs(scene_file):
@@ -62,20 +63,20 @@ def size_status(entry, N):
 
 def estimate(scene_file, model):
     """{(rule, dim, N): [jobs, core-hours, size status]} and the jobs the model cannot price."""
-    scene = yaml.safe_load(Path(scene_file).read_text())
-    lammps = scene.get("lammps", {"mpi_ranks": 1})
+    scene = scene_model.load(scene_file)
     out, unpriced = defaultdict(lambda: [0, 0.0, 0]), defaultdict(int)
     for rule, w in dag_jobs(scene_file):
         if rule not in costs.STAGE or "N" not in w:
             continue
         stage = costs.STAGE[rule].format(**w)
-        secs = model.seconds(stage, w["dim"], w["N"], w["phi"], costs.units(scene, stage, w["dim"]))
+        secs = model.seconds(stage, w["dim"], w["N"], w["phi"],
+                             costs.units(scene.variant(w.get("scene", scene.name)), stage, w["dim"]))
         key = (rule, w["dim"], int(w["N"]))
         out[key][0] += 1
         if secs is None:
             unpriced[key] += 1
             continue
-        ranks = costs.lammps_ranks(lammps, w["N"]) if rule.startswith("lammps_") else 1
+        ranks = costs.lammps_ranks(scene.config["lammps"], w["N"]) if rule.startswith("lammps_") else 1
         out[key][1] += costs.core_seconds(secs, ranks) / 3600     # core-hours: ranks x wall
         out[key][2] = max(out[key][2], size_status(model.entry(stage, w["dim"]), int(w["N"])))
     return out, unpriced
@@ -86,7 +87,7 @@ def check_requests(results, scene, model):
     request)} for the jobs of a finished scene, each priced at its own N and density."""
     out, above = defaultdict(list), defaultdict(list)
     for stage, dim, N, phi, secs, _ in costs.benchmark_rows(results):
-        runtime, _ = costs.request(model, scene, stage, dim, N, phi)
+        runtime, _ = costs.request(model, costs.scene_of_run(scene, results), stage, dim, N, phi)
         if runtime is not None and secs > 0:
             out[stage].append(runtime * 60 / secs)
             if runtime > costs.MIN_RUNTIME_MIN:
@@ -120,8 +121,8 @@ def main(argv=None):
             ap.error("--measure needs --scene")
         exponents = None
         if args.exponents:
-            exponents = costs.size_exponents(args.exponents[0], yaml.safe_load(Path(args.exponents[1]).read_text()))
-        table = costs.measure(args.measure, yaml.safe_load(Path(args.scene).read_text()), exponents)
+            exponents = costs.size_exponents(args.exponents[0], scene_model.load(args.exponents[1]))
+        table = costs.measure(args.measure, scene_model.load(args.scene), exponents)
         also = f" --exponents {' '.join(args.exponents)}" if args.exponents else ""
         header = (f"# The measured cost model (workflow/costs.py), written by\n"
                   f"#   python benchmarks/scene_cost.py --measure {args.measure} --scene {args.scene}{also}\n"
@@ -135,7 +136,7 @@ def main(argv=None):
             print(f"{'stage':<18}{'jobs':>6}{'requested / used: min':>24}{'median':>8}{'max':>8}{'over':>6}"
                   f"{'above the floor: jobs':>24}{'median':>8}")
             for stage, (n, lo, mid, hi, over, n_above, mid_above) in check_requests(
-                    args.measure, yaml.safe_load(Path(args.scene).read_text()), costs.CostModel(table)).items():
+                    args.measure, scene_model.load(args.scene), costs.CostModel(table)).items():
                 print(f"{stage:<18}{n:>6}{lo:>24.2f}{mid:>8.2f}{hi:>8.2f}{over:>6}{n_above:>24}{mid_above:>8.2f}")
     if args.rescale:
         if len(args.rescale) < 2:
@@ -144,11 +145,11 @@ def main(argv=None):
         if missing:
             ap.exit(2, f"scene_cost: --rescale: {missing[0]}: no such results directory\n")
         try:
-            scene = yaml.safe_load(Path(args.rescale[0]).read_text())
+            scene = scene_model.load(args.rescale[0])
             text = Path(args.table).read_text()
             written = yaml.safe_load(text)
             table, changed = costs.rescale(written["stages"], [(r, scene) for r in args.rescale[1:]])
-        except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError) as err:
+        except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError, scene_model.SceneError) as err:
             ap.exit(2, f"scene_cost: --rescale {args.rescale[0]} (table {args.table}): {err}\n")
         if not changed:
             print(f"{args.table}: no stage of the table was measured at a larger N in {args.rescale[1:]}",

@@ -29,8 +29,7 @@ from pathlib import Path
 
 import yaml
 
-from analysis.io.checks import parse_value       # KEY=VALUE text -> int, float or str
-from variants import VARIANT_KEYS, parse_variant
+from scene import template_default
 
 TABLE = Path(__file__).with_name("costs.yaml")
 
@@ -81,13 +80,9 @@ def core_seconds(secs, ranks):
     return secs if ranks <= 1 else secs / MPI_EFFICIENCY
 
 
-def stage_aqs(scene, dim):
-    """The scene's aqs section with the system's own keys over it (systems.<dim>.aqs)."""
-    return {**scene["aqs"], **scene["systems"].get(dim, {}).get("aqs", {})}
-
-
 def n_frames(scene, dim):
-    a = stage_aqs(scene, dim)
+    """Frames of one AQS run of system ``dim`` of the Scene ``scene`` (strain 0 included)."""
+    a = scene.stage("aqs", dim)
     return int(round(a["gamma_max"] / a["dgamma"])) + 1
 
 
@@ -100,35 +95,34 @@ def n_selected(n, every, strain_min=None, dgamma=None):
 
 
 def units(scene, stage, dim):
-    """Work units of one job of ``stage`` in ``scene`` (None: the scene has no such job)."""
+    """Work units of one job of ``stage`` in the Scene ``scene`` (None: no such job)."""
     n = n_frames(scene, dim)
-    dg = stage_aqs(scene, dim)["dgamma"]
-    f = {**(scene.get("forces") or {}), **scene["systems"].get(dim, {}).get("forces", {})}
-    e = {"strain_min": 0.5, "every": 100, "solutions": 8, "null_space_dims": ["3d"], **(scene.get("ensemble") or {})}
-    m = {"strain_min": 0.5, "every": 250, **(scene.get("methods") or {})}
-    figs = scene["figures"]
+    dg = scene.stage("aqs", dim)["dgamma"]
+    f = scene.stage("forces", dim)
     if stage == "init":     # the fluid's MD steps (its cost; the quench: one minimisation)
-        i = {**(scene.get("init") or {}), **scene["systems"].get(dim, {}).get("init", {})}
-        if i.get("protocol", "quench") == "fluid":
-            return i.get("compress_steps", 400000) + i.get("hold_steps", 50000)
-        return 1
+        i = scene.stage("init", dim)
+        return i["compress_steps"] + i["hold_steps"] if i["protocol"] == "fluid" else 1
     if stage in ("aqs", "import", "series"):
         return n
-    if stage.startswith("forces_mu") or stage.startswith("backbone_mu"):
-        section = f if stage.startswith("forces") else (scene.get("backbone") or {})
-        return n_selected(n, section.get("every", 1)) * (f.get("solutions", 1) if stage.startswith("forces") else 1)
+    if stage.startswith("forces_mu"):
+        return n_selected(n, f["every"]) * f["solutions"] if f else None
+    if stage.startswith("backbone_mu"):
+        return n_selected(n, scene.section("backbone").get("every", 1))
     if stage == "ensemble":
+        e = scene.section("ensemble")
         k = n_selected(n, e["every"], e["strain_min"], dg)
         return k if dim in e["null_space_dims"] else k * e["solutions"]   # the SVD dominates
     if stage in ("forces_nullspace", "forces_direct"):
+        m = scene.section("methods")
         return n_selected(n, m["every"], m["strain_min"], dg)
     if stage == "rigidity":
-        return n_selected(n, (scene.get("rigidity") or {}).get("every", 1))
-    if stage == "dem":
-        return (scene.get("dem") or {}).get("relax", 20000)
+        return n_selected(n, scene.section("rigidity").get("every", 1))
+    if stage == "dem":      # the scene's, or the template's own default
+        return scene.section("dem").get("relax") or template_default("dem.lmp", "relax")
     if stage == "dem_shear":
-        shear = scene.get("dem_shear") or {}
-        return shear.get("gamma_max", 0.3) / shear.get("erate", 1e-3)
+        shear = scene.section("dem_shear")
+        return ((shear.get("gamma_max") or template_default("dem_shear.lmp", "gamma_max"))
+                / (shear.get("erate") or template_default("dem_shear.lmp", "erate")))
     return None
 
 
@@ -153,7 +147,7 @@ def _per_unit(results, scene):
     """{(stage, dim): [(N, phi, CPU seconds per unit, max_rss MB)]} of a finished scene."""
     groups = defaultdict(list)
     for stage, dim, N, phi, secs, rss in benchmark_rows(results):
-        u = units(scene, stage, dim) if dim in scene["systems"] else None
+        u = units(scene, stage, dim) if dim in scene.systems else None
         if u:
             groups[(stage, dim)].append((N, phi, secs / u, rss))
     return groups
@@ -220,21 +214,9 @@ def measure(results, scene, exponents=None):
 
 
 def scene_of_run(scene, results):
-    """The scene as run in ``results`` (results/<scene>[@KEY=VALUE,...]): the variant's init,
-    aqs and forces keys over the scene's and each system's own (as the workflow applies them),
-    so that `units` counts the work of that run's jobs."""
-    _, items = parse_variant(Path(results).name)
-    out = {**scene, "systems": {d: dict(s) for d, s in scene["systems"].items()}}
-    for key, text in items:
-        stage = VARIANT_KEYS[key]
-        if stage == "contacts":
-            continue                                  # no unit depends on the contact rule
-        key, value = ("protocol" if key == "init" else key), parse_value(text)
-        out[stage] = {**(out.get(stage) or {}), key: value}
-        for system in out["systems"].values():
-            if stage in system:
-                system[stage] = {**system[stage], key: value}
-    return out
+    """The Scene as run in ``results`` (results/<scene>[@KEY=VALUE,...]): its run variant
+    applied (Scene.variant), so that `units` counts the work of that run's jobs."""
+    return scene.variant(Path(results).name)
 
 
 def rescale(table, runs):

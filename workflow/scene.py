@@ -16,11 +16,15 @@ Bounds on the plan (each names the scene key that lifts it):
   balance allows (analysis.forces.ensemble.MAX_SOLUTIONS): always refused.
 """
 
+import copy
 import functools
 import math
+import re
 from pathlib import Path
 
 import yaml
+
+from analysis.io.checks import parse_value
 
 MAX_STEPS = 100_000        # the paper: 2 000 (dgamma 5e-4 to strain 1)
 MAX_N = 1_000_000          # the paper's largest system (2D, rigidity percolation)
@@ -96,8 +100,8 @@ def _with_defaults(validator_class):
     def properties(validator, props, instance, schema):
         if isinstance(instance, dict):
             for name, sub in props.items():
-                if "default" in sub:
-                    instance.setdefault(name, sub["default"])
+                if "default" in sub:      # a copy: a filled-in list or mapping is the scene's own
+                    instance.setdefault(name, copy.deepcopy(sub["default"]))
         yield from check_properties(validator, props, instance, schema)
 
     return validators.extend(validator_class, {"properties": properties})
@@ -209,3 +213,172 @@ def simulation_hours(systems, seconds_of):
                         return None
                     total += secs * _n_seeds(size["seeds"])
     return total / 3600 if math.isfinite(total) else None
+
+
+# ---------------------------------------------------------------------------------------
+# The one resolution of a scene: what Snakemake, the cost model and the benchmarks read.
+
+SCHEMA = Path(__file__).resolve().parent / "schemas" / "scene.schema.yaml"
+TEMPLATES = Path(__file__).resolve().parents[1] / "lammps_inputs"
+# the scene sections a stage of a run reads (and a run variant's keys change)
+STAGE_SECTIONS = ("init", "aqs", "contacts", "forces")
+SYSTEM_SECTIONS = ("init", "aqs", "forces")      # a system may override these keys
+
+
+def _non_finite(node, where="", mu=False):
+    """The first number that is NaN, or infinite outside a friction coefficient (mu), as
+    (place, value); JSON Schema's minimum/maximum let NaN through (every comparison with
+    it is false)."""
+    if isinstance(node, dict):
+        items = ((f"{where}.{key}".lstrip("."), value, mu or key == "mu") for key, value in node.items())
+    elif isinstance(node, list):
+        items = ((f"{where}[{k}]", value, mu) for k, value in enumerate(node))
+    else:
+        if isinstance(node, float) and (math.isnan(node) or (math.isinf(node) and not mu)):
+            return where, node
+        return None
+    for place, value, is_mu in items:
+        found = _non_finite(value, place, is_mu)
+        if found:
+            return found
+    return None
+
+
+def _systems(config):
+    """The scene's systems after its dims and phi keys, each size's seeds as a list."""
+    name, systems = config["scene"], config["systems"]
+    if "dims" in config:
+        missing = [d for d in config["dims"] if d not in systems]
+        if missing:
+            raise SceneError(f"scene {name}: dims {missing} not among its systems {list(systems)}")
+        systems = {d: s for d, s in systems.items() if d in config["dims"]}
+    if "phi" in config:
+        systems = {d: {**s, "phi": list(config["phi"])} for d, s in systems.items()}
+    out = {}
+    for dim, s in systems.items():
+        s = {**s, "sizes": [dict(size) for size in s.get("sizes", [])]} if "sizes" in s else dict(s)
+        for size in [s, *s.get("sizes", [])]:     # a count of seeds (1..n): the list, once bounded
+            size["seeds"] = seed_list(size["seeds"], config, f"systems.{dim}.seeds")
+        if any(size["N"] == s["N"] for size in s.get("sizes", [])):
+            raise SceneError(f"scene {name}: sizes repeats the system's own N = {s['N']}")
+        out[dim] = s
+    return out
+
+
+def template_default(template, variable):
+    """A LAMMPS template's own default of a variable (``variable NAME index VALUE``): what
+    a job runs with when the scene does not set it."""
+    pattern = re.compile(rf"^variable\s+{re.escape(variable)}\s+index\s+(\S+)", re.M)
+    found = pattern.search((TEMPLATES / template).read_text())
+    if found is None:
+        raise KeyError(f"lammps_inputs/{template}: no default of variable {variable}")
+    return parse_value(found[1])
+
+
+class Scene:
+    """A scene resolved once: its configuration validated against the schema (defaults
+    filled in), its systems after the dims / phi / seeds keys, and the settings each stage
+    reads.  ``variant(text)`` is the scene as run in ``results/<text>``: the run variant's
+    keys applied to their sections and validated by the same schema."""
+
+    def __init__(self, config, schema=SCHEMA):
+        self.config, self.schema = config, Path(schema)
+        self.systems = _systems(config)
+        self._variants = {}
+
+    @property
+    def name(self):
+        return self.config["scene"]
+
+    def section(self, name, dim=None):
+        """The scene's section ``name`` with the schema's defaults (a section the scene
+        does not give: its defaults alone, or {} where it has required keys); with ``dim``,
+        that system's own keys of the section over it."""
+        value = self.config.get(name)
+        if value is None:
+            trial = {**self.config, name: {}}
+            try:
+                validate(trial, self.schema)
+                value = trial[name]
+            except SceneError:
+                value = {}
+        if dim is not None and name in SYSTEM_SECTIONS:
+            value = {**value, **self.systems.get(dim, {}).get(name, {})}
+        return value
+
+    def stage(self, stage, dim=None):
+        """The settings a stage of a run reads (init, aqs, contacts, forces): the section,
+        and for init, aqs and forces of system ``dim`` the system's own keys over it."""
+        if stage not in STAGE_SECTIONS:
+            raise KeyError(f"{stage!r}: expected one of {STAGE_SECTIONS}")
+        if stage == "forces" and not self.config.get("forces"):
+            return {}
+        return self.section(stage, dim)
+
+    def variant(self, scene_text):
+        """The scene as run in results/<scene_text> (``<scene>[@KEY=VALUE,...]``): each
+        key set in its stage's section (and in every system's own copy of it), and the
+        whole validated again, so a variant's value meets the scene key's own bounds."""
+        if scene_text not in self._variants:
+            self._variants[scene_text] = self._with_variant(scene_text)
+        return self._variants[scene_text]
+
+    def _with_variant(self, scene_text):
+        from variants import VARIANT_KEYS, parse_variant
+
+        base, items = parse_variant(scene_text)
+        if not items:
+            return self
+        config = copy.deepcopy(self.config)
+        contacts = [k for k, _ in items if VARIANT_KEYS[k] == "contacts"]
+        if len(contacts) > 1:
+            raise SceneError(f"run variant {scene_text!r}: gap and overlap_min are two contact rules; give one")
+        for key, text in items:
+            stage, value = VARIANT_KEYS[key], parse_value(text)
+            if key == "init":
+                key = "protocol"                       # the init variant key names the protocol
+            if key == "phi_start":
+                value = {"2d": value, "3d": value}     # one value for the run's system
+            if stage == "contacts":                    # a variant's rule replaces the scene's
+                config["contacts"] = {}
+            config[stage] = {**(config.get(stage) or {}), key: value}
+            for system in config["systems"].values():
+                if stage in system and stage in SYSTEM_SECTIONS:
+                    system[stage] = {**system[stage], key: value}
+        try:
+            validate(config, self.schema)
+        except SceneError as err:
+            raise SceneError(f"run variant {scene_text!r}: {str(err).split(': ', 1)[1]}") from None
+        return Scene(config, self.schema)
+
+
+def resolve(config, schema=SCHEMA, methods=None, figures=None):
+    """Validate ``config`` in place against the schema (its defaults filled in) and return
+    the Scene.  ``methods``: the force methods a scene may name (the registry);
+    ``figures``: the figure names it may list (workflow/figures.yaml).  SceneError, one
+    line, on the first thing wrong."""
+    bad = _non_finite(config)
+    if bad:
+        raise SceneError(f"scene {config.get('scene')}: {bad[0]} = {bad[1]}: expected a finite number")
+    validate(config, schema)
+    name = config["scene"]
+    sections = [("forces", config.get("forces") or {})] + [
+        (f"accuracy.forces[{k}]", v) for k, v in enumerate((config.get("accuracy") or {}).get("forces", []))]
+    for where, section in sections if methods is not None else []:
+        if "method" in section and section["method"] not in methods:
+            raise SceneError(f"scene {name}: {where}.method = {section['method']!r}: expected one of "
+                             f"{', '.join(methods)} (the registry analysis.forces.methods)")
+    if {"gap", "overlap_min"} <= set(config.get("contacts") or {}):
+        raise SceneError(f"scene {name}: contacts has both gap and overlap_min: they are two "
+                         f"contact rules (the gap rule from positions, the overlap rule from LAMMPS's "
+                         f"pair list); give one")
+    unknown = [f for f in config.get("figures", []) if figures is not None and f not in figures]
+    if unknown:
+        raise SceneError(f"scene {name}: figures {unknown}: expected names of workflow/figures.yaml "
+                         f"({', '.join(figures)})")
+    return Scene(config, schema)
+
+
+def load(path, schema=SCHEMA):
+    """The Scene of a scene file, read strictly (the benchmarks' and tools' way in)."""
+    return resolve(read_scene_file(path), schema)

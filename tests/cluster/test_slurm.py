@@ -21,6 +21,7 @@ from tests.conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "workflow"))
 import costs  # noqa: E402
+import scene as scene_model  # noqa: E402
 
 _spec = importlib.util.spec_from_file_location("slurm_overhead", ROOT / "benchmarks/slurm_overhead.py")
 bench = importlib.util.module_from_spec(_spec)          # the cluster helpers the benchmark uses too
@@ -101,7 +102,7 @@ def test_every_job_ran_as_slurm_job_with_the_requests_of_the_cost_model(slurm_ru
     assert subs and set(subs) <= set(records)
     ran = [(j["rule"], ", ".join(f"{k}={v}" for k, v in j["wildcards"].items())) for jobs in subs.values() for j in jobs]
     assert sorted(ran) == sorted(_planned_jobs(workdir))          # every job once, each in SLURM
-    scene = yaml.safe_load((ROOT / SCENE).read_text())
+    scene = scene_model.load(ROOT / SCENE)
     model, groups = costs.CostModel.load(), dict(g.split("=") for g in profile["groups"])
     grouped = 0
     for jobid, jobs in subs.items():
@@ -114,7 +115,7 @@ def test_every_job_ran_as_slurm_job_with_the_requests_of_the_cost_model(slurm_ru
             runtime, mem_mb, tasks = int(res["runtime"]), int(res["mem_mb"]), int(res.get("tasks", 1))
             if rule in costs.STAGE:          # a per-run job: the model's request for its own N and phi
                 stage = costs.STAGE[rule].format(**w)
-                want = costs.request(model, scene, stage, w["dim"], w["N"], w["phi"], 1, tasks)
+                want = costs.request(model, scene.variant(w["scene"]), stage, w["dim"], w["N"], w["phi"], 1, tasks)
                 assert (runtime, mem_mb) == (want[0] or 60, want[1] or 2000), (rule, w)
             else:                            # figures, percolation: the profile's defaults
                 assert (runtime, mem_mb) == (profile["default-resources"]["runtime"],

@@ -1,5 +1,6 @@
 """The cost model (workflow/costs.py) and the per-job requests the SLURM profile makes."""
 
+import copy
 import math
 import re
 import subprocess
@@ -12,21 +13,29 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 import costs  # noqa: E402
+import scene as scene_model  # noqa: E402
 
-SCENE = {"figures": [], "aqs": {"dgamma": 0.01, "gamma_max": 1.0},
-         "systems": {"3d": {"N": 100, "phi": [0.6], "seeds": 1}}, "forces": {"every": 10, "solutions": 2}}
+SCENE = {"scene": "costs", "figures": [], "lammps": {"mpi_ranks": 1},
+         "aqs": {"dgamma": 0.01, "gamma_max": 1.0, "min_style": "cg", "ftol": 1e-12, "epp_tol": 0.0, "maxiter": 1000},
+         "systems": {"3d": {"N": 100, "phi": [0.6], "seeds": 1}},
+         "forces": {"mu": [float("inf")], "every": 10, "solutions": 2}}
+
+
+def resolved(config):
+    """The Scene of a scene mapping (resolved on a copy: the schema's defaults fill it in)."""
+    return scene_model.resolve(copy.deepcopy(config))
 TABLE = {"aqs": {"3d": {"N_ref": 100, "jobs": 3, "exponent": 1.5, "exponent_measured": True,
                         "seconds_per_unit": {0.55: 1.0, 0.61: 4.0}, "mem_mb": [50.0, 0.5]}}}
 
 
 def test_units_count_the_work_of_a_job():
-    assert costs.units(SCENE, "aqs", "3d") == 101                  # strain steps 0 ... 1.0
-    assert costs.units(SCENE, "forces_muinf", "3d") == 11 * 2      # every 10th frame, 2 solutions
+    assert costs.units(resolved(SCENE), "aqs", "3d") == 101                  # strain steps 0 ... 1.0
+    assert costs.units(resolved(SCENE), "forces_muinf", "3d") == 11 * 2      # every 10th frame, 2 solutions
     assert costs.n_selected(101, 10) == 11 and costs.n_selected(101, 30) == 5   # + the last frame
     own = {**SCENE, "systems": {"3d": {**SCENE["systems"]["3d"], "forces": {"every": 50}}}}
-    assert costs.units(own, "forces_muinf", "3d") == 3 * 2          # the system's own every: 0, 50, 100
+    assert costs.units(resolved(own), "forces_muinf", "3d") == 3 * 2          # the system's own every: 0, 50, 100
     fluid = {**SCENE, "init": {"protocol": "fluid", "compress_steps": 25000, "hold_steps": 5000}}
-    assert costs.units(fluid, "init", "3d") == 30000 and costs.units(SCENE, "init", "3d") == 1
+    assert costs.units(resolved(fluid), "init", "3d") == 30000 and costs.units(resolved(SCENE), "init", "3d") == 1
 
 
 def test_seconds_scale_with_the_exponent_and_take_the_density_at_or_above():
@@ -43,11 +52,12 @@ def test_requests_have_a_floor_a_safety_factor_and_double_at_each_retry():
     model = costs.CostModel(TABLE)
     scene = {**SCENE, "systems": {"3d": {"N": 100000, "phi": [0.6], "seeds": 1}}}
     secs = model.seconds("aqs", "3d", 100000, 0.6, 101)
-    r1, m1 = costs.request(model, scene, "aqs", "3d", 100000, 0.6, attempt=1)
-    r2, _ = costs.request(model, scene, "aqs", "3d", 100000, 0.6, attempt=2)
+    r1, m1 = costs.request(model, resolved(scene), "aqs", "3d", 100000, 0.6, attempt=1)
+    r2, _ = costs.request(model, resolved(scene), "aqs", "3d", 100000, 0.6, attempt=2)
     assert r1 == math.ceil(costs.RUNTIME_SAFETY * secs / 60) and r2 == math.ceil(2 * costs.RUNTIME_SAFETY * secs / 60)
     assert m1 == math.ceil(costs.MEMORY_SAFETY * (50 + 0.5 * 100000))
-    small = costs.request(model, {**SCENE, "aqs": {"dgamma": 0.5, "gamma_max": 0.5}}, "aqs", "3d", 10, 0.55)
+    small = costs.request(model, resolved({**SCENE, "aqs": {**SCENE["aqs"], "dgamma": 0.05, "gamma_max": 0.05}}),
+                          "aqs", "3d", 10, 0.55)
     assert small == (costs.MIN_RUNTIME_MIN, costs.MIN_MEM_MB)
 
 
@@ -59,7 +69,7 @@ def test_measure_fits_the_exponent_between_two_sizes(tmp_path):
         d = tmp_path / f"3d/N{N}/phi0.600/seed1/benchmarks"
         d.mkdir(parents=True)
         (d / "aqs.tsv").write_text("s\th:m:s\tmax_rss\n" f"{secs}\t0:00:10\t{rss}\n")
-    entry = costs.measure(tmp_path, scene)["aqs"]["3d"]
+    entry = costs.measure(tmp_path, resolved(scene))["aqs"]["3d"]
     assert entry["N_ref"] == 800 and entry["exponent_measured"]
     assert entry["exponent"] == pytest.approx(math.log(16) / math.log(8), abs=1e-3)
     assert entry["mem_mb"] == pytest.approx([10.0, 0.5])
@@ -80,14 +90,14 @@ def test_exponents_of_a_size_series_replace_the_defaults_of_a_one_size_table(tmp
     series = {**SCENE, "systems": {"3d": {"N": 100, "phi": [0.6], "seeds": 1, "sizes": [{"N": 10000, "seeds": 1}]}}}
     bench(tmp_path / "series", 100, 0.6, 30.3)
     bench(tmp_path / "series", 10000, 0.6, 30.3 * 100 ** 1.25)
-    exps = costs.size_exponents(tmp_path / "series", series)
+    exps = costs.size_exponents(tmp_path / "series", resolved(series))
     assert exps[("aqs", "3d")][:3] == (pytest.approx(1.25, abs=1e-3), 100, 10000)
-    entry = costs.measure(tmp_path / "one", one, exps)["aqs"]["3d"]
+    entry = costs.measure(tmp_path / "one", resolved(one), exps)["aqs"]["3d"]
     assert entry["exponent"] == pytest.approx(1.25, abs=1e-3) and entry["exponent_measured"]
     assert entry["exponent_sizes"] == [100, 10000] and entry["N_ref"] == 100
     assert entry["mem_mb"] == pytest.approx([50.0, 0.0])      # the same 50 MB at both sizes
     assert entry["seconds_per_unit"] == {0.55: pytest.approx(0.1), 0.6: pytest.approx(0.2)}
-    assert costs.measure(tmp_path / "one", one)["aqs"]["3d"]["exponent_measured"] is False
+    assert costs.measure(tmp_path / "one", resolved(one))["aqs"]["3d"]["exponent_measured"] is False
 
 
 def test_rescale_measures_the_exponent_against_a_larger_run_of_a_variant(tmp_path):
@@ -102,12 +112,12 @@ def test_rescale_measures_the_exponent_against_a_larger_run_of_a_variant(tmp_pat
     scene = {**SCENE, "systems": {"2d": {"N": 100, "phi": [0.6], "seeds": 1, "aqs": {"dgamma": 0.01},
                                          "sizes": [{"N": 10000, "seeds": 1}]}}}
     run = tmp_path / "fs@gamma_max=0.5"
-    assert costs.units(costs.scene_of_run(scene, run), "aqs", "2d") == 51
+    assert costs.units(costs.scene_of_run(resolved(scene), run), "aqs", "2d") == 51
     for N, secs, rss in ((100, 1e6, 1e6), (10000, 0.2 * 51 * 100 ** 1.25, 5050.0)):   # N_ref: ignored
         d = run / f"2d/N{N}/phi0.600/seed1/benchmarks"
         d.mkdir(parents=True)
         (d / "aqs.tsv").write_text("s\th:m:s\tmax_rss\n" f"{secs}\t0:00:10\t{rss}\n")
-    new, changed = costs.rescale(table, [(run, scene)])
+    new, changed = costs.rescale(table, [(run, resolved(scene))])
     assert changed == {("aqs", "2d"): (1.0, pytest.approx(1.25, abs=1e-3), 10000)}
     aqs = new["aqs"]["2d"]
     assert aqs["exponent_measured"] and aqs["exponent_sizes"] == [100, 10000]
@@ -156,7 +166,7 @@ def test_every_per_run_job_of_the_slurm_profile_asks_what_the_model_says(tmp_pat
             ranks = -(-int(w["N"]) // 5000) if int(w["N"]) < 20000 else 4   # ceil(N / 5000), at most 4
             assert int(res["tasks"]) == ranks, (rule, w)
             rank_counts.add(ranks)
-        want = costs.request(model, scene, stage, w["dim"], w["N"], w["phi"], 1, ranks)
+        want = costs.request(model, resolved(scene).variant(w["scene"]), stage, w["dim"], w["N"], w["phi"], 1, ranks)
         assert int(res["runtime"]) == (want[0] or 60), (rule, w)
         assert int(res["mem_mb"]) == (want[1] or 2000), (rule, w)
         checked += 1
@@ -176,7 +186,7 @@ def test_a_job_larger_than_the_node_is_refused_with_its_rule_and_number(tmp_path
     path = tmp_path / "costcheck.yaml"
     path.write_text(yaml.safe_dump(scene))
     model = costs.CostModel.load()
-    runtime, mem = costs.request(model, scene, "forces_mu1", "3d", 2000000, 0.62)
+    runtime, mem = costs.request(model, resolved(scene), "forces_mu1", "3d", 2000000, 0.62)
     assert mem > 64000 and runtime > 2880          # the premise, from the model
     r = subprocess.run(["snakemake", "-n", "--forceall", "--workflow-profile", "slurm", "--configfile", str(path),
                         "--resources", "mem_mb=64000", "runtime=100000"],

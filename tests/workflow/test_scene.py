@@ -4,6 +4,7 @@ workflow/scene.py on their own (strict YAML, the schema's one-line errors and de
 the plan's bounds)."""
 
 import copy
+import re
 import subprocess
 import sys
 
@@ -189,3 +190,68 @@ def test_a_mutated_scene_validates_or_is_refused_in_one_line(edits):
         _plan(scene)
     except scene_model.SceneError as err:
         assert "\n" not in str(err) and str(err).startswith("scene ")
+
+
+# The one resolver: a run variant goes through the schema, and the cost model reads the
+# settings Snakemake runs with.
+
+def _resolved(config):
+    return scene_model.resolve(copy.deepcopy(config), SCHEMA)
+
+
+@pytest.mark.parametrize("variant, named", [
+    ("test@dgamma=-1", "aqs.dgamma"), ("test@dgamma=0.5", "aqs.dgamma"), ("test@init=melt", "init.protocol"),
+    ("test@insertion=grid", "init.insertion"), ("test@maxiter=0", "aqs.maxiter"), ("test@gap=-1e-5", "contacts.gap"),
+    ("test@phi_start=0.9", "init.phi_start"), ("test@gap=0,overlap_min=0", "two contact rules"),
+])
+def test_a_run_variants_value_meets_the_scene_keys_own_bounds(variant, named):
+    with pytest.raises(scene_model.SceneError, match=named.replace(".", r"\.")):
+        _resolved(TEST_SCENE).variant(variant)
+
+
+def test_a_variant_sets_its_key_over_the_scene_and_each_systems_own():
+    config = copy.deepcopy(TEST_SCENE)
+    config["systems"]["2d"]["aqs"] = {"dgamma": 0.02}
+    scene = _resolved(config)
+    run = scene.variant("test@dgamma=0.005,gap=0.0003,init=fluid,phi_start=0.3")
+    assert run.stage("aqs", "3d")["dgamma"] == run.stage("aqs", "2d")["dgamma"] == 0.005
+    assert scene.stage("aqs", "2d")["dgamma"] == 0.02 and scene.stage("aqs", "3d")["dgamma"] == TEST_SCENE["aqs"]["dgamma"]
+    assert run.stage("contacts") == {"gap": 0.0003}                  # the variant's rule replaces the scene's
+    assert run.stage("init", "3d")["protocol"] == "fluid" and run.stage("init", "2d")["phi_start"] == {"2d": 0.3, "3d": 0.3}
+    assert scene.variant("test@dgamma=0.005,gap=0.0003,init=fluid,phi_start=0.3") is run     # resolved once
+
+
+def test_a_section_the_scene_leaves_out_has_the_schemas_defaults_and_no_one_shares_them():
+    config = copy.deepcopy(TEST_SCENE)
+    for key in ("ensemble", "methods", "init", "contacts", "distributions"):
+        config.pop(key, None)
+    scene, other = _resolved(config), _resolved(config)
+    schema = yaml.safe_load(SCHEMA.read_text())["properties"]
+    for section in ("ensemble", "methods"):
+        defaults = {k: v["default"] for k, v in schema[section]["properties"].items() if "default" in v}
+        assert scene.section(section) == defaults
+    assert scene.section("init")["phi_start"] == {"3d": 0.25, "2d": 0.40} and scene.stage("contacts") == {"overlap_min": 0.0}
+    assert scene.section("distributions")["z_windows"] == {"phi": 0.61, "edges": [3.0, 4.0, 4.3, 5.0]}
+    scene.section("ensemble")["null_space_dims"].append("2d")          # one scene's copy, not the schema's
+    assert other.section("ensemble")["null_space_dims"] == ["3d"]
+
+
+@pytest.mark.slow
+def test_costs_and_snakemake_see_the_same_settings_of_a_variant_run(workdir):
+    """The dry run of a variant's AQS job passes LAMMPS the dgamma, gamma_max and ftol the
+    cost model prices it with; a variant outside the schema's bounds is refused."""
+    import costs
+
+    run = "results/test@dgamma=0.02,ftol=1e-11/3d/N64/phi0.620/seed1/aqs/steps.txt"
+    r = subprocess.run(["snakemake", "-n", "-p", "--forceall", run, "--configfile", "workflow/scenes/test.yaml"],
+                       cwd=workdir, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    command = next(line for line in r.stdout.splitlines() if line.startswith("Shell command:") and "aqs.lmp" in line)
+    passed = dict(re.findall(r"-var (dgamma|gamma_max|ftol) (\S+)", command))
+    seen = _resolved(TEST_SCENE).variant("test@dgamma=0.02,ftol=1e-11")
+    aqs = seen.stage("aqs", "3d")
+    assert {k: float(v) for k, v in passed.items()} == {k: aqs[k] for k in ("dgamma", "gamma_max", "ftol")}
+    assert costs.units(seen, "aqs", "3d") == round(aqs["gamma_max"] / 0.02) + 1
+    bad = subprocess.run(["snakemake", "-n", run.replace("0.02", "-1"), "--configfile", "workflow/scenes/test.yaml"],
+                         cwd=workdir, capture_output=True, text=True)
+    assert bad.returncode != 0 and "aqs.dgamma: -1 is less than or equal to the minimum of 0" in bad.stdout + bad.stderr

@@ -70,12 +70,12 @@ rule figure_accuracy:
         solutions=ACCURACY.get("solutions", []),
         sizes=ACCURACY.get("sizes", []),
         n_2d=lambda w: len(SYSTEMS["2d"]["phi"]) * len(SYSTEMS["2d"]["seeds"]),
-        strain_min=ACCURACY.get("strain_min", 0.25),
+        strain_min=lambda w: ACCURACY["strain_min"],
         gamma_max=lambda w: {v: stage_settings(f"{w.scene}@{v}" if v != "scene" else w.scene, "aqs")["gamma_max"]
                              for v in ["scene"] + accuracy_variants("aqs")},
         scene_settings=lambda w: {"aqs": {k: AQS[k] for k in ("dgamma", "ftol", "epp_tol", "maxiter")},
-                                  "contacts": CONTACTS, "forces": {"method": FORCES.get("method", "dual"),
-                                                                   "tol": FORCES.get("tol", 1e-10)}},
+                                  "contacts": CONTACTS, "forces": {"method": FORCES["method"],
+                                                                   "tol": FORCES["tol"]}},
         theta_range=DISTRIBUTIONS["theta_range"],
     script:
         "../scripts/figure_accuracy.py"

@@ -12,8 +12,8 @@ rule backbone:
     benchmark:
         RUN + "/benchmarks/backbone_mu{mu}.tsv"
     params:
-        every=lambda w: BACKBONE.get("every", 1),
-        coulomb=lambda w: BACKBONE.get("coulomb", "exact"),
+        every=lambda w: BACKBONE["every"],
+        coulomb=lambda w: BACKBONE["coulomb"],
     resources:
         **job_resources("backbone"),
     shell:

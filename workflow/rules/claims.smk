@@ -1,7 +1,7 @@
 # The claims table: every quantitative claim of the paper against this scene's runs
 # (analysis.observables.claims; the verdict rules are in docs/claims.md).
 
-CLAIMS = {"z_curve_phi": 0.61, "cluster_phi": 0.80, **(config.get("claims") or {})}
+CLAIMS = SPEC.section("claims")
 
 
 def _claims_runs(w):
@@ -63,7 +63,7 @@ rule figure_claims:
         percolation=lambda w: {N: [(p, n) for p, _, n in entries] for N, entries in percolation_by_size(w).items()},
         cluster_phi=lambda w: _cluster_phi() if percolation_by_size(w) else None,
         z_curve_phi=CLAIMS["z_curve_phi"],
-        rigidity_step=lambda w: (stage_settings(w.scene, "aqs", "2d")["dgamma"] * RIGIDITY.get("every", 1)
+        rigidity_step=lambda w: (stage_settings(w.scene, "aqs", "2d")["dgamma"] * RIGIDITY["every"]
                                  if RIGIDITY else 0.0),
         ensemble_n=lambda w: {d: len(section_seeds("ensemble", d)) for d in SYSTEMS},
     script:

@@ -1,12 +1,10 @@
 # Scene loading and validation, paths, and the target list of a scene.
 import copy
-import math
 import sys
 from pathlib import Path
 
 import yaml
 
-from analysis.io.checks import parse_value as _value     # KEY=VALUE text -> int, float or str
 from analysis.forces import methods as force_methods
 
 SCENE_DIR = Path("workflow/scenes")
@@ -49,72 +47,26 @@ if isinstance(config.get("phi"), list):
     except ValueError as err:
         _refuse(f"--config phi: expected a list of numbers ({err})")
 
-def _non_finite(node, where="", mu=False):
-    """The first number that is NaN, or infinite outside a friction coefficient (mu), as
-    (place, value); JSON Schema's minimum/maximum let NaN through (every comparison with
-    it is false)."""
-    if isinstance(node, dict):
-        for key, value in node.items():
-            found = _non_finite(value, f"{where}.{key}".lstrip("."), mu or key == "mu")
-            if found:
-                return found
-    elif isinstance(node, list):
-        for k, value in enumerate(node):
-            found = _non_finite(value, f"{where}[{k}]", mu)
-            if found:
-                return found
-    elif isinstance(node, float) and (math.isnan(node) or (math.isinf(node) and not mu)):
-        return where, node
-    return None
+# figure -> (systems it is drawn for, scene sections it needs besides systems): the one
+# table of figures, workflow/figures.yaml
+FIGURES = {name: (tuple(entry["systems"]), tuple(entry["needs"]))
+           for name, entry in yaml.safe_load((Path(workflow.basedir) / "workflow/figures.yaml").read_text()).items()}
 
-
-_bad = _non_finite(dict(config))
-if _bad:
-    _refuse(f"scene {config.get('scene')}: {_bad[0]} = {_bad[1]}: expected a finite number")
+# The one resolution of the scene (workflow/scene.py): validated in place against the
+# schema, whose defaults it fills; costs and benchmarks read scenes through it too.
 try:
-    scene_model.validate(config, Path(workflow.basedir) / "workflow/schemas/scene.schema.yaml")
+    SPEC = scene_model.resolve(config, Path(workflow.basedir) / "workflow/schemas/scene.schema.yaml",
+                               methods=force_methods.names(), figures=FIGURES)
 except scene_model.SceneError as err:
     _refuse(err)
-# force methods: the registry, not the schema, lists them (one place to add a method)
-for _where, _section in [("forces", config.get("forces") or {})] + [
-        (f"accuracy.forces[{k}]", v) for k, v in enumerate((config.get("accuracy") or {}).get("forces", []))]:
-    if "method" in _section and _section["method"] not in force_methods.names():
-        _refuse(f"scene {config['scene']}: {_where}.method = {_section['method']!r}: expected one of "
-                f"{', '.join(force_methods.names())} (the registry analysis.forces.methods)")
-if {"gap", "overlap_min"} <= set(config.get("contacts", {})):
-    _refuse(f"scene {config['scene']}: contacts has both gap and overlap_min: they are two "
-            f"contact rules (the gap rule from positions, the overlap rule from LAMMPS's "
-            f"pair list); give one")
-
-
-def _apply_overrides(cfg):
-    systems = cfg["systems"]
-    if "dims" in cfg:
-        missing = [d for d in cfg["dims"] if d not in systems]
-        if missing:
-            _refuse(f"scene {cfg['scene']}: dims {missing} not among its systems {list(systems)}")
-        systems = {d: s for d, s in systems.items() if d in cfg["dims"]}
-    if "phi" in cfg:
-        systems = {d: {**s, "phi": list(cfg["phi"])} for d, s in systems.items()}
-    for dim, s in systems.items():
-        for size in [s, *s.get("sizes", [])]:
-            try:     # a count of seeds (1..n) becomes the list, once checked against the bound
-                size["seeds"] = scene_model.seed_list(size["seeds"], cfg, f"systems.{dim}.seeds")
-            except scene_model.SceneError as err:
-                _refuse(err)
-        if any(size["N"] == s["N"] for size in s.get("sizes", [])):
-            _refuse(f"scene {cfg['scene']}: sizes repeats the system's own N = {s['N']}")
-    return systems
-
-
-SCENE = config["scene"]
-SYSTEMS = _apply_overrides(config)
+SCENE = SPEC.name
+SYSTEMS = SPEC.systems
 COSTS = cost_model.CostModel.load()
 try:     # a plan no one means (a billion particles, 10^9 strain steps) stops here, priced
     scene_model.check_plan(
-        config, SYSTEMS, lambda dim: cost_model.stage_aqs(config, dim),
+        config, SYSTEMS, lambda dim: SPEC.stage("aqs", dim),
         lambda: scene_model.simulation_hours(SYSTEMS, lambda stage, dim, N, phi: COSTS.seconds(
-            stage, dim, N, phi, cost_model.units(config, stage, dim))))
+            stage, dim, N, phi, cost_model.units(SPEC, stage, dim))))
 except scene_model.SceneError as err:
     _refuse(err)
 
@@ -129,37 +81,24 @@ def _transient_network_n():
 
 
 TRANSIENT_NETWORK_N = _transient_network_n()
-INIT = {"protocol": "quench", "temperature": 1.0e-5, "damping": 1.0, "timestep": 0.05,
-        "compress_steps": 400000, "hold_steps": 50000, **config.get("init", {})}
-INIT["phi_start"] = {"3d": 0.25, "2d": 0.40, **INIT.get("phi_start", {})}
-AQS = config["aqs"]
-CONTACTS = config.get("contacts", {"overlap_min": 0.0})
-Z_HEADLINE = config.get("z_headline", "z")   # the Z convention of Fig. 1(a) and the Z = D + 1 strain
+INIT = SPEC.section("init")
+AQS = SPEC.section("aqs")
+CONTACTS = SPEC.section("contacts")
+Z_HEADLINE = config["z_headline"]   # the Z convention of Fig. 1(a) and the Z = D + 1 strain
 LAMMPS = config["lammps"]
-STORAGE = {"keep_aqs_dumps": True, **config.get("storage", {})}
+STORAGE = SPEC.section("storage")
 FORCES = config.get("forces")     # None: the scene solves no force balance
 RIGIDITY = config.get("rigidity")  # None: no pebble game (2D systems only)
 BACKBONE = config.get("backbone")  # None: no backbone (used only by the "backbone" figure)
 # (their keys are LAMMPS variables of dem.lmp / dem_shear.lmp; `seeds` is not one)
-DEM = {"mu": 1.0, **{k: v for k, v in config.get("dem", {}).items() if k != "seeds"}}
+DEM = {k: v for k, v in SPEC.section("dem").items() if k != "seeds"}
 DEM_SHEAR = {k: v for k, v in config.get("dem_shear", {}).items() if k != "seeds"}
-ENSEMBLE = {"strain_min": 0.5, "every": 100, "solutions": 8, **config.get("ensemble", {})}
-METHODS = {"strain_min": 0.5, "every": 250, **config.get("methods", {})}
+ENSEMBLE = SPEC.section("ensemble")
+METHODS = SPEC.section("methods")
 # z_windows: the paper's Z windows of Fig. 4(e)/(f) (SI S5, 3D phi = 0.61), beside the strain windows
-DISTRIBUTIONS = {"theta_range": [0.05, 0.7], "theta_b_range": [1e-4, 0.02],
-                 "gap_range": [1e-4, 0.05], "windows": 4,
-                 "z_windows": {"phi": 0.61, "edges": [3.0, 4.0, 4.3, 5.0]}, **config.get("distributions", {})}
-OVERLAY = {"panels": 4, "seed": None, "phi": None, **config.get("overlay", {})}
-FORCE_NETWORK = {"seed": None, "phi": None, **config.get("force_network", {})}
-
-# figure -> (systems it is drawn for, scene sections it needs besides systems): the one
-# table of figures, workflow/figures.yaml
-FIGURES = {name: (tuple(entry["systems"]), tuple(entry["needs"]))
-           for name, entry in yaml.safe_load((Path(workflow.basedir) / "workflow/figures.yaml").read_text()).items()}
-_unknown = [f for f in config.get("figures", []) if f not in FIGURES]
-if _unknown:
-    _refuse(f"scene {config['scene']}: figures {_unknown}: expected names of workflow/figures.yaml "
-            f"({', '.join(FIGURES)})")
+DISTRIBUTIONS = SPEC.section("distributions")
+OVERLAY = SPEC.section("overlay")
+FORCE_NETWORK = SPEC.section("force_network")
 
 
 def fmt_phi(phi):
@@ -176,32 +115,10 @@ from variants import STAGES, VARIANT_KEYS, parse_variant  # noqa: E402
 
 
 def stage_settings(scene_text, stage, dim=None):
-    """The scene's section for a stage (init, aqs, contacts, forces) with the variant's
-    keys (the init variant key ``init`` names the protocol); for the init, aqs and forces
-    stages of system ``dim``, with that system's own keys over the scene's."""
-    section = {"init": INIT, "aqs": AQS, "contacts": CONTACTS, "forces": FORCES or {}}[stage]
-    if stage in ("init", "aqs", "forces") and dim is not None:
-        section = {**section, **SYSTEMS.get(dim, {}).get(stage, {})}
-    _, items = parse_variant(scene_text)
-    extra = {("protocol" if k == "init" else k): _value(v) for k, v in items
-             if VARIANT_KEYS[k] == stage}
-    if stage == "init" and "phi_start" in extra:       # one value for the run's system
-        extra["phi_start"] = {"2d": extra["phi_start"], "3d": extra["phi_start"]}
-    if stage == "contacts" and extra:       # a variant's rule replaces the scene's other one
-        section = {k: v for k, v in section.items() if k not in ("gap", "overlap_min")}
-        if {"gap", "overlap_min"} <= set(extra):
-            raise ValueError(f"run variant {scene_text!r}: gap and overlap_min are two contact rules; give one")
-        for k, v in extra.items():
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise ValueError(f"run variant {scene_text!r}: {k}={v!r}, expected a finite number >= 0")
-    out = {**section, **extra}
-    if stage == "init" and out["protocol"] not in ("quench", "fluid"):
-        raise ValueError(f"run variant {scene_text!r}: init={out['protocol']!r}, expected "
-                         f"quench or fluid")
-    if stage == "init" and out.get("insertion", "rsa") not in ("rsa", "relax"):
-        raise ValueError(f"run variant {scene_text!r}: insertion={out['insertion']!r}, expected "
-                         f"rsa or relax")
-    return out
+    """The settings of a stage (init, aqs, contacts, forces) of the runs in
+    results/<scene_text>: the scene's, with a run variant's keys (validated by the schema),
+    and for system ``dim`` that system's own keys (workflow/scene.py, Scene.stage)."""
+    return SPEC.variant(scene_text).stage(stage, dim)
 
 
 def upstream(scene_text, stage):
@@ -360,7 +277,7 @@ def job_resources(rule, ranks=None):
     def _request(w, attempt):
         stage = cost_model.STAGE[rule].format(**w)
         cpus = ranks(w) if ranks else 1
-        runtime, mem_mb = cost_model.request(COSTS, config, stage, w.dim, w.N, w.phi, attempt, cpus)
+        runtime, mem_mb = cost_model.request(COSTS, SPEC.variant(w.scene), stage, w.dim, w.N, w.phi, attempt, cpus)
         if attempt == 1:
             excess = cost_model.oversized({"runtime": runtime, "mem_mb": mem_mb, "cpus_per_task": cpus}, NODE)
             if excess:

@@ -194,7 +194,7 @@ rule figure_percolation:
         dim="2d",
     params:
         phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]],
-        showcase=lambda w: OVERLAY["phi"],
+        showcase=lambda w: OVERLAY.get("phi"),
     script:
         "../scripts/figure_percolation.py"
 
@@ -203,9 +203,9 @@ def _overlay_run(w):
     """The run drawn by the overlay figure: overlay.phi / overlay.seed of the scene, or the
     densest density and the first seed."""
     s = SYSTEMS["2d"]
-    phi = OVERLAY["phi"] if OVERLAY["phi"] is not None else max(s["phi"])
+    phi = OVERLAY.get("phi") if OVERLAY.get("phi") is not None else max(s["phi"])
     both = [x for x in section_seeds("forces", "2d") if x in section_seeds("rigidity", "2d")]
-    seed = OVERLAY["seed"] if OVERLAY["seed"] is not None else (both or s["seeds"])[0]
+    seed = OVERLAY.get("seed") if OVERLAY.get("seed") is not None else (both or s["seeds"])[0]
     if phi not in s["phi"] or seed not in s["seeds"]:
         raise ValueError(f"scene {SCENE}: overlay phi {phi} / seed {seed} is not a 2D run of the scene "
                          f"(phi {s['phi']}, seeds {s['seeds']})")
@@ -256,9 +256,9 @@ def _force_network_run(w):
     """The 3D run of the force-network figure: force_network.phi / seed, or phi 0.61 (the
     nearest density) and the first seed with both force and backbone files."""
     s = SYSTEMS["3d"]
-    phi = FORCE_NETWORK["phi"] if FORCE_NETWORK["phi"] is not None else min(s["phi"], key=lambda p: abs(p - 0.61))
+    phi = FORCE_NETWORK.get("phi") if FORCE_NETWORK.get("phi") is not None else min(s["phi"], key=lambda p: abs(p - 0.61))
     both = [x for x in section_seeds("forces", "3d") if x in section_seeds("backbone", "3d")]
-    seed = FORCE_NETWORK["seed"] if FORCE_NETWORK["seed"] is not None else (both or s["seeds"])[0]
+    seed = FORCE_NETWORK.get("seed") if FORCE_NETWORK.get("seed") is not None else (both or s["seeds"])[0]
     if phi not in s["phi"] or seed not in both:
         raise ValueError(f"scene {SCENE}: force_network phi {phi} / seed {seed} is not a 3D run with force "
                          f"and backbone files (phi {s['phi']}, seeds {both})")

@@ -11,11 +11,11 @@ rule forces:
     benchmark:
         RUN + "/benchmarks/forces_mu{mu}.tsv"
     params:
-        method=lambda w: stage_settings(w.scene, "forces", w.dim).get("method", "dual"),
-        coulomb=lambda w: stage_settings(w.scene, "forces", w.dim).get("coulomb", "exact"),
-        tol=lambda w: stage_settings(w.scene, "forces", w.dim).get("tol", 1e-10),
-        solutions=lambda w: stage_settings(w.scene, "forces", w.dim).get("solutions", 1),
-        every=lambda w: stage_settings(w.scene, "forces", w.dim).get("every", 1),
+        method=lambda w: stage_settings(w.scene, "forces", w.dim)["method"],
+        coulomb=lambda w: stage_settings(w.scene, "forces", w.dim)["coulomb"],
+        tol=lambda w: stage_settings(w.scene, "forces", w.dim)["tol"],
+        solutions=lambda w: stage_settings(w.scene, "forces", w.dim)["solutions"],
+        every=lambda w: stage_settings(w.scene, "forces", w.dim)["every"],
     resources:
         **job_resources("forces"),
     shell:

@@ -15,7 +15,7 @@ rule forces_ensemble:
         solutions=lambda w: ENSEMBLE["solutions"],
         every=lambda w: ENSEMBLE["every"],
         strain_min=lambda w: ENSEMBLE["strain_min"],
-        null_space=lambda w: "--null-space-dim" if w.dim in ENSEMBLE.get("null_space_dims", ["3d"]) else "",
+        null_space=lambda w: "--null-space-dim" if w.dim in ENSEMBLE["null_space_dims"] else "",
     resources:
         **job_resources("forces_ensemble"),
     shell:

@@ -19,7 +19,7 @@ rule rigidity:
     wildcard_constraints:
         dim="2d",
     params:
-        every=lambda w: RIGIDITY.get("every", 1),
+        every=lambda w: RIGIDITY["every"],
         forces=lambda w, input: f"--forces {input.forces[0]} --mu {RIGIDITY['forces_mu']}" if input.forces else "",
     resources:
         **job_resources("rigidity"),
@@ -74,7 +74,7 @@ rule percolation:
 
 
 # The finite-size figure (S11): every 2D size with percolation, at the scene's densities.
-FINITE_SIZE = {"phi": 0.82, **(config.get("finite_size") or {})}
+FINITE_SIZE = SPEC.section("finite_size")
 
 
 rule figure_finite_size:

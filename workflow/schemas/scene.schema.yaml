@@ -80,9 +80,10 @@ properties:
         description: fluid - packing fraction of the insertion, one per system
         type: object
         additionalProperties: false
+        default: {}
         properties:
-          "3d": {type: number, exclusiveMinimum: 0, maximum: 0.35}
-          "2d": {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          "3d": {type: number, exclusiveMinimum: 0, maximum: 0.35, default: 0.25}
+          "2d": {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.40}
       temperature: {type: number, exclusiveMinimum: 0, default: 1.0e-5, description: "fluid - Langevin temperature (eps / k_B)"}
       damping: {type: number, exclusiveMinimum: 0, default: 1.0, description: "fluid - Langevin damping time"}
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.2, default: 0.05, description: "fluid - MD timestep"}
@@ -108,6 +109,7 @@ properties:
   contacts:
     type: object
     additionalProperties: false
+    default: {overlap_min: 0.0}
     properties:
       overlap_min:
         type: number
@@ -237,9 +239,9 @@ properties:
     additionalProperties: false
     description: fit ranges of the exponents (shown on the figures) and strain windows
     properties:
-      theta_range: {$ref: "#/definitions/range", description: "f / <f_c> range of theta (default [0.05, 0.7])"}
-      theta_b_range: {$ref: "#/definitions/range", description: "f / <f_c> range of theta_b (default [1e-4, 0.02])"}
-      gap_range: {$ref: "#/definitions/range", description: "gap h range of gamma_g (default [1e-4, 0.05])"}
+      theta_range: {$ref: "#/definitions/range", default: [0.05, 0.7], description: "f / <f_c> range of theta"}
+      theta_b_range: {$ref: "#/definitions/range", default: [1.0e-4, 0.02], description: "f / <f_c> range of theta_b"}
+      gap_range: {$ref: "#/definitions/range", default: [1.0e-4, 0.05], description: "gap h range of gamma_g"}
       windows: {type: integer, minimum: 1, default: 4, description: "strain windows per density (marginal_stability)"}
       z_windows:
         description: >
@@ -249,6 +251,7 @@ properties:
         type: object
         additionalProperties: false
         required: [phi, edges]
+        default: {phi: 0.61, edges: [3.0, 4.0, 4.3, 5.0]}
         properties:
           phi: {$ref: "#/definitions/phi"}
           edges: {type: array, minItems: 1, items: {type: number, minimum: 0}}
@@ -263,9 +266,9 @@ properties:
   finite_size:
     type: object
     additionalProperties: false
-    description: the density whose P against strain the finite_size figure draws per N (the grid's nearest; default 0.82)
+    description: the density whose P against strain the finite_size figure draws per N (the grid's nearest)
     properties:
-      phi: {$ref: "#/definitions/phi"}
+      phi: {$ref: "#/definitions/phi", default: 0.82}
   force_network:
     type: object
     additionalProperties: false
@@ -377,11 +380,13 @@ properties:
       z_curve_phi:
         description: the density of the Z(gamma) comparison with SI S5's points (the paper's 0.61)
         $ref: "#/definitions/phi"
+        default: 0.61
       cluster_phi:
         description: >
           the 2D density of the <Z_c> and n(s) rows (the paper's 0.8; the grid's nearest
           density is used)
         $ref: "#/definitions/phi"
+        default: 0.80
 
   lammps:
     type: object
