@@ -23,6 +23,7 @@ verdicts compare with (``PAPER``).
 """
 
 import math
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -38,6 +39,7 @@ from analysis.observables.stability import marginal_strain
 from analysis.rigidity.percolation_stats import first_crossing
 
 AGREES, DIFFERS, UNDECIDED = "agrees", "differs", "not decidable at this size"
+EXPLORATION = "exploration (no verdict)"   # a measurement beside a claim, not a claim of the paper
 N_MIN = 3            # configurations below which no verdict is given
 SIGMAS = 2.0         # a difference counts beyond two standard errors
 STEADY_FRACTION = 1.0 / 3.0
@@ -57,6 +59,9 @@ PAPER = {
     "z_c_stressed": (3.0, "main text: system-size analysis, rigid + stress percolation"),
     "mean_z_c_stressed_one": (2.858, "Methods: <Z_c> of rigid + stress percolation in one direction, phi = 0.8"),
     "cluster_exponent": (-1.75, "Fig. 5(d): n(s) ~ s^-1.75 at phi = 0.8"),
+    "rigid_before_jamming": (None, "main text: rigidity percolation precedes shear jamming at any density (2D)"),
+    "stressed_one_after_rigid": (None, "SI, Fig. 8: rigid + stress percolation in one direction after rigid percolation"),
+    "buckling": ((1.0, 2.0), "SI, stability criteria: theta_b > 1 - 2 gamma_g"),
     # Table 1 (SI): phi -> (gamma_g, theta, theta_b); None where the paper gives none
     "table1": {0.55: (0.4212, None, None), 0.56: (0.4232, 0.404, None), 0.57: (0.4288, 0.925, 0.366),
                0.58: (0.4341, 1.199, 0.435), 0.59: (0.443, 1.3654, 0.571), 0.61: (0.4574, 1.7242, 0.773),
@@ -80,7 +85,19 @@ QUOTES = {
     "z_c_stressed": "$Z \\approx 3.0$ for rigid+stress percolatio",
     "mean_z_c_stressed_one": "$ \\langle Z_c \\rangle = 2.858$",
     "cluster_exponent": "represents a slope of $-1.75$, shown for reference",
+    "rigid_before_jamming": "rigidity percolation precedes shear jamming in strain at any given density",
+    "stressed_one_after_rigid": "the rigid+stress percolation along one direction occurs after the rigid percolation",
+    "buckling": "$\\theta_b > 1 - 2 \\gamma_g$",
 }
+
+# The densities a claim is stated for: the paper's claims about shear jamming hold above
+# its lower density limit (3D: "above the density phi = 0.55"; 2D: phi >= phi_RLP = 0.79 at
+# mu = inf, phi >= 0.81 at mu = 1).  A row at a density outside is no test of the claim.
+def in_claim_range(dim, mu, phi):
+    if dim == 3:
+        return phi > PAPER["lower_limit_3d_inf"][0] + 1e-9
+    limit = PAPER["lower_limit_2d_inf" if mu == "inf" else "lower_limit_2d_1"][0]
+    return phi >= limit - 1e-9
 
 
 @dataclass(frozen=True)
@@ -118,7 +135,12 @@ class Estimate:
 def _difference(a, b):
     """b - a for two independent estimates."""
     err = math.sqrt(np.nan_to_num(a.error) ** 2 + np.nan_to_num(b.error) ** 2)
-    return Estimate(b.value - a.value, err, min(a.n, b.n), max(a.n_runs, b.n_runs, min(a.n, b.n)))
+    n = min(a.n, b.n)
+    # found in as large a share of its runs as the rarer of the two: a pooled threshold
+    # over 30 configurations and a jamming strain of 10 force-balance runs found in all 10
+    # are both found everywhere
+    found = min(a.found_fraction, b.found_fraction)
+    return Estimate(b.value - a.value, err, n, int(round(n / found)) if found > 0 else max(a.n_runs, b.n_runs, n))
 
 
 def _decidable(est, n_min):
@@ -164,6 +186,46 @@ class Claim:
     n_runs: int = -1
     paper_value: float = float("nan")     # value rows: what the verdict compared with
     resolution: float = 0.0               # value and order rows: the r of the rule
+
+    @property
+    def claim(self):
+        """The distinct claim of the paper this row measures (``distinct_claim``)."""
+        return distinct_claim(self.source, self.statement)[1]
+
+
+_SIZE = re.compile(r" N = \d+")
+_DENSITY = re.compile(r"(,| at)? phi = [0-9.]+")
+
+
+def distinct_claim(source, statement):
+    """The distinct claim of the paper a row measures: its source and statement with the
+    system size and the density taken out ("Z_all at the BCM jamming strain, 3D, mu = inf"):
+    the sizes and densities of a scene are measurements of one claim."""
+    return source, _DENSITY.sub("", _SIZE.sub("", statement))
+
+
+NO_ROW = "(no row)"       # a claim a table has no row for
+
+
+def claim_verdict(verdicts):
+    """A distinct claim's verdict over its rows: differs when any row differs (a claim
+    made for every density fails where one fails), agrees when one agrees and none
+    differs, not decidable otherwise."""
+    verdicts = list(verdicts)
+    if not verdicts:
+        return NO_ROW
+    if DIFFERS in verdicts:
+        return DIFFERS
+    return AGREES if AGREES in verdicts else UNDECIDED
+
+
+def by_distinct_claim(claims):
+    """{(source, claim): [its rows]} in the table's order, exploration rows left out."""
+    out = {}
+    for c in claims:
+        if c.verdict != EXPLORATION:
+            out.setdefault(distinct_claim(c.source, c.statement), []).append(c)
+    return out
 
 
 def _claim(key, source, statement, paper, est, verdict, rule, note="", resolution=0.0):
@@ -275,11 +337,12 @@ def jamming_claims(runs, dim, N, mus):
                               _value_at(r.series["strain"], r.series["z_all"], g - step)
                               for r, g in zip(rs, per_run)]).value
             z_name = "Z_all" if mu == "inf" else "Z of force-carrying contacts"
-            out.append(_claim("z_at_jamming", "Fig. 1(d), 5(a), S10(a)",
-                              f"{z_name} at the BCM jamming strain, {sys}, mu = {mu}, phi = {phi:g}",
-                              dim + 1, zj, value_verdict(zj, dim + 1, np.nan_to_num(abs(dz))),
-                              "value", f"gamma_J = {gj.text()}; resolution: Z_all change over one BCM step",
-                              np.nan_to_num(abs(dz))))
+            if in_claim_range(dim, mu, phi):
+                out.append(_claim("z_at_jamming", "Fig. 1(d), 5(a), S10(a)",
+                                  f"{z_name} at the BCM jamming strain, {sys}, mu = {mu}, phi = {phi:g}",
+                                  dim + 1, zj, value_verdict(zj, dim + 1, np.nan_to_num(abs(dz))),
+                                  "value", f"gamma_J = {gj.text()}; resolution: Z_all change over one BCM step",
+                                  np.nan_to_num(abs(dz))))
             if dim == 3 and mu == "inf" and abs(phi - 0.61) < 1e-9:
                 p, src = PAPER["gamma_J_061"]
                 out.append(_claim("gamma_J", src, f"BCM jamming strain, {sys}, mu = inf, phi = 0.61",
@@ -420,16 +483,22 @@ def ensemble_claims(table, dim, paper_phi):
 def table1_claims(table, n_configurations):
     """Table 1: gamma_g, theta, theta_b per density (3D, steady state), the stability
     margin theta - (1/gamma_g - 2) per density and the density where it vanishes."""
-    out, margins = [], {}
+    out, margins, buckling = [], {}, []
     for row in table:
         phi = round(float(row["label"]), 3)
         n = n_configurations.get(phi, 0)
         values = {k: Estimate(float(row[k]), float(row[f"{k}_error"]), n)
                   for k in ("gamma_g", "theta", "theta_b")}
-        g = values["gamma_g"]
+        g, tb = values["gamma_g"], values["theta_b"]
         if np.isfinite(g.value) and np.isfinite(values["theta"].value) and g.value > 0:
             m_err = math.sqrt(values["theta"].error ** 2 + (g.error / g.value ** 2) ** 2)
             margins[phi] = Estimate(values["theta"].value - (1 / g.value - 2), m_err, n)
+        (a, b), src = PAPER["buckling"]
+        if np.isfinite(g.value) and np.isfinite(tb.value) and in_claim_range(3, "inf", phi):
+            margin = Estimate(tb.value - (a - b * g.value), math.sqrt(tb.error ** 2 + (b * g.error) ** 2), n)
+            buckling.append(_claim("buckling", src, f"theta_b - (1 - 2 gamma_g) > 0 (stable to buckling) at "
+                                   f"phi = {phi:g}, 3D", "> 0", margin, order_verdict(margin), "order",
+                                   f"theta_b {tb.text()}, gamma_g {g.text()}"))
         paper = PAPER["table1"].get(phi)
         if paper is None:
             continue
@@ -439,6 +508,8 @@ def table1_claims(table, n_configurations):
                                   value_verdict(values[k], p), "value",
                                   "error: the maximum-likelihood fit's; n: steady-state configurations"))
     for phi, m in sorted(margins.items()):
+        if not in_claim_range(3, "inf", phi):
+            continue
         out.append(_claim("stability", "Fig. 4(d), Table 1",
                           f"theta - (1/gamma_g - 2) > 0 (stable to extended modes) at phi = {phi:g}, 3D",
                           "> 0 above 0.55", m, order_verdict(m), "order"))
@@ -448,7 +519,7 @@ def table1_claims(table, n_configurations):
         out.append(_claim("stability", "Fig. 4(d)", "phi where the stability margin vanishes (line fit), 3D",
                           PAPER["lower_limit_3d_inf"][0], est,
                           value_verdict(est, PAPER["lower_limit_3d_inf"][0]), "value"))
-    return out
+    return out + buckling
 
 
 def marginal_claims(windows, z_windows, runs, N):
@@ -462,6 +533,8 @@ def marginal_claims(windows, z_windows, runs, N):
     for r in windows:
         by_phi.setdefault(round(float(r["phi"]), 3), []).append(r)
     for phi, rows in sorted(by_phi.items()):
+        if not in_claim_range(3, "inf", phi):
+            continue
         rows = sorted(rows, key=lambda r: float(r["strain_lo"]))
         g = marginal_strain([float(r["strain_lo"]) for r in rows], [float(r["stable"]) for r in rows])
         rs = [r for r in groups.get(phi, []) if "inf" in r.forces]
@@ -518,7 +591,7 @@ def anisotropy_claims(runs, dim, N):
     out = []
     for phi, rs in _groups(runs, dim=dim, N=N).items():
         rs = [r for r in rs if "inf" in r.forces]
-        if not rs:
+        if not rs or not in_claim_range(dim, "inf", phi):
             continue
         diffs = []
         for r in rs:       # its magnitude: the 2D definition (SI, as printed) is <= 0
@@ -546,7 +619,7 @@ def stress_correlation_claims(table, paper_phi=0.61):
         by.setdefault((round(float(r["phi"]), 3), r["plane"]), []).append(float(r["far_correlation"]))
     for (phi, plane), values in sorted(by.items()):
         est = Estimate.of(values)          # over the configurations
-        if plane == "xz":
+        if plane == "xz" and in_claim_range(3, "inf", phi):
             out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in xz > 0, 3D, phi = {phi:g}",
                               "> 0 above 0.55", est, order_verdict(est), "order",
                               "each configuration's mean over the outer third of the distances"))
@@ -579,6 +652,8 @@ def percolation_claims(percolation, runs, N, rigidity_step):
     out = []
     groups = _groups(runs, dim=2, N=N)
     for phi, (by_strain, by_z, n) in sorted(percolation.items()):
+        if not in_claim_range(2, "inf", phi):
+            continue
         rs = groups.get(phi, [])
         g_rigid = pooled_threshold(by_strain["strain"], by_strain["percolates_rigid_all"], n)
         g_stress = pooled_threshold(by_strain["strain"], by_strain["percolates_stressed_all"], n)
@@ -590,9 +665,20 @@ def percolation_claims(percolation, runs, N, rigidity_step):
         out.append(_claim("rigid_before_z3", "Fig. 5(a)", f"rigid percolation strain before the Z_all = 3 strain, {sys}",
                           "before", g_rigid, order_verdict(_difference(g_rigid, iso), rigidity_step), "order",
                           f"Z_all = 3 at strain {iso.text()}", rigidity_step))
+        if "percolates_stressed_one" in by_strain.columns:
+            g_one = pooled_threshold(by_strain["strain"], by_strain["percolates_stressed_one"], n)
+            out.append(_claim("stressed_one_after_rigid", PAPER["stressed_one_after_rigid"][1],
+                              f"rigid percolation strain before rigid + stress percolation in one direction, {sys}",
+                              "before", g_rigid, order_verdict(_difference(g_rigid, g_one), rigidity_step), "order",
+                              f"rigid + stress, one direction: {g_one.text()}", rigidity_step))
         bcm = [r for r in rs if "inf" in r.forces]
         if bcm:
             gj, _, jam_fraction, _ = jamming_strains(bcm, "inf")
+            step = max(rigidity_step, _force_step(bcm, "inf"))
+            out.append(_claim("rigid_before_jamming", PAPER["rigid_before_jamming"][1],
+                              f"rigid percolation strain before the BCM jamming strain, {sys}", "before", g_rigid,
+                              order_verdict(_difference(g_rigid, gj), step), "order",
+                              f"gamma_J {gj.text()}; resolution: the coarser of the two strain grids", step))
             d = _difference(gj, g_stress)
             verdict = value_verdict(d, 0.0, _force_step(bcm, "inf"))
             note = f"rigid + stress {g_stress.text()}, gamma_J {gj.text()}"
@@ -620,8 +706,9 @@ def percolation_claims(percolation, runs, N, rigidity_step):
             for c in Z_CONVENTIONS:
                 zc = Estimate.of([_value_at(r.series["strain"], r.series[c], strain.value) for r in rs])
                 out.append(_claim("z_convention", src, f"{c} at the {key[4:]} percolation strain, {sys}", p, zc,
-                                  value_verdict(zc, p), "value",
-                                  f"strain {strain.text()}; {Z_CONVENTIONS[c]}"))
+                                  EXPLORATION, "exploration",
+                                  f"strain {strain.text()}; {Z_CONVENTIONS[c]}; as the value rule would judge it: "
+                                  f"{value_verdict(zc, p)}"))
     return out
 
 
@@ -676,8 +763,8 @@ def dem_claims(table, dim):
                    f"{np.nanmedian([float(r['median_rel_normal']) for r in table]) if table else float('nan'):.3g}")]
 
 
-COLUMNS = ("key", "source", "statement", "paper", "ours", "verdict", "rule", "note", "value", "error", "n",
-           "n_runs", "paper_value", "resolution")
+COLUMNS = ("key", "source", "claim", "statement", "paper", "ours", "verdict", "rule", "note", "value", "error",
+           "n", "n_runs", "paper_value", "resolution")
 
 
 def as_rows(claims):
@@ -685,15 +772,38 @@ def as_rows(claims):
 
 
 def markdown(claims, title):
-    """The claims table as Markdown, grouped by the paper's statement, with a tally."""
-    lines = [f"# {title}", ""]
-    tally = {v: sum(c.verdict == v for c in claims) for v in (AGREES, DIFFERS, UNDECIDED)}
-    lines.append(f"{len(claims)} rows: " + ", ".join(f"{n} {v}" for v, n in tally.items()) + ".")
-    lines.append("Rules: docs/claims.md (value: |ours - paper| <= 2 standard errors + resolution; "
-                 "order: the difference beyond that; limit: the paper's limit within our density bracket).")
-    lines += ["", "| source | claim | paper | ours | verdict | note |", "|---|---|---|---|---|---|"]
-    for c in claims:
+    """The claims table as Markdown: the tally and table per distinct claim of the paper
+    (its verdict over its rows, ``claim_verdict``), then every row, then the exploration
+    rows, which carry no verdict."""
+    groups = by_distinct_claim(claims)
+    verdicts = {key: claim_verdict(c.verdict for c in rows) for key, rows in groups.items()}
+    rows = [c for c in claims if c.verdict != EXPLORATION]
+    explored = [c for c in claims if c.verdict == EXPLORATION]
+
+    def tally(values):
+        return ", ".join(f"{sum(v == k for v in values)} {k}" for k in (AGREES, DIFFERS, UNDECIDED))
+
+    lines = [f"# {title}", "",
+             f"{len(groups)} distinct claims of the paper: {tally(verdicts.values())}.",
+             f"They rest on {len(rows)} rows (sizes, densities, mu): {tally(c.verdict for c in rows)}; "
+             f"{len(explored)} exploration rows carry no verdict.",
+             "Rules: docs/claims.md (value: |ours - paper| <= 2 standard errors + resolution; "
+             "order: the difference beyond that; limit: the paper's limit within our density bracket; "
+             "a distinct claim differs where one of its rows differs).",
+             "", "## Per distinct claim", "",
+             "| source | claim | verdict | rows: agree / differ / not decidable |", "|---|---|---|---|"]
+    for (source, claim), members in groups.items():
+        counts = " / ".join(str(sum(c.verdict == v for c in members)) for v in (AGREES, DIFFERS, UNDECIDED))
+        lines.append(f"| {source} | {claim} | **{verdicts[(source, claim)]}** | {counts} |")
+    lines += ["", "## Every row", "",
+              "| source | claim | paper | ours | verdict | note |", "|---|---|---|---|---|---|"]
+    for c in rows:
         lines.append(f"| {c.source} | {c.statement} | {c.paper} | {c.ours} | **{c.verdict}** | {c.note} |")
+    if explored:
+        lines += ["", "## Exploration (no verdict)", "",
+                  "| source | quantity | paper | ours | note |", "|---|---|---|---|---|"]
+        for c in explored:
+            lines.append(f"| {c.source} | {c.statement} | {c.paper} | {c.ours} | {c.note} |")
     return "\n".join(lines) + "\n"
 
 

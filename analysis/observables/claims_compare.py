@@ -20,10 +20,8 @@ from pathlib import Path
 from analysis.io.atomic import atomic_path
 from analysis.io.checks import OptionError
 from analysis.io.paths import check_inputs, check_outputs
-from analysis.observables.claims import AGREES, DIFFERS, UNDECIDED
+from analysis.observables.claims import AGREES, DIFFERS, NO_ROW, UNDECIDED, claim_verdict, distinct_claim
 
-_SIZE = re.compile(r" N = \d+")
-_DENSITY = re.compile(r"(,| at)? phi = [0-9.]+")
 # the rows that read each Z convention at the percolation strains explore which convention
 # the paper's 2D numbers are in; the paper claims no value of them (issue 36)
 EXPLORATION = re.compile(r"^(z|z_single_pass|z_core2|z_all) at the ")
@@ -59,19 +57,7 @@ def read_claims_file(path):
 
 def claim_of(row):
     """The distinct claim a row measures: (source, statement without size and density)."""
-    return row["source"], _DENSITY.sub("", _SIZE.sub("", row["statement"]))
-
-
-NO_ROW = "(no row)"       # a claim one of the two tables has no row for
-
-
-def claim_verdict(verdicts):
-    verdicts = list(verdicts)
-    if not verdicts:
-        return NO_ROW
-    if DIFFERS in verdicts:
-        return DIFFERS
-    return AGREES if AGREES in verdicts else UNDECIDED
+    return distinct_claim(row["source"], row["statement"])
 
 
 @dataclass(frozen=True)

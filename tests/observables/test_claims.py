@@ -11,6 +11,13 @@ import pytest
 
 from analysis.io.table import Table
 from analysis.observables.claims import (
+    EXPLORATION,
+    Claim,
+    by_distinct_claim,
+    claim_verdict,
+    in_claim_range,
+    markdown,
+    table1_claims,
     AGREES,
     DIFFERS,
     PAPER,
@@ -182,7 +189,7 @@ def test_z_at_jamming_at_finite_mu_counts_the_contacts_that_carry_force():
 def test_the_2d_anisotropy_saturation_uses_its_magnitude():
     """The SI's 2D anisotropy (P2 - P1) / (P1 + P2) is <= 0: a plateau at -0.5 from the
     strain where Z_all = 3 saturates there (a plateau above 0 is never found)."""
-    runs = _runs(lambda g: 2.0 + 2.0 * g, dim=2, jump_at=[0.5] * 4, noise=0.0)
+    runs = _runs(lambda g: 2.0 + 2.0 * g, dim=2, phi=0.82, jump_at=[0.5] * 4, noise=0.0)
     for r in runs:
         r.forces["inf"] = Table({"strain": r.forces["inf"]["strain"], "mean_force": r.forces["inf"]["mean_force"],
                                  "stress_anisotropy": -np.asarray(r.forces["inf"]["stress_anisotropy"])})
@@ -190,14 +197,15 @@ def test_the_2d_anisotropy_saturation_uses_its_magnitude():
     assert row.source == "S14" and row.value == pytest.approx(0.0, abs=0.011) and row.verdict == AGREES
 
 
-def _percolation(strain_at, z_at, n=30):
+def _percolation(strain_at, z_at, n=30, one_at=None):
     """Pooled P(strain) and P(Z) tables: rigid and rigid + stress step up at the given
-    strains and Z (None: never)."""
+    strains and Z (None: never); with ``one_at``, rigid + stress in one direction too."""
     x = np.linspace(0, 1, 101)
     z = np.linspace(2.0, 4.0, 101)
     step = lambda grid, at: np.zeros_like(grid) if at is None else np.clip((grid - at) / 0.02 + 0.5, 0, 1)
     by_strain = Table({"strain": x, "percolates_rigid_all": step(x, strain_at[0]),
-                       "percolates_stressed_all": step(x, strain_at[1])})
+                       "percolates_stressed_all": step(x, strain_at[1]),
+                       **({"percolates_stressed_one": step(x, one_at)} if one_at is not None else {})})
     by_z = Table({"z": z, "percolates_rigid_all": step(z, z_at[0]), "percolates_stressed_all": step(z, z_at[1])})
     return {0.8: (by_strain, by_z, n)}
 
@@ -237,6 +245,68 @@ def test_an_absent_intermediate_phase_differs():
     present = _claim_of(percolation_claims(_percolation((0.2, 0.3), (2.9, 3.0), n=300), runs, 100, 0.01),
                         "intermediate_phase")
     assert present.verdict == AGREES
+
+
+def test_a_density_outside_the_claims_range_gives_no_row():
+    """Z = D + 1 at jamming is claimed above the lower limit: no row at 3D phi 0.55 (the
+    paper: "above 0.55"), nor in 2D at mu = 1 below 0.81; rows at 0.56 and 0.81."""
+    def rows(dim, phi, mu):
+        runs = _runs(lambda g: dim + 0.5 * g, dim=dim, phi=phi, jump_at=[0.5] * 4)
+        for r in runs:
+            r.forces[mu] = Table({**r.forces["inf"].columns, "z_load_bearing": r.series["z_all"][::5]})
+        return [c for c in jamming_claims(runs, dim, 100, [mu]) if c.key == "z_at_jamming"]
+    assert rows(3, 0.55, "inf") == [] and len(rows(3, 0.56, "inf")) == 1
+    assert rows(2, 0.79, "1") == [] and len(rows(2, 0.81, "1")) == 1 and len(rows(2, 0.79, "inf")) == 1
+    assert in_claim_range(3, "1", 0.5501) and not in_claim_range(2, "inf", 0.789)
+
+
+def test_the_z_convention_rows_carry_no_verdict_and_no_count():
+    """Which Z convention gives the paper's 2D number is an exploration: its rows have no
+    verdict, are left out of every tally and appear in a table of their own."""
+    runs = _2d_runs([0.3] * 4)
+    rows = percolation_claims(_percolation((0.2, 0.3), (2.9, 3.0), n=4), runs, 100, 0.01)
+    explored = [c for c in rows if c.key == "z_convention"]
+    assert explored and {c.verdict for c in explored} == {EXPLORATION}
+    text = markdown(rows, "t")
+    groups = by_distinct_claim(rows)
+    assert not any(key[1].startswith(("z at", "z_all at", "z_core2 at")) for key in groups)
+    assert "## Exploration (no verdict)" in text and f"{len(groups)} distinct claims" in text
+    every = text.split("## Every row")[1].split("## Exploration")[0]
+    assert not any(f"| {c.statement} |" in every for c in explored)
+
+
+def test_a_distinct_claim_differs_where_one_of_its_rows_differs():
+    rows = [Claim("k", "Fig. 1(d)", f"Z_all at the BCM jamming strain, 3D N = {N}, mu = inf, phi = {phi}",
+                  "4", "x", verdict, "value") for N, phi, verdict in
+            ((2000, 0.61, AGREES), (256, 0.61, AGREES), (2000, 0.58, UNDECIDED), (256, 0.58, DIFFERS))]
+    (key, members), = by_distinct_claim(rows).items()
+    assert key == ("Fig. 1(d)", "Z_all at the BCM jamming strain, 3D, mu = inf") and len(members) == 4
+    assert claim_verdict(c.verdict for c in members) == DIFFERS
+    assert claim_verdict([AGREES, UNDECIDED]) == AGREES and claim_verdict([UNDECIDED]) == UNDECIDED
+    assert "1 distinct claims of the paper: 0 agrees, 1 differs, 0" in markdown(rows, "t")
+
+
+def test_rigidity_percolates_before_jamming_and_before_one_direction_stress():
+    """The paper: rigidity percolation precedes shear jamming, and rigid + stress
+    percolation in one direction comes after rigid percolation (2D)."""
+    runs = _2d_runs([0.3] * 4)
+    perc = _percolation((0.2, 0.3), (2.9, 3.0), n=30, one_at=0.25)    # 30 pooled configurations, 4 BCM runs
+    rows = percolation_claims(perc, runs, 100, 0.01)
+    assert _claim_of(rows, "rigid_before_jamming").verdict == AGREES
+    assert _claim_of(rows, "stressed_one_after_rigid").verdict == AGREES
+    late = percolation_claims(_percolation((0.5, 0.6), (2.9, 3.0), n=30, one_at=0.4), runs, 100, 0.01)
+    assert _claim_of(late, "rigid_before_jamming").verdict == DIFFERS
+    assert _claim_of(late, "stressed_one_after_rigid").verdict == DIFFERS
+
+
+def test_the_buckling_criterion_is_theta_b_above_one_minus_two_gamma_g():
+    row = {"label": "0.61", "gamma_g": 0.46, "gamma_g_error": 0.01, "theta": 1.7, "theta_error": 0.05,
+           "theta_b": 0.77, "theta_b_error": 0.02}
+    (buckling,) = [c for c in table1_claims([row], {0.61: 20}) if c.key == "buckling"]
+    assert buckling.verdict == AGREES and abs(buckling.value - (0.77 - (1 - 0.92))) < 1e-12
+    low = {**row, "theta_b": 0.02}
+    assert [c for c in table1_claims([low], {0.61: 20}) if c.key == "buckling"][0].verdict == DIFFERS
+    assert not [c for c in table1_claims([{**row, "label": "0.55"}], {0.55: 20}) if c.key == "buckling"]
 
 
 PAPER_TEXT = Path(__file__).resolve().parents[3] / "shared/seed/000_804155fa9527482c.txt"

@@ -216,7 +216,7 @@ def _run_study(workdir, scene, figure):
 def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(workdir):
     """The tiny claims scene: the table has a row for each claim family the paper makes,
     and every value row's verdict follows from its own columns by the documented rule."""
-    from analysis.observables.claims import UNDECIDED, Estimate, value_verdict
+    from analysis.observables.claims import EXPLORATION, UNDECIDED, Estimate, claim_verdict, value_verdict
     r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_claims.yaml")
     assert r.returncode == 0, r.stderr[-3000:]
     out = workdir / "results/test_claims/figures"
@@ -226,12 +226,14 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
     assert families >= {"z_at_jamming", "gamma_J", "lower_limit_3d_inf", "lower_limit_2d_inf", "lower_limit_2d_1",
                         "z_curve", "steady_z", "alpha_mean", "d_ns", "table1", "stability", "marginal_strain", "z_windows", "anisotropy",
                         "stress_correlation", "rigid_before_z3", "stress_at_jamming", "intermediate_phase",
-                        "z_c_rigid", "z_c_stressed", "z_convention", "mean_z_c", "cluster_exponent", "dem"}
+                        "z_c_rigid", "z_c_stressed", "z_convention", "mean_z_c", "cluster_exponent", "dem",
+                        "rigid_before_jamming", "stressed_one_after_rigid"}
     # both 3D sizes (the system's N = 64 and its further size N = 32) have their rows
     assert any("3D N = 32" in row["statement"] for row in rows if row["key"] == "z_at_jamming")
     recomputed = 0
     for row in rows:
-        assert row["verdict"] in ("agrees", "differs", UNDECIDED)
+        assert row["verdict"] in ("agrees", "differs", UNDECIDED, EXPLORATION)
+        assert (row["verdict"] == EXPLORATION) == (row["key"] == "z_convention")
         if row["rule"] == "value" and "not steady" not in row["note"]:
             est = Estimate(float(row["value"]), float(row["error"]), int(row["n"]), int(row["n_runs"]))
             assert value_verdict(est, float(row["paper_value"]), float(row["resolution"])) == row["verdict"], row
@@ -239,7 +241,16 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
     assert recomputed >= 20
     assert {row["verdict"] for row in rows} >= {"differs", UNDECIDED}
     md = (out / "claims.md").read_text()
-    assert md.count("\n| ") == len(rows) + 1           # one line per row, and the header
+    # per distinct claim: its verdict over its rows, recomputed from the CSV, as the table says
+    claims = {}
+    for row in rows:
+        if row["verdict"] != EXPLORATION:
+            claims.setdefault((row["source"], row["claim"]), []).append(row["verdict"])
+    for (source, claim), verdicts in claims.items():
+        assert f"| {source} | {claim} | **{claim_verdict(verdicts)}** |" in md, (source, claim)
+    explored = sum(row["verdict"] == EXPLORATION for row in rows)
+    # one line per distinct claim, per row and per exploration row, and each table's header
+    assert md.count("\n| ") == len(claims) + 1 + (len(rows) - explored) + 1 + explored + 1
     # the percolation-only 2D size (forces: 0) has its percolation rows and no force file
     assert any("2D N = 32" in row["statement"] for row in rows if row["key"] == "z_c_rigid")
     assert not list((workdir / "results/test_claims/2d/N32").glob("phi*/seed*/forces_mu*.h5"))
