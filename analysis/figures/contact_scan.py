@@ -16,6 +16,7 @@ from analysis.observables.contact_scan import (
     strain_points_by_gap,
     z_at_gap,
 )
+from analysis.io.statuses import SOLVED
 
 CURVE_GAPS = (0.0, 1e-5, 1e-4, 3e-4, 1e-3)   # the Z(strain) panel's gaps
 ZERO_AT = 3e-7                              # where h = 0 is drawn on the log axis
@@ -154,7 +155,7 @@ def contact_scales_report(dem, forces, low, high, md, csv):
         rows.append(["dem_overlap", dim, N, phi, seed, 1, s.n_contacts, s.median, s.p10, s.p90,
                      f"delta / (R_i + R_j) of the DEM contacts, last frame; mean {s.mean:.3g}"])
     for dim, N, phi, seed, net, path in forces:
-        solved = [ff for ff in read_forces(path).frames if ff.status == "solved"]
+        solved = [ff for ff in read_forces(path).frames if ff.status == SOLVED]
         if not solved:
             rows.append(["near_contacts", dim, N, phi, seed, 0, 0, np.nan, np.nan, np.nan, "no solved frame"])
             continue

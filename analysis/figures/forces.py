@@ -6,6 +6,7 @@ import numpy as np
 
 from analysis.figures.common import pyplot, save_figure, write_table_markdown
 from analysis.observables.stability import TABLE_HEADER, table_row
+from analysis.io.statuses import RESULTS
 
 
 def force_distributions_figure(by_phi, ranges, dim, png, table, table1_md):
@@ -182,7 +183,7 @@ def methods_figure(by_method, dim, png, table):
         for p, a, b, c in zip(phis, fc, ru, rp):
             st = by_phi[p]["status"]
             rows.append([method, p, a, b, c, " ".join(f"{s}:{st.count(s)}" for s in sorted(set(st)))])
-            if any(s not in ("solved", "unjammed") for s in st):
+            if any(s not in RESULTS for s in st):
                 ax_r.annotate("failed", (p, b if np.isfinite(b) else 1.0), fontsize=7, color="red")
     ax_f.set_xlabel(r"packing fraction $\phi$")
     ax_f.set_ylabel(r"$\langle f_c \rangle$ (units of the guess scale)")

@@ -5,6 +5,7 @@ import numpy as np
 
 from analysis.figures.common import Z_LABELS, pyplot, save_figure
 from analysis.observables.grouping import mean_by_density
+from analysis.io.statuses import SOLVED
 
 
 def _z_axis(ax, dim, ylabel):
@@ -58,7 +59,7 @@ def dem_figure(comparisons, labels, png, table):
             x, y = getattr(cmp_, f"dem_{kind}"), getattr(cmp_, f"bcm_{kind}")
             r = getattr(cmp_, f"corr_{kind}")
             m = getattr(cmp_, f"median_rel_{kind}")
-            text = (f"r = {r:.6f}, median |diff| / <f_n> = {m:.1e}" if cmp_.status == "solved"
+            text = (f"r = {r:.6f}, median |diff| / <f_n> = {m:.1e}" if cmp_.status == SOLVED
                     else f"BCM {cmp_.status}; DEM <f_n> = {cmp_.dem_normal.mean():.1e}")
             ax.plot(x, y, ".", ms=3, label=f"{label}: {text}")
             hi = max(hi, float(np.max(x, initial=0)), float(np.max(y, initial=0)))

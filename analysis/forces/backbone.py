@@ -52,6 +52,7 @@ from analysis.forces.friction import Friction
 from analysis.forces.methods.cone import clarabel_settings, cone_problem
 from analysis.forces.polish import polish
 from analysis.io import checks
+from analysis.io.statuses import NUMERICAL_FAILURE, SOLVED, UNJAMMED
 
 IN = 1e-8          # f_n,c > IN x (largest component) in a certified solution: in the backbone
 EXCLUDE = 1e-5     # a contact left out cannot carry more than this of the largest force
@@ -129,7 +130,7 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
     friction = Friction(frame.dim, checks.friction(mu, "mu"), coulomb)
     tol = checks.tolerance(tol, "tol")
     if frame.n_contacts == 0:
-        return _empty(frame, "unjammed", "no contacts", t0)
+        return _empty(frame, UNJAMMED, "no contacts", t0)
     basis = contact_basis(frame, where)
     D, C = basis.dim, basis.n_contacts
     M = equilibrium_matrix(basis)
@@ -159,7 +160,7 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
         for round_tol in (tol, tol * 1e-2):     # a bound above EXCLUDE from solver noise: once tighter
             x, bound, failure = solve(found, round_tol)
             if x is None:
-                return _empty(frame, "numerical-failure", f"round {rounds}: {failure}", t0, best, rounds)
+                return _empty(frame, NUMERICAL_FAILURE, f"round {rounds}: {failure}", t0, best, rounds)
             np.maximum(best, x[:C], out=best)
             new = np.zeros(C, bool)
             if bound <= EXCLUDE:    # no contact left can carry more: the search ends here
@@ -178,16 +179,16 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
             bound = 0.0
             break
     else:
-        return _empty(frame, "numerical-failure", f"{MAX_ROUNDS} rounds did not end", t0, best, rounds)
+        return _empty(frame, NUMERICAL_FAILURE, f"{MAX_ROUNDS} rounds did not end", t0, best, rounds)
     if not found.all() and bound > EXCLUDE:
-        return _empty(frame, "numerical-failure", f"round {rounds}: the contacts not found can carry up to "
+        return _empty(frame, NUMERICAL_FAILURE, f"round {rounds}: the contacts not found can carry up to "
                       f"{bound:.3g} > EXCLUDE = {EXCLUDE:g} of the largest force, but no solution loading "
                       f"them could be certified", t0, best, rounds, bound)
     if not found.any():
-        return _empty(frame, "unjammed", f"no contact carries force (bound {bound:.2g}; "
+        return _empty(frame, UNJAMMED, f"no contact carries force (bound {bound:.2g}; "
                       f"{rounds} round)", t0, best, rounds, bound)
     mean = float(np.mean(np.linalg.norm(certificate.reshape(D, C), axis=0)))
-    return Backbone("solved", f"{rounds} rounds, exclusion bound {bound:.2g}; certificate {note}",
+    return Backbone(SOLVED, f"{rounds} rounds, exclusion bound {bound:.2g}; certificate {note}",
                     found, _particles(frame, found), best, certificate,
                     max_residual(certificate, basis) / mean, time.perf_counter() - t0, rounds, bound)
 

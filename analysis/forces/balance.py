@@ -32,7 +32,7 @@ constraints holding to the same relative tolerance.  A solution that cannot be
 polished so is reported as ``numerical-failure``, never as ``solved``.
 
 Statuses: ``solved``; ``unjammed`` (the only balanced forces at the given scale are
-zero: the mean contact force of the answer collapses below ``UNJAMMED`` = 1e-8 of the
+zero: the mean contact force of the answer collapses below ``UNJAMMED_RATIO`` = 1e-8 of the
 guess's, as below jamming); ``infeasible`` (the solver
 certified the constraints infeasible; F = 0 is always admissible, so this signals a
 solver problem and comes with its message); ``numerical-failure`` (with the solver's
@@ -52,15 +52,16 @@ from analysis.forces.equilibrium import (
 )
 from analysis.forces.friction import Friction
 from analysis.forces.methods import method_class, names
-from analysis.forces.methods.base import UNJAMMED, Problem
+from analysis.forces.methods.base import UNJAMMED_RATIO, Problem
 from analysis.forces.methods.dual import AMG_MIN_CONTACTS_2D
 from analysis.forces.methods.paper import null_space_dimension
 from analysis.forces.polish import RTOL, polish
 from analysis.io import checks
+from analysis.io.statuses import NUMERICAL_FAILURE, RESULTS, SOLVED, UNJAMMED
 
 __all__ = [
     "RTOL",
-    "UNJAMMED",
+    "UNJAMMED_RATIO",
     "ForceBalance",
     "ForceSolution",
     "null_space_dimension",
@@ -86,7 +87,7 @@ class ForceSolution:
 
     @property
     def ok(self):
-        return self.status in ("solved", "unjammed")
+        return self.status in RESULTS
 
 
 class ForceBalance:
@@ -130,7 +131,7 @@ class ForceBalance:
         still converges."""
         sol = self._solve(F0, self.method)
         fallback = getattr(self._solvers[self.method], "fallback", None)
-        if fallback and sol.status == "numerical-failure":
+        if fallback and sol.status == NUMERICAL_FAILURE:
             first = sol
             sol = self._solve(F0, fallback)
             sol.message = f"{self.method} failed ({first.message}); {fallback} fallback: {sol.message}"
@@ -171,9 +172,9 @@ class ForceBalance:
         t1 = time.perf_counter()
         unpolished = max_residual(F, self.basis) if np.all(np.isfinite(F)) else float("nan")
         if not np.all(np.isfinite(F)):
-            return ForceSolution("numerical-failure", f"{status_msg}; non-finite forces", None,
+            return ForceSolution(NUMERICAL_FAILURE, f"{status_msg}; non-finite forces", None,
                                  scale=scale, iterations=nit)
-        if contact_force_magnitude(F, self.basis).mean() <= UNJAMMED:
+        if contact_force_magnitude(F, self.basis).mean() <= UNJAMMED_RATIO:
             # the projection collapsed: the forces left are the solver's rounding
             F, res, viol, ok, note = np.zeros(D * C), 0.0, 0.0, True, "forces collapse to zero"
         else:
@@ -187,14 +188,14 @@ class ForceBalance:
         common = dict(scale=scale, timings=timings, iterations=nit,
                       residual_unpolished=unpolished * scale)
         if not ok:
-            return ForceSolution("numerical-failure", f"{status_msg}; {note}", None,
+            return ForceSolution(NUMERICAL_FAILURE, f"{status_msg}; {note}", None,
                                  residual=res * scale, rel_residual=res / mean,
                                  violation=viol * scale, mean_force=mean * scale, **common)
         if mean == 0.0:
-            return ForceSolution("unjammed", f"{status_msg}; only F = 0 is balanced at this scale",
+            return ForceSolution(UNJAMMED, f"{status_msg}; only F = 0 is balanced at this scale",
                                  np.zeros(D * C), residual=0.0, rel_residual=0.0, violation=0.0,
                                  mean_force=0.0, **common)
-        return ForceSolution("solved", f"{status_msg}; {note}", F * scale, residual=res * scale,
+        return ForceSolution(SOLVED, f"{status_msg}; {note}", F * scale, residual=res * scale,
                              rel_residual=res / mean, violation=viol * scale,
                              mean_force=mean * scale, **common)
 

@@ -24,6 +24,7 @@ from analysis.forces.equilibrium import (
     tangential_lab,
 )
 from analysis.io import checks
+from analysis.io.statuses import INFEASIBLE, NUMERICAL_FAILURE, SOLVED, UNJAMMED
 
 LOAD_BEARING = 1e-10     # a contact carries load when |F_c| > LOAD_BEARING x scale
 
@@ -60,13 +61,13 @@ class FrameForces:
 
 def _frame_status(statuses):
     s = set(statuses)
-    if "numerical-failure" in s:
-        return "numerical-failure"
-    if "infeasible" in s:
-        return "infeasible"
-    if s == {"unjammed"}:
-        return "unjammed"
-    return "solved"
+    if NUMERICAL_FAILURE in s:
+        return NUMERICAL_FAILURE
+    if INFEASIBLE in s:
+        return INFEASIBLE
+    if s == {UNJAMMED}:
+        return UNJAMMED
+    return SOLVED
 
 
 def _empty_frame(D, mu, method, coulomb, solutions):
@@ -79,8 +80,8 @@ def _empty_frame(D, mu, method, coulomb, solutions):
     per["n_load_bearing"] = np.zeros(solutions, np.int64)
     per["pressure_tensor"] = np.zeros((solutions, D, D))
     message = "no contacts: only F = 0"
-    return FrameForces(status="unjammed", message=message, mu=float(mu), method=method,
-                       coulomb=coulomb, statuses=["unjammed"] * solutions,
+    return FrameForces(status=UNJAMMED, message=message, mu=float(mu), method=method,
+                       coulomb=coulomb, statuses=[UNJAMMED] * solutions,
                        messages=[message] * solutions, normal=np.zeros((solutions, 0)),
                        tangential=np.zeros((solutions, 0, D)), per_solution=per,
                        attrs={"setup_time_s": 0.0})
@@ -152,7 +153,7 @@ def frame_forces(frame, mu=float("inf"), method="dual", solutions=1, seed=1, cou
     per = {k: np.asarray(v, float) for k, v in rows.items()}
     per["n_load_bearing"] = per["n_load_bearing"].astype(np.int64)
     per["pressure_tensor"] = np.asarray(tensors, float).reshape(-1, D, D)
-    solved = [r.F for r in kept if r.status == "solved"]
+    solved = [r.F for r in kept if r.status == SOLVED]
     statuses = [r.status for r in results]
     status = _frame_status(statuses)
     counts = {s: statuses.count(s) for s in dict.fromkeys(statuses)}

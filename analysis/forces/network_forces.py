@@ -9,6 +9,7 @@ from analysis.io.checks import OptionError
 from analysis.io.force_file import write_forces
 from analysis.io.frame_analysis import FrameAnalysis
 from analysis.io.network import NetworkFormatError
+from analysis.io.statuses import RESULTS, SOLVED
 
 
 class NetworkForces(FrameAnalysis):
@@ -47,8 +48,8 @@ class NetworkForces(FrameAnalysis):
             raise
         except (ForceInputError, ValueError) as err:   # a bad frame, or guess network without forces
             raise NetworkFormatError(str(err)) from None
-        self.n_failed += ff.status not in ("solved", "unjammed")
-        self.n_unsolved += ff.status != "solved"
+        self.n_failed += ff.status not in RESULTS
+        self.n_unsolved += ff.status != SOLVED
         per = ff.per_solution
         fc = per["mean_force"].mean() if per["mean_force"].size else float("nan")
         rel = per["rel_residual"].max() if per["rel_residual"].size else float("nan")

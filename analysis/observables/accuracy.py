@@ -20,6 +20,7 @@ from analysis.observables.force_distribution import force_distribution, force_ma
 from analysis.observables.force_series import force_series
 from analysis.observables.grouping import group_by_density
 from analysis.observables.jamming import jamming_transition
+from analysis.io.statuses import RESULTS, SOLVED, UNJAMMED
 
 
 def benchmark_seconds(path):
@@ -52,8 +53,8 @@ def aqs_record(series_path, aqs_benchmark, forces_path, gamma_max, strain_min):
 def _force_status_counts(forces_path):
     frames = read_forces(forces_path).frames
     status = [f.status for f in frames]
-    return {"n_frames_solved": status.count("solved"), "n_frames_unjammed": status.count("unjammed"),
-            "n_frames_failed": sum(x not in ("solved", "unjammed") for x in status)}
+    return {"n_frames_solved": status.count(SOLVED), "n_frames_unjammed": status.count(UNJAMMED),
+            "n_frames_failed": sum(x not in RESULTS for x in status)}
 
 
 def contacts_record(series_path, forces_path, strain_min):
@@ -61,7 +62,7 @@ def contacts_record(series_path, forces_path, strain_min):
     s = read_table(series_path)
     frames = read_forces(forces_path).frames
     bearing = [float(np.mean(f.n_load_bearing)) / len(f.contacts)
-               for f in frames if f.status == "solved" and len(f.contacts)]
+               for f in frames if f.status == SOLVED and len(f.contacts)]
     return {"z_ss": steady(s, "z", strain_min), "z_all_ss": steady(s, "z_all", strain_min),
             "load_bearing_fraction": float(np.mean(bearing)) if bearing else float("nan"),
             **_force_status_counts(forces_path)}
@@ -74,7 +75,7 @@ def forces_record(forces_path, job_benchmark):
     frames = read_forces(forces_path).frames
     times = np.array([(f.attrs.get("setup_time_s", 0.0) + np.sum(f.wall_time_s)) / len(f.wall_time_s)
                       for f in frames if len(f.wall_time_s)])
-    solved = [f for f in frames if f.status == "solved"]
+    solved = [f for f in frames if f.status == SOLVED]
     rel = [float(np.max(f.rel_residual)) for f in solved]
     unpol = [float(np.max(f.residual_unpolished / f.mean_force)) for f in solved]
     return {"seconds_per_solution": float(times.mean()) if times.size else float("nan"),
@@ -88,7 +89,7 @@ def solutions_records(ensemble_paths, counts, theta_range, rng=None):
     """alpha_mean and theta with their statistical errors against the number S of
     solutions per frame, from the first S solutions of every frame of the ensembles;
     the time is S x the mean solver time per solution."""
-    frames = [f for p in ensemble_paths for f in read_forces(p).frames if f.status == "solved"]
+    frames = [f for p in ensemble_paths for f in read_forces(p).frames if f.status == SOLVED]
     out = []
     for S in counts:
         use = [f for f in frames if len(f.normal) >= S]

@@ -25,6 +25,7 @@ from analysis.observables.jamming import (
     percolation_transition,
     summarize_transitions,
 )
+from analysis.io.statuses import NUMERICAL_FAILURE, SOLVED
 
 BACKBONE_COLUMNS = ("strain", "network_frame", "solved", "particle_fraction", "contact_fraction",
                     "z_backbone", "percolates_all", "percolates_one")
@@ -36,11 +37,11 @@ def backbone_series(path):
     rows = {c: [] for c in BACKBONE_COLUMNS}
     for f in frames:
         a = f.attrs
-        ok = f.status != "numerical-failure"
+        ok = f.status != NUMERICAL_FAILURE
         nan = np.nan
         rows["strain"].append(f.strain)
         rows["network_frame"].append(f.network_frame)
-        rows["solved"].append(1.0 if f.status == "solved" else 0.0)
+        rows["solved"].append(1.0 if f.status == SOLVED else 0.0)
         rows["particle_fraction"].append(float(np.mean(f.particle)) if ok and len(f.particle) else nan)
         rows["contact_fraction"].append(float(np.mean(f.contact)) if ok and len(f.contact) else nan)
         rows["z_backbone"].append(float(a["z"]) if ok else nan)
@@ -65,7 +66,7 @@ def overconstrained_overlap(backbone_path, rigidity_path):
         r = rigid.get(f.network_frame)
         if r is None:
             continue
-        failed = f.status == "numerical-failure"
+        failed = f.status == NUMERICAL_FAILURE
         bb = np.asarray(f.particle, bool)
         over = np.asarray(r.overconstrained, bool)
         if bb.shape != over.shape:

@@ -37,6 +37,7 @@ from analysis.observables.jamming import (
 )
 from analysis.observables.stability import marginal_strain
 from analysis.rigidity.percolation_stats import first_crossing
+from analysis.io.statuses import SOLVED
 
 AGREES, DIFFERS, UNDECIDED = "agrees", "differs", "not decidable at this size"
 EXPLORATION = "exploration (no verdict)"   # a measurement beside a claim, not a claim of the paper
@@ -750,7 +751,7 @@ DEM_CORRELATION = 0.9       # S2's "agree very well": correlation of the normal 
 def dem_claims(table, dim):
     """S2: BCM forces = DEM forces on the same contacts (Pearson correlation of the normal
     forces in each jammed frame compared)."""
-    corr = [float(r["corr_normal"]) for r in table if r["bcm_status"] == "solved"]
+    corr = [float(r["corr_normal"]) for r in table if r["bcm_status"] == SOLVED]
     est = Estimate.of(corr, len(table))
     worst = min(corr) if corr else float("nan")
     verdict = (UNDECIDED if not _decidable(est, N_MIN) else

@@ -16,6 +16,7 @@ import numpy as np
 from analysis.io.force_file import read_forces
 from analysis.io.network import read_network
 from analysis.observables.contacts import rattlers
+from analysis.io.statuses import SOLVED
 
 
 @dataclass(frozen=True)
@@ -28,7 +29,7 @@ class DemComparison:
     corr_tangential: float
     median_rel_normal: float        # median |f_bcm - f_dem| / <f_n dem>
     median_rel_tangential: float
-    status: str = "solved"          # the force solution's status
+    status: str = SOLVED          # the force solution's status
 
 
 def _stats(a, b, scale):

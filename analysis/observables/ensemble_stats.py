@@ -15,6 +15,7 @@ import numpy as np
 from analysis.forces.ensemble import mean_pairwise_angle
 from analysis.io.force_file import read_forces
 from analysis.observables.grouping import group_by_density
+from analysis.io.statuses import SOLVED, UNJAMMED
 
 
 def random_angle_baseline(component_samples, n_components, n_vectors=32, rng=None):
@@ -72,8 +73,8 @@ def ensembles_by_density(phis, paths, dim, N, rng_seed=0):
                 attrs = f.attrs
                 if attrs["null_space_dim"] >= 0:
                     d_ns.append(attrs["null_space_dim"] / (rows_per_particle * N))
-                if attrs["status"] != "solved":
-                    alpha.append(0.0 if attrs["status"] == "unjammed" else np.nan)
+                if attrs["status"] != SOLVED:
+                    alpha.append(0.0 if attrs["status"] == UNJAMMED else np.nan)
                     alpha_n.append(alpha[-1])
                     continue
                 alpha.append(attrs["alpha_mean"])

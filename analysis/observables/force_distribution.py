@@ -14,6 +14,7 @@ import numpy as np
 
 from analysis.forces.ensemble import LOAD_BEARING
 from analysis.observables.power_law import PowerLawFit, fit_power_law
+from analysis.io.statuses import SOLVED
 
 THETA_RANGE = (0.05, 0.7)       # f / <f_c>: the power-law regime below the mean
 THETA_B_RANGE = (1e-4, 0.02)    # the smallest forces
@@ -74,6 +75,6 @@ def solved_magnitudes(force_file_frames):
     """|F_c| of every stored solution of the solved frames of a read force file."""
     out = []
     for f in force_file_frames:
-        if f.status == "solved":
+        if f.status == SOLVED:
             out += list(force_magnitudes(f.normal, f.tangential))
     return out

@@ -23,6 +23,7 @@ from analysis.observables.force_distribution import force_magnitudes
 from analysis.observables.force_series import force_series
 from analysis.observables.jamming import jamming_transition
 from analysis.rigidity.clusters import disc_classes
+from analysis.io.statuses import SOLVED, UNJAMMED
 
 
 def _matching(result, frame, path, index):
@@ -38,7 +39,7 @@ def force_arrays(result, frame, solution=0):
     normal = np.asarray(result.normal).reshape(-1, C)
     status = result.status
     if normal.shape[0] == 0:
-        value = 0.0 if status == "unjammed" else np.nan
+        value = 0.0 if status == UNJAMMED else np.nan
         zero = np.full(C, value)
         return {"force_normal": zero, "force_tangential": zero, "force": zero,
                 "load_bearing": np.zeros(C, np.int64)}
@@ -117,7 +118,7 @@ def overlay_panels(rigidity_path, forces_path, series_path, network_path, n_pane
     panels = []
     for r, frame in zip(pick, network.frames):
         f = forces[r.network_frame]
-        mag = force_magnitudes(f.normal, f.tangential)[0] if f.status == "solved" else None
+        mag = force_magnitudes(f.normal, f.tangential)[0] if f.status == SOLVED else None
         panels.append({"frame": frame, "rigidity": r, "force": mag, "strain": frame.strain,
                        "z": series["z_all"][r.network_frame]})
     return panels

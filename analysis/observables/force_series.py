@@ -12,6 +12,7 @@ from analysis.io.force_file import read_forces
 from analysis.io.table import read_table, table_of
 from analysis.observables.grouping import group_by_density, mean_by_density
 from analysis.observables.jamming import isostatic_transition, summarize_transitions
+from analysis.io.statuses import SOLVED, UNJAMMED
 
 FORCE_COLUMNS = ("strain", "network_frame", "solved", "mean_force", "shear_stress",
                  "stress_anisotropy", "alpha_mean", "z_load_bearing")
@@ -24,11 +25,11 @@ def force_series(path):
         status = f.status
         rows["strain"].append(f.strain)
         rows["network_frame"].append(f.network_frame)
-        rows["solved"].append(1.0 if status == "solved" else 0.0)
+        rows["solved"].append(1.0 if status == SOLVED else 0.0)
         for name in ("mean_force", "shear_stress", "stress_anisotropy", "z_load_bearing"):
-            if status == "unjammed":
+            if status == UNJAMMED:
                 rows[name].append(0.0 if name != "stress_anisotropy" else np.nan)
-            elif status == "solved" and len(getattr(f, name)):
+            elif status == SOLVED and len(getattr(f, name)):
                 rows[name].append(float(np.nanmean(getattr(f, name))))
             else:
                 rows[name].append(np.nan)

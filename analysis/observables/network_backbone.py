@@ -7,6 +7,7 @@ from analysis.io.backbone_file import write_backbone
 from analysis.io.frame_analysis import FrameAnalysis
 from analysis.io.network import NetworkFormatError
 from analysis.rigidity.percolation import flat_flags, set_percolation
+from analysis.io.statuses import NUMERICAL_FAILURE
 
 
 class NetworkBackbone(FrameAnalysis):
@@ -23,7 +24,7 @@ class NetworkBackbone(FrameAnalysis):
         except ForceInputError as err:
             raise NetworkFormatError(str(err)) from None
         flags = flat_flags(set_percolation(frame, bb.particle, bb.contact))
-        self.n_failed += bb.status == "numerical-failure"
+        self.n_failed += bb.status == NUMERICAL_FAILURE
         self.report(f"  frame {index:>4} strain {frame.strain:<9.5g} {bb.status:<17} contacts {bb.n_contacts:>7} of "
                     f"{frame.n_contacts:<7} particles {bb.n_particles:>7} of {frame.n_particles:<7} Z_b {bb.z:.4f}"
                     f"  percolates (all): {flags['percolates_all']}")

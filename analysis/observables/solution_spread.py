@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.io.force_file import read_forces
+from analysis.io.statuses import SOLVED
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,7 @@ def frame_values(paths, quantity):
     for p in paths:
         rows = {}
         for f in read_forces(p).frames:
-            if f.status == "solved":
+            if f.status == SOLVED:
                 rows[round(float(f.strain), 9)] = np.asarray(getattr(f, quantity), float)
         per_file.append(rows)
     common = set.intersection(*(set(r) for r in per_file)) if per_file else set()

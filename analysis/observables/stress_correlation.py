@@ -25,6 +25,7 @@ from analysis.io.force_file import read_forces
 from analysis.io.neighbours import pairs_within
 from analysis.io.network import read_network
 from analysis.observables.grouping import group_by_density
+from analysis.io.statuses import SOLVED
 
 PLANES = {"xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
@@ -105,7 +106,7 @@ def solution_correlations(ensemble_path, network_path, dim, bins=BINS, r_max_fra
     frames = read_forces(ensemble_path).frames
     network = read_network(network_path, frames=[f.network_frame for f in frames])
     for f, frame in zip(frames, network.frames):
-        if f.status != "solved":
+        if f.status != SOLVED:
             continue
         basis = contact_basis(frame)
         points = contact_points(frame.position, frame.contacts, frame.branch, frame.radius)

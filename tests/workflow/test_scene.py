@@ -255,3 +255,25 @@ def test_costs_and_snakemake_see_the_same_settings_of_a_variant_run(workdir):
     bad = subprocess.run(["snakemake", "-n", run.replace("0.02", "-1"), "--configfile", "workflow/scenes/test.yaml"],
                          cwd=workdir, capture_output=True, text=True)
     assert bad.returncode != 0 and "aqs.dgamma: -1 is less than or equal to the minimum of 0" in bad.stdout + bad.stderr
+
+
+FIGURE_NEEDS = {   # what workflow/figures.yaml says each figure asks of the scene, broken
+    "overlay without mu = inf": (lambda s: s.update(figures=["overlay"], forces={**s["forces"], "mu": [1.0]},
+                                                    backbone={**s["backbone"], "mu": [1.0]}),
+                                 "the overlay figure needs mu = inf in forces.mu"),
+    "contact_calibration without 3d": (lambda s: s.update(figures=["contact_calibration"], dims=["2d"]),
+                                       "the contact_calibration figure needs a 3d system"),
+    "force_network without a backbone at inf": (lambda s: s.update(figures=["force_network"],
+                                                                   backbone={**s["backbone"], "mu": [1.0]}),
+                                                "the force_network figure needs mu = inf in backbone.mu"),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", sorted(FIGURE_NEEDS))
+def test_what_the_figure_table_asks_of_a_scene_is_checked_before_the_dag(workdir, case):
+    edit, named = FIGURE_NEEDS[case]
+    name = "needs" + str(sorted(FIGURE_NEEDS).index(case))
+    path = workdir / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(_scene(name, edit)))
+    _refused_in_one_line(_dry_run(workdir, path), named)

@@ -723,7 +723,11 @@ def test_every_figure_of_the_table_has_its_rule_script_and_caption(name):
     assert (ROOT / f"workflow/scripts/figure_{name}.py").exists()
     assert (ROOT / f"workflow/report/{name}.rst").exists()
     entry = FIGURES[name]
-    assert set(entry) - {"once"} == {"systems", "needs", "shows"} and set(entry["systems"]) <= {"2d", "3d"}
+    optional = {"once", "targets", "needs_systems", "needs_mu", "mu_checks", "per_system"}
+    assert {"systems", "needs", "shows"} <= set(entry) <= {"systems", "needs", "shows"} | optional
+    assert set(entry["systems"]) <= {"2d", "3d"} and set(entry.get("needs_systems", [])) <= {"2d", "3d"}
+    assert bool(entry.get("once")) == ("targets" in entry)        # a figure of the whole scene names its files
+    assert set(entry.get("needs_mu", {})) <= {"forces", "backbone"} and set(entry.get("mu_checks", [])) <= {"backbone_in_forces"}
 
 
 def test_a_figure_outside_the_table_is_refused_naming_the_table(workdir):

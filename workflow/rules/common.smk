@@ -49,8 +49,7 @@ if isinstance(config.get("phi"), list):
 
 # figure -> (systems it is drawn for, scene sections it needs besides systems): the one
 # table of figures, workflow/figures.yaml
-FIGURES = {name: (tuple(entry["systems"]), tuple(entry["needs"]))
-           for name, entry in yaml.safe_load((Path(workflow.basedir) / "workflow/figures.yaml").read_text()).items()}
+FIGURES = yaml.safe_load((Path(workflow.basedir) / "workflow/figures.yaml").read_text())
 
 # The one resolution of the scene (workflow/scene.py): validated in place against the
 # schema, whose defaults it fills; costs and benchmarks read scenes through it too.
@@ -403,41 +402,27 @@ def scene_targets():
                     for N in [s["N"]] + [size["N"] for size in s.get("sizes", [])] for p in s["phi"]
                     if percolation_seeds(N)]
     for fig in config["figures"]:
-        dims, needs = FIGURES[fig]
-        missing = [n for n in needs if not config.get(n)]
+        entry = FIGURES[fig]
+        missing = [n for n in entry["needs"] if not config.get(n)]
         if missing:
             _refuse(f"scene {SCENE}: the {fig} figure needs the scene section(s) {missing}")
-        drawn = [d for d in SYSTEMS if d in dims]
-        for dim in drawn if fig == "backbone" else []:
+        if not set(entry.get("needs_systems", [])) <= set(SYSTEMS):
+            _refuse(f"scene {SCENE}: the {fig} figure needs a {' and a '.join(entry['needs_systems'])} system")
+        drawn = [d for d in SYSTEMS if d in entry["systems"]]
+        for section, mus in entry.get("needs_mu", {}).items():
+            # a figure of the whole scene needs them in any system, a figure per system in each
+            have = [backbone_mus()] if section == "backbone" else \
+                [scene_mus()] if entry.get("once") else [scene_mus(d) for d in drawn]
+            if not all(set(mus) <= set(h) for h in have):
+                _refuse(f"scene {SCENE}: the {fig} figure needs mu = {' and '.join(mus)} in {section}.mu")
+        for dim in drawn if "backbone_in_forces" in entry.get("mu_checks", []) else []:
             if not set(backbone_mus()) <= set(scene_mus(dim)):
-                _refuse(f"scene {SCENE}: the backbone figure compares with BCM at each backbone.mu "
+                _refuse(f"scene {SCENE}: the {fig} figure compares with BCM at each backbone.mu "
                         f"{backbone_mus()}: each must be in the {dim} system's forces.mu {scene_mus(dim)}")
-        if fig == "force_network" and ("inf" not in scene_mus("3d") or "inf" not in backbone_mus()):
-            _refuse(f"scene {SCENE}: the force_network figure needs mu = inf in forces.mu and backbone.mu")
-        if fig == "overlay" and "inf" not in scene_mus("2d"):
-            _refuse(f"scene {SCENE}: the overlay figure needs mu = inf in forces.mu")
-        if fig == "accuracy":        # one figure for the whole sweep (3D and 2D runs)
-            if not {"2d", "3d"} <= set(SYSTEMS):
-                _refuse(f"scene {SCENE}: the accuracy figure needs both a 3d and a 2d system")
-            targets.append(f"results/{SCENE}/figures/accuracy.png")
+        if entry.get("once"):        # one figure or table for the whole scene
+            targets += [f"results/{SCENE}/figures/{name}" for name in entry["targets"]]
             continue
-        if fig == "claims":          # one table for the whole scene (3D and 2D runs)
-            targets += [f"results/{SCENE}/figures/claims.csv", f"results/{SCENE}/figures/claims.md"]
-            continue
-        if fig == "contact_scales":  # one table for the scene
-            targets += [f"results/{SCENE}/figures/contact_scales.md"]
-            continue
-        if fig == "contact_calibration":  # one calibration for the scene (3D runs)
-            if "3d" not in SYSTEMS:
-                _refuse(f"scene {SCENE}: the contact_calibration figure needs a 3d system")
-            targets += [f"results/{SCENE}/figures/contact_calibration.md"]
-            continue
-        if fig == "protocol":        # one figure for the whole study (3D and 2D runs)
-            if "inf" not in scene_mus() or "1" not in scene_mus():
-                _refuse(f"scene {SCENE}: the protocol figure needs mu = inf and 1 in forces.mu")
-            targets.append(f"results/{SCENE}/figures/protocol.png")
-            continue
-        targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in SYSTEMS if dim in dims]
-        if fig == "force_distributions":
-            targets += [f"results/{SCENE}/figures/table1_{dim}.md" for dim in SYSTEMS]
+        targets += [f"results/{SCENE}/figures/{fig}_{dim}.png" for dim in drawn]
+        targets += [f"results/{SCENE}/figures/{name.format(dim=dim)}" for name in entry.get("per_system", [])
+                    for dim in drawn]
     return targets

@@ -7,8 +7,8 @@ import scipy.sparse as sp
 
 from analysis.forces.friction import Friction
 
-# <f_c> of an answer below UNJAMMED x the guess's: the projection is F = 0 (unjammed)
-UNJAMMED = 1e-8
+# <f_c> of an answer below UNJAMMED_RATIO x the guess's: the projection is F = 0 (unjammed)
+UNJAMMED_RATIO = 1e-8
 
 
 @dataclass(frozen=True)

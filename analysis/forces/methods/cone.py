@@ -7,6 +7,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from analysis.forces.methods.base import Attempt
+from analysis.io.statuses import INFEASIBLE, NUMERICAL_FAILURE
 
 
 def clarabel_settings(tol, max_iter=200):
@@ -52,8 +53,8 @@ def cone_problem(M, friction, C):
 
 
 # Clarabel's statuses that are no answer, and the status each is reported as
-CLARABEL_FAILURES = {"PrimalInfeasible": "infeasible", "AlmostPrimalInfeasible": "infeasible",
-                     "DualInfeasible": "numerical-failure", "AlmostDualInfeasible": "numerical-failure"}
+CLARABEL_FAILURES = {"PrimalInfeasible": INFEASIBLE, "AlmostPrimalInfeasible": INFEASIBLE,
+                     "DualInfeasible": NUMERICAL_FAILURE, "AlmostDualInfeasible": NUMERICAL_FAILURE}
 
 
 class Cone:
@@ -76,6 +77,6 @@ class Cone:
         sol = solver.solve()
         status, F = str(sol.status), np.asarray(sol.x)
         if status in CLARABEL_FAILURES or not np.all(np.isfinite(F)):
-            return Attempt(None, CLARABEL_FAILURES.get(status, "numerical-failure"),
+            return Attempt(None, CLARABEL_FAILURES.get(status, NUMERICAL_FAILURE),
                            f"Clarabel: {status}", int(sol.iterations))
         return Attempt(F, None, f"Clarabel: {status}", int(sol.iterations))

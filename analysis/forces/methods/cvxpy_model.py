@@ -26,9 +26,10 @@ canonicalisation, see docs/performance.md) and gives the same answer.
 import numpy as np
 
 from analysis.forces.methods.base import Attempt
+from analysis.io.statuses import INFEASIBLE, NUMERICAL_FAILURE
 
-_STATUS = {"infeasible": "infeasible", "infeasible_inaccurate": "infeasible",
-           "unbounded": "numerical-failure", "unbounded_inaccurate": "numerical-failure"}
+_STATUS = {"infeasible": INFEASIBLE, "infeasible_inaccurate": INFEASIBLE,
+           "unbounded": NUMERICAL_FAILURE, "unbounded_inaccurate": NUMERICAL_FAILURE}
 
 
 def contact_constraints(cp, f, friction, C):
@@ -70,10 +71,10 @@ class CvxpyProjection:
             self.problem.solve(solver=cp.CLARABEL, tol_gap_abs=self.tol, tol_gap_rel=self.tol,
                                tol_feas=self.tol, tol_ktratio=max(self.tol, 1e-8), max_iter=200)
         except cp.error.SolverError as err:
-            return Attempt(None, "numerical-failure", f"cvxpy: {err}")
+            return Attempt(None, NUMERICAL_FAILURE, f"cvxpy: {err}")
         status = self.problem.status
         iterations = int(self.problem.solver_stats.num_iters or 0)
         if status in _STATUS or self.f.value is None:
-            return Attempt(None, _STATUS.get(status, "numerical-failure"), f"cvxpy + Clarabel: {status}",
+            return Attempt(None, _STATUS.get(status, NUMERICAL_FAILURE), f"cvxpy + Clarabel: {status}",
                            iterations)
         return Attempt(np.asarray(self.f.value, float), None, f"cvxpy + Clarabel: {status}", iterations)

@@ -9,7 +9,8 @@ from scipy.linalg import get_blas_funcs
 from threadpoolctl import threadpool_limits
 
 from analysis.forces.friction import contact_norm_mean, contacts_view, project_cone
-from analysis.forces.methods.base import UNJAMMED, Attempt
+from analysis.forces.methods.base import UNJAMMED_RATIO, Attempt
+from analysis.io.statuses import NUMERICAL_FAILURE
 
 
 def project_admissible(F, friction, D, C):
@@ -87,7 +88,7 @@ def solve_dual(M, F0, friction, C, tol=1e-11, max_iter=20000, memory=20, lam0=No
     nit = 0
     dot = np.dot
     axpy = get_blas_funcs("axpy", dtype=np.float64)      # y += a x, in place
-    mean_cap = UNJAMMED * contact_norm_mean(F0, D, C)
+    mean_cap = UNJAMMED_RATIO * contact_norm_mean(F0, D, C)
     for nit in range(1, max_iter + 1):
         if np.abs(g).max() <= tol:
             break
@@ -178,5 +179,5 @@ class Dual:
         if state == "iteration limit":
             # not converged: its F is no answer (polished, it can collapse to zero and
             # read as unjammed where the network is jammed)
-            return Attempt(None, "numerical-failure", message, nit)
+            return Attempt(None, NUMERICAL_FAILURE, message, nit)
         return Attempt(F, None, message, nit)
