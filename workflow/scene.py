@@ -284,7 +284,7 @@ class Scene:
     def __init__(self, config, schema=SCHEMA):
         self.config, self.schema = config, Path(schema)
         self.systems = _systems(config)
-        self._variants = {}
+        self._variants, self._defaults = {}, {}
 
     @property
     def name(self):
@@ -295,13 +295,15 @@ class Scene:
         does not give: its defaults alone, or {} where it has required keys); with ``dim``,
         that system's own keys of the section over it."""
         value = self.config.get(name)
-        if value is None:
-            trial = {**self.config, name: {}}
-            try:
-                validate(trial, self.schema)
-                value = trial[name]
-            except SceneError:
-                value = {}
+        if value is None:            # its defaults, found once (a validation of the whole scene)
+            if name not in self._defaults:
+                trial = {**self.config, name: {}}
+                try:
+                    validate(trial, self.schema)
+                    self._defaults[name] = trial[name]
+                except SceneError:
+                    self._defaults[name] = {}
+            value = copy.deepcopy(self._defaults[name])
         if dim is not None and name in SYSTEM_SECTIONS:
             value = {**value, **self.systems.get(dim, {}).get(name, {})}
         return value
