@@ -11,6 +11,10 @@ SCENE_DIR = Path("workflow/scenes")
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 import costs as cost_model                            # workflow/costs.py: the measured cost model
 import scene as scene_model                           # workflow/scene.py: reading and checking a scene
+import scheduling                                     # workflow/scheduling.py: one pending scheduler wake-up
+from snakemake.scheduling.job_scheduler import JobScheduler
+
+scheduling.coalesce(JobScheduler)
 
 
 def _refuse(message):
