@@ -8,7 +8,7 @@ an earlier commit), frame after frame so that the machine's noise hits all alike
 
 Prints one line per frame and per mu (status, contacts in, rounds, seconds of each) and
 the totals with their ratios; with --against also how many frames the two backbones
-differ in.
+differ in (status or contact set).
 """
 
 import argparse
@@ -66,7 +66,7 @@ def main():
                     ob = other(frame, mu)
                     t_other = time.perf_counter() - t
                     totals["other"] += t_other
-                    same = np.array_equal(ob.contact, bb.contact)
+                    same = np.array_equal(ob.contact, bb.contact) and ob.status == bb.status
                     differ += not same
                     line += f" other {t_other:.3f} s ({ob.status}{'' if same else ', DIFFERENT backbone'})"
                 frames += 1

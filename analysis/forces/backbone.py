@@ -142,7 +142,7 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
         not in ``found``) of one round, or a failure message."""
         q = np.zeros((D + 1) * C)
         q[D * C:][~found] = -1.0
-        sol = clarabel.DefaultSolver(P, q, A, b, cones, clarabel_settings(tol)).solve()
+        sol = clarabel.DefaultSolver(P, q, A, b, cones, clarabel_settings(tol, fast_kkt=True)).solve()
         x = np.asarray(sol.x)[:D * C]
         if str(sol.status) not in ("Solved", "AlmostSolved") or not np.all(np.isfinite(x)):
             return None, None, f"Clarabel {sol.status}"

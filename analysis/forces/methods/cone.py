@@ -3,6 +3,8 @@ quadratic programme for Clarabel (zero cone for balance; per contact a second-or
 (3D exact Coulomb) or the linear rows of the set (2D, mu = inf, mu = 0, the paper's 3D
 linearisation)).  Also the data and settings the backbone's LPs share."""
 
+import functools
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -10,7 +12,11 @@ from analysis.forces.methods.base import Attempt
 from analysis.io.statuses import INFEASIBLE, NUMERICAL_FAILURE
 
 
-def clarabel_settings(tol, max_iter=200):
+def clarabel_settings(tol, max_iter=200, fast_kkt=False):
+    """Clarabel's settings at tolerance ``tol``.  ``fast_kkt``: faer's supernodal LDL^T
+    (where this Clarabel build has it) and no iterative refinement of the KKT solves; the
+    stopping tests are Clarabel's own either way, so a "Solved" meets ``tol`` (used by the
+    backbone, 2.5x faster there: docs/performance.md, "The backbone's conic programs")."""
     import clarabel
     s = clarabel.DefaultSettings()
     s.verbose = False
@@ -18,7 +24,28 @@ def clarabel_settings(tol, max_iter=200):
     s.tol_feas = tol
     s.tol_ktratio = max(tol, 1e-8)
     s.max_iter = max_iter
+    if fast_kkt:
+        s.iterative_refinement_enable = False
+        if _has_faer():
+            s.direct_solve_method = "faer"
+            s.max_threads = 1          # one job per core (the workflow's jobs are serial)
     return s
+
+
+@functools.cache
+def _has_faer():
+    """Whether this Clarabel build solves with faer (Clarabel >= 0.10 built with it)."""
+    import clarabel
+    s = clarabel.DefaultSettings()
+    s.verbose = False
+    s.direct_solve_method = "faer"
+    one = sp.csc_matrix(np.array([[-1.0]]))
+    try:
+        clarabel.DefaultSolver(sp.csc_matrix((1, 1)), np.ones(1), one, np.zeros(1),
+                               [clarabel.NonnegativeConeT(1)], s)
+    except Exception:        # Clarabel raises a bare Exception ("Bad settings") for an unknown method
+        return False
+    return True
 
 
 def cone_problem(M, friction, C):
