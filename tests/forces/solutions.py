@@ -1,4 +1,4 @@
-"""What every force-balance test asks of a solution."""
+"""What every force-balance test asks of a solution, and the frame most of them solve."""
 
 import numpy as np
 
@@ -7,6 +7,7 @@ from analysis.forces.equilibrium import (
     particle_residuals,
     split,
 )
+from analysis.io.lammps_dump import import_lammps
 
 
 def assert_valid(sol, basis, mu, coulomb="exact", rtol=1e-12):
@@ -26,3 +27,9 @@ def assert_valid(sol, basis, mu, coulomb="exact", rtol=1e-12):
             tmag = np.abs(ft).sum(axis=0)           # the diamond |f_theta| + |f_phi| <= mu f_n
         assert np.all(tmag <= mu * fn + 2 * rtol * mean)
     assert sol.rel_residual <= rtol
+
+
+def last_frame(folder, dim):
+    """The last frame of a LAMMPS run of the ``lammps_runs`` fixture (its dumps imported)."""
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+    return net.frames[-1]
