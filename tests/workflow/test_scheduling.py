@@ -98,4 +98,6 @@ def test_scheduler_passes_of_a_real_run(tmp_path, patched):
     if patched:
         assert passes <= bound, (passes, wall)
     else:
-        assert passes > bound, (passes, wall)    # the defect the patch removes is there
+        # the defect the patch removes is there; a Snakemake release that fixes it fails
+        # here: then workflow/scheduling.py can go
+        assert passes > bound, (passes, wall)
