@@ -6,9 +6,8 @@ default 100/1s) that wakes the loop again (``JobScheduler._schedule_reevalutatio
 Every wake-up starts another timer, and so does every pass a finished job triggers: after
 k jobs have finished with others waiting for a core, k timer chains wake the loop k times
 a second, and each wake-up stats the input files of every ready job and resets their
-params and resources.  Measured on the default scene (342 jobs, 2 cores): the
-``snakemake`` process itself at 28 % of one core after 102 finished jobs, 483 s of CPU in
-37 minutes (docs/performance.md, "Snakemake's own overhead").
+params and resources (measured on the default scene: docs/performance.md, "Snakemake's
+own overhead").
 
 A second pending timer only repeats the first one's wake-up, so :func:`coalesce` keeps
 one: a wake-up that finds work to wait for starts the next, as before, and the loop

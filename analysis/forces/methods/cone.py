@@ -16,7 +16,7 @@ def clarabel_settings(tol, max_iter=200, fast_kkt=False):
     """Clarabel's settings at tolerance ``tol``.  ``fast_kkt``: faer's supernodal LDL^T
     (where this Clarabel build has it) and no iterative refinement of the KKT solves; the
     stopping tests are Clarabel's own either way, so a "Solved" meets ``tol`` (used by the
-    backbone, 2.5x faster there: docs/performance.md, "The backbone's conic programs")."""
+    backbone: docs/performance.md, "The backbone's conic programs")."""
     import clarabel
     s = clarabel.DefaultSettings()
     s.verbose = False
