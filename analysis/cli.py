@@ -120,6 +120,16 @@ def cmd_forces(args):
         raise SystemExit(1)
 
 
+def cmd_jamming(args):
+    from analysis.observables.network_jamming import NetworkJamming
+
+    run = NetworkJamming(args.network, args.forces, tol=args.tol, progress=_progress(args),
+                         report=_say(args)).run(args.output)
+    b = run.bracket
+    print(f"{args.output}: " + (f"{run.n_solved} frame(s) solved between frames {b.lo_frame} and {b.hi_frame} "
+                                f"(threshold <f_c> {b.threshold:.4g})" if b else "no jump to bisect"))
+
+
 def cmd_rigidity(args):
     from analysis.rigidity.network_rigidity import NetworkRigidity
 
@@ -292,6 +302,16 @@ def build_parser():
                    help="also compute D_ns by a dense SVD (always done by --method nullspace)")
     s.add_argument("--strict", action="store_true",
                    help="exit 1 if a frame's status is not solved (unjammed, infeasible or numerical-failure)")
+
+    s = _command(sub, cmd_jamming, "the BCM jamming strain to one AQS step: bisection between a force "
+                 "file's frames -> HDF5 (a force file of the frames solved)", quiet=True)
+    s.add_argument("network")
+    s.add_argument("--forces", required=True,
+                   help="force file of the network on a grid of frames (its solver options are used)")
+    s.add_argument("-o", "--output", required=True, help="force file of the bisection's frames to write (.h5)")
+    s.add_argument("--tol", type=_option(checks.tolerance),
+                   help="the solver tolerance of --forces where the file does not record it (if it does, "
+                        "it must be that one)")
 
     s = _command(sub, cmd_rigidity, "2D (3,3) pebble game: rigid clusters, percolation -> HDF5", quiet=True)
     s.add_argument("network")

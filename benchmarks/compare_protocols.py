@@ -21,7 +21,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from analysis.io.table import read_table  # noqa: E402
-from analysis.observables.claims import Estimate, pooled_threshold  # noqa: E402
+from analysis.observables.claims import pooled_threshold  # noqa: E402
+from analysis.observables.verdicts import Estimate  # noqa: E402
 from analysis.observables.finite_size import KINDS  # noqa: E402
 
 

@@ -39,12 +39,14 @@ TABLE = Path(__file__).with_name("costs.yaml")
 # pebble game and percolation: a = 1.1 (N = 2e3 -> 1e6). DEM per MD step: a = 1.
 EXPONENT = {"init": 1.0, "aqs": 1.04, "import": 1.0, "series": 1.0, "forces_muinf": 1.2,
             "forces_mu1": 1.2, "ensemble": 1.2, "forces_nullspace": 3.0, "forces_direct": 1.5,
-            "rigidity": 1.1, "dem": 1.0, "dem_shear": 1.0, "backbone_muinf": 1.2, "backbone_mu1": 1.2}
+            "rigidity": 1.1, "dem": 1.0, "dem_shear": 1.0, "backbone_muinf": 1.2, "backbone_mu1": 1.2,
+            "jamming_muinf": 1.2, "jamming_mu1": 1.2}
 
 # Snakemake rule -> its benchmark name (wildcards filled per job)
 STAGE = {"lammps_init": "init", "lammps_aqs": "aqs", "import_network": "import",
          "import_network_transient": "import",
-         "strain_series": "series", "contact_scan": "contact_scan", "forces": "forces_mu{mu}", "forces_ensemble": "ensemble",
+         "strain_series": "series", "contact_scan": "contact_scan", "forces": "forces_mu{mu}", "jamming": "jamming_mu{mu}",
+         "forces_ensemble": "ensemble",
          "forces_method": "forces_{method}", "rigidity": "rigidity", "backbone": "backbone_mu{mu}",
          "lammps_dem": "dem", "lammps_dem_shear": "dem_shear"}
 
@@ -106,6 +108,8 @@ def units(scene, stage, dim):
         return n
     if stage.startswith("forces_mu"):
         return n_selected(n, f["every"]) * f["solutions"] if f else None
+    if stage.startswith("jamming_mu"):    # the bisection: at most ceil(log2 k) frames of the k-grid
+        return math.ceil(math.log2(f["every"])) * f["solutions"] if f and f["bisect_jamming"] else None
     if stage.startswith("backbone_mu"):
         return n_selected(n, scene.section("backbone").get("every", 1))
     if stage == "ensemble":
@@ -270,7 +274,12 @@ class CostModel:
         return cls(yaml.safe_load(path.read_text())["stages"] if path.exists() else {})
 
     def entry(self, stage, dim):
-        return self.table.get(stage, {}).get(dim)
+        """The table's entry; the bisection's, until measured, is its force balance's (the
+        same solver on frames of the same run, per frame solved)."""
+        e = self.table.get(stage, {}).get(dim)
+        if e is None and stage.startswith("jamming_mu"):
+            return self.entry(stage.replace("jamming_mu", "forces_mu"), dim)
+        return e
 
     def seconds(self, stage, dim, N, phi, n_units):
         """Predicted seconds of one job on one core (None: not measured)."""

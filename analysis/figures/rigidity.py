@@ -98,7 +98,7 @@ def _convention_panels(plt, axes, by_phi, showcase):
     stress, all) against Z in each convention for the showcase density (left), and each
     convention's Z at P = 1/2 against phi (right), with the paper's 2.89 and 3.0."""
     from analysis.figures.common import Z_LABELS
-    from analysis.observables.claims import PAPER
+    from analysis.observables.paper_values import PAPER
 
     ax_p, ax_c = axes
     rows, phis = [], sorted(by_phi)
@@ -191,7 +191,7 @@ def finite_size_figure(percolation, thresholds, phi, png, table):
     (left, middle) and the thresholds in Z against N at every density (right; the
     paper's 2.89 and 3.0 dotted).  ``percolation``: {N: {phi: (P vs strain, P vs Z, n)}};
     ``thresholds``: [SizeThreshold] (`finite_size.size_thresholds`)."""
-    from analysis.observables.claims import PAPER
+    from analysis.observables.paper_values import PAPER
     from analysis.observables.finite_size import KINDS, ROW_HEADER
 
     plt = pyplot()

@@ -58,4 +58,9 @@ class NetworkForces(FrameAnalysis):
         return index, frame.strain, frame.contacts, ff
 
     def write(self, output, items):
-        return write_forces(output, self.dim, items, {"network": str(self.network), **self.options})
+        return write_forces(output, self.dim, items,
+                            {"network": str(self.network), **self.options, "tol": self.tol, **self.file_attrs()})
+
+    def file_attrs(self):
+        """More root attributes of the force file (a subclass's)."""
+        return {}

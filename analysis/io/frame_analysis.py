@@ -70,6 +70,7 @@ class FrameAnalysis:
         check_inputs(network, *inputs)
         self.network, self.inputs = network, [network, *inputs]
         self.dim, self.attrs, strains = read_strains(network)
+        self.strains = strains
         indices = select_frames(frames, len(strains), network)
         if strain_min is not None:
             indices = [k for k in indices if strains[k] >= strain_min]

@@ -18,10 +18,9 @@ import numpy as np
 from analysis.io.backbone_file import read_backbone
 from analysis.io.rigidity_file import read_rigidity
 from analysis.io.table import table_of
-from analysis.observables.force_series import force_series
+from analysis.observables.force_series import bcm_jamming, force_series
 from analysis.observables.grouping import group_by_density, split_runs
 from analysis.observables.jamming import (
-    jamming_transition,
     percolation_transition,
     summarize_transitions,
 )
@@ -96,14 +95,17 @@ def agreement_with_forces(backbone, forces):
     return compared, agree
 
 
-def backbone_study(phis, mus, backbones, forces, rigidity=()):
+def backbone_study(phis, mus, backbones, forces, rigidity=(), jamming=()):
     """The backbone figure's numbers over the runs (densities ``phis``), per mu: ``backbones``
-    and ``forces`` hold, for each mu in turn, one file per run; ``rigidity`` (2D) one per run.
+    and ``forces`` hold, for each mu in turn, one file per run; ``rigidity`` (2D) one per run;
+    ``jamming`` the bisection file beside each force file (empty: the jamming strain on
+    the force files' grid).
 
     Returns (series {mu: [backbone series]}, overlaps {mu: [overlap series]} (2D),
     thresholds {label: {phi: TransitionSummary}} of backbone percolation and BCM jamming,
     agreement {(label, phi): (frames compared, frames that agree)})."""
     series, overlaps, thresholds, agreement = {}, {}, {}, {}
+    refined = split_runs(list(jamming) or [None] * len(forces), mus)
     backbones, forces = split_runs(backbones, mus), split_runs(forces, mus)
     for mu in mus:
         runs = backbones[mu]
@@ -113,7 +115,7 @@ def backbone_study(phis, mus, backbones, forces, rigidity=()):
         thresholds[label] = {phi: summarize_transitions(ts) for phi, ts in group_by_density(
             phis, [percolation_transition(s["strain"], s["percolates_all"]) for s in series[mu]]).items()}
         thresholds[f"BCM jamming, mu = {mu}"] = {phi: summarize_transitions(ts) for phi, ts in group_by_density(
-            phis, [jamming_transition(f["strain"], f["mean_force"]) for f in fs]).items()}
+            phis, [bcm_jamming(p, r) for p, r in zip(forces[mu], refined[mu])]).items()}
         for phi, pairs in group_by_density(phis, [agreement_with_forces(b, f)
                                                   for b, f in zip(series[mu], fs)]).items():
             agreement[(label, phi)] = tuple(sum(x) for x in zip(*pairs))

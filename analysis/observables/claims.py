@@ -1,245 +1,63 @@
-"""The paper's quantitative claims against our runs: each claim's value in the paper, ours
-with its error and the number of configurations behind it, and a verdict by fixed rules.
+"""The paper's quantitative claims against our runs, claim family by claim family: each
+claim's value in the paper (``paper_values``), ours with its error and the number of
+configurations behind it, and a verdict by the fixed rules of ``verdicts``.
 
-The rules (docs/claims.md, written before any number was in) in one place here:
+Rules of the families themselves (docs/claims.md):
 
-* ``value_verdict``: a measured value agrees with the paper's when they differ by at most
-  two standard errors plus the measurement's resolution (the grid step of the strain or
-  density it was read on); it differs otherwise; it is *not decidable at this size* when
-  it rests on fewer than ``N_MIN`` configurations or was found in fewer than half of them
-  (a mean over the runs that happened to jam would be biased).
-* ``order_verdict``: "A precedes B" agrees when B - A exceeds two standard errors plus the
-  resolution, differs when A - B does, and is not decidable in between.
-* ``limit_verdict``: the lower density limit is bracketed by the densities of the scene's
+* ``limit_claim``: the lower density limit is bracketed by the densities of the scene's
   grid: the lowest density from which on at least half of the runs jam at every higher
   density, and the density below it, which must be steady (Z no longer rising) to count
   as not jamming; the paper's limit agrees when it lies in that bracket.
-* ``steady_state``: the last third of the strain is steady unless Z still drifts across
+* ``steady_state``: the last third of the strain is steady unless Z still rises across
   it: the mean over seeds of each seed's drift (a straight-line fit) exceeds both two of
   its standard errors and two standard errors of Z there.
 
-Nothing here is tuned to the paper: the paper's numbers enter only as the values the
-verdicts compare with (``PAPER``).
+``Run`` is one configuration (its series, its force series per mu, the bisection frames
+of its jamming strain); ``all_claims`` makes every row.  Nothing here is tuned to the
+paper: the paper's numbers enter only as the values the verdicts compare with.
 """
 
 import math
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from analysis.io.table import read_table
 from analysis.observables.contacts import Z_CONVENTIONS
 from analysis.observables.ensemble_stats import null_space_zero
 from analysis.observables.jamming import (
     isostatic_transition,
     jamming_transition,
 )
+from analysis.observables.paper_values import PAPER, in_claim_range
 from analysis.observables.stability import marginal_strain
+from analysis.observables.verdicts import (
+    AGREES,
+    DIFFERS,
+    EXPLORATION,
+    N_MIN,
+    SIGMAS,
+    UNDECIDED,
+    Claim,
+    Estimate,
+    decidable,
+    difference,
+    make_claim,
+    order_verdict,
+    value_verdict,
+)
 from analysis.rigidity.percolation_stats import first_crossing
 from analysis.io.statuses import SOLVED
 
-AGREES, DIFFERS, UNDECIDED = "agrees", "differs", "not decidable at this size"
-EXPLORATION = "exploration (no verdict)"   # a measurement beside a claim, not a claim of the paper
-N_MIN = 3            # configurations below which no verdict is given
-SIGMAS = 2.0         # a difference counts beyond two standard errors
 STEADY_FRACTION = 1.0 / 3.0
 SATURATION = 0.9     # stress anisotropy saturated: 90 % of its plateau (median of the last third)
-
-# The paper's numbers (main text, Methods and SI), with where they are stated.
-PAPER = {
-    "lower_limit_3d_inf": (0.55, "main text, Fig. 4(a), S3"),
-    "lower_limit_2d_inf": (0.79, "SI, caption of the percolation probability against Z: phi >= phi_RLP = 0.79"),
-    "lower_limit_2d_1": (0.81, "S10(a): phi = 0.81 at mu = 1"),
-    "gamma_J_061": (0.088, "S5, derived: Z = 4 = D + 1 at gamma = 0.088, phi = 0.61 (no gamma_J is stated)"),
-    "s5_points": ((0.055, 3.0), (0.088, 4.0), (0.101, 4.3), (0.175, 5.0)),  # (gamma, Z) at 0.61
-    "s5_steady_z": 5.175,
-    "fig5c_z": ((0.082, 2.928), "Fig. 5(c): Z = 2.928 at phi = 0.82, gamma = 0.082 (2D)"),
-    "alpha_random_baseline": (41.4, "Fig. 3(a): two random vectors in the first quadrant"),
-    "z_c_rigid": (2.89, "main text: system-size analysis, rigid percolation"),
-    "z_c_stressed": (3.0, "main text: system-size analysis, rigid + stress percolation"),
-    "mean_z_c_stressed_one": (2.858, "Methods: <Z_c> of rigid + stress percolation in one direction, phi = 0.8"),
-    "cluster_exponent": (-1.75, "Fig. 5(d): n(s) ~ s^-1.75 at phi = 0.8"),
-    "rigid_before_jamming": (None, "main text: rigidity percolation precedes shear jamming at any density (2D)"),
-    "stressed_one_after_rigid": (None, "SI, Fig. 8: rigid + stress percolation in one direction after rigid percolation"),
-    "buckling": ((1.0, 2.0), "SI, stability criteria: theta_b > 1 - 2 gamma_g"),
-    # Table 1 (SI): phi -> (gamma_g, theta, theta_b); None where the paper gives none
-    "table1": {0.55: (0.4212, None, None), 0.56: (0.4232, 0.404, None), 0.57: (0.4288, 0.925, 0.366),
-               0.58: (0.4341, 1.199, 0.435), 0.59: (0.443, 1.3654, 0.571), 0.61: (0.4574, 1.7242, 0.773),
-               0.627: (0.46335, 1.9782, 1.164)},
-}
-
-# Where each number stands in the paper's text, verbatim (LaTeX as printed; whitespace
-# aside): tests/observables/test_claims.py finds each quote in the paper and each of its
-# key's numbers in its quote, so a number cannot drift from its source.
-QUOTES = {
-    "lower_limit_3d_inf": "above the density $\\phi=0.55$ which thus marks the lower density limi",
-    "lower_limit_2d_inf": "intermediate phase for all densities $\\phi \\geq \\phi_{RLP}=0.79$",
-    "lower_limit_2d_1": "which indicates that $\\phi=0.81$ is the lower density limit",
-    "gamma_J_061": "{\\bf(b)} $Z = [4 - 4.3]$ and $\\gamma = [0.088 - 0.101]$",
-    "s5_points": "{\\bf(a)} $Z = [3 - 4]$ and $\\gamma = [0.055 - 0.088]$, {\\bf(b)} $Z = [4 - 4.3]$ and "
-                 "$\\gamma = [0.088 - 0.101]$, {\\bf(c)} $Z = [4.3 - 5]$ and $\\gamma = [0.101 - 0.175]$",
-    "s5_steady_z": "{\\bf(d)} $Z = [5 - 5.175 (SS)]$",
-    "fig5c_z": "at $\\phi=0.82,\\gamma = 0.082, Z = 2.928$",
-    "alpha_random_baseline": "$\\alpha_{mean} = 41.4^{\\textdegree}$",
-    "z_c_rigid": "$Z \\approx 2.89$ for rigid",
-    "z_c_stressed": "$Z \\approx 3.0$ for rigid+stress percolatio",
-    "mean_z_c_stressed_one": "$ \\langle Z_c \\rangle = 2.858$",
-    "cluster_exponent": "represents a slope of $-1.75$, shown for reference",
-    "rigid_before_jamming": "rigidity percolation precedes shear jamming in strain at any given density",
-    "stressed_one_after_rigid": "the rigid+stress percolation along one direction occurs after the rigid percolation",
-    "buckling": "$\\theta_b > 1 - 2 \\gamma_g$",
-}
-
-# The densities a claim is stated for: the paper's claims about shear jamming hold above
-# its lower density limit (3D: "above the density phi = 0.55"; 2D: phi >= phi_RLP = 0.79 at
-# mu = inf, phi >= 0.81 at mu = 1).  A row at a density outside is no test of the claim.
-def in_claim_range(dim, mu, phi):
-    if dim == 3:
-        return phi > PAPER["lower_limit_3d_inf"][0] + 1e-9
-    limit = PAPER["lower_limit_2d_inf" if mu == "inf" else "lower_limit_2d_1"][0]
-    return phi >= limit - 1e-9
-
-
-@dataclass(frozen=True)
-class Estimate:
-    """A measured value, its standard error (NaN: none), the configurations behind it and
-    how many of those found it at all."""
-
-    value: float
-    error: float
-    n: int
-    n_runs: int = -1          # -1: same as n
-
-    @classmethod
-    def of(cls, samples, n_runs=None):
-        v = np.asarray([x for x in samples if x is not None and np.isfinite(x)], float)
-        n_runs = len(samples) if n_runs is None else n_runs
-        if v.size == 0:
-            return cls(float("nan"), float("nan"), 0, n_runs)
-        err = float(v.std(ddof=1) / math.sqrt(v.size)) if v.size > 1 else float("nan")
-        return cls(float(v.mean()), err, int(v.size), n_runs)
-
-    @property
-    def found_fraction(self):
-        runs = self.n if self.n_runs < 0 else self.n_runs
-        return self.n / runs if runs else 0.0
-
-    def text(self, digits=3):
-        if not np.isfinite(self.value):
-            return f"none (0 of {max(self.n_runs, 0)})"
-        runs = "" if self.n_runs in (-1, self.n) else f" of {self.n_runs}"
-        err = f" +- {self.error:.{digits}g}" if np.isfinite(self.error) else ""
-        return f"{self.value:.{digits}g}{err} (n = {self.n}{runs})"
-
-
-def _difference(a, b):
-    """b - a for two independent estimates."""
-    err = math.sqrt(np.nan_to_num(a.error) ** 2 + np.nan_to_num(b.error) ** 2)
-    n = min(a.n, b.n)
-    # found in as large a share of its runs as the rarer of the two: a pooled threshold
-    # over 30 configurations and a jamming strain of 10 force-balance runs found in all 10
-    # are both found everywhere
-    found = min(a.found_fraction, b.found_fraction)
-    return Estimate(b.value - a.value, err, n, int(round(n / found)) if found > 0 else max(a.n_runs, b.n_runs, n))
-
-
-def _decidable(est, n_min):
-    return np.isfinite(est.value) and est.n >= n_min and est.found_fraction >= 0.5
-
-
-def value_verdict(est, paper, resolution=0.0, n_min=N_MIN):
-    if not _decidable(est, n_min):
-        return UNDECIDED
-    err = est.error if np.isfinite(est.error) else 0.0
-    return AGREES if abs(est.value - paper) <= SIGMAS * err + resolution else DIFFERS
-
-
-def order_verdict(difference, resolution=0.0, n_min=N_MIN, predicted_gap=None):
-    """Verdict on "A precedes B" from the estimate of B - A. Within the error the order is
-    undecided, unless the paper predicts a gap of a size (``predicted_gap`` > 0) that the
-    error excludes: a gap predicted and absent differs."""
-    if not _decidable(difference, n_min):
-        return UNDECIDED
-    margin = SIGMAS * np.nan_to_num(difference.error) + resolution
-    if difference.value > margin:
-        return AGREES
-    if difference.value < -margin:
-        return DIFFERS
-    if predicted_gap is not None and difference.value + margin < predicted_gap:
-        return DIFFERS
-    return UNDECIDED
-
-
-@dataclass(frozen=True)
-class Claim:
-    key: str          # claim family (one per paper statement)
-    source: str       # where the paper says it
-    statement: str    # what is compared, at which system
-    paper: str
-    ours: str
-    verdict: str
-    rule: str
-    note: str = ""
-    value: float = float("nan")
-    error: float = float("nan")
-    n: int = 0
-    n_runs: int = -1
-    paper_value: float = float("nan")     # value rows: what the verdict compared with
-    resolution: float = 0.0               # value and order rows: the r of the rule
-
-    @property
-    def claim(self):
-        """The distinct claim of the paper this row measures (``distinct_claim``)."""
-        return distinct_claim(self.source, self.statement)[1]
-
-
-_SIZE = re.compile(r" N = \d+")
-_DENSITY = re.compile(r"(,| at)? phi = [0-9.]+")
-
-
-def distinct_claim(source, statement):
-    """The distinct claim of the paper a row measures: its source and statement with the
-    system size and the density taken out ("Z_all at the BCM jamming strain, 3D, mu = inf"):
-    the sizes and densities of a scene are measurements of one claim."""
-    return source, _DENSITY.sub("", _SIZE.sub("", statement))
-
-
-NO_ROW = "(no row)"       # a claim a table has no row for
-
-
-def claim_verdict(verdicts):
-    """A distinct claim's verdict over its rows: differs when any row differs (a claim
-    made for every density fails where one fails), agrees when one agrees and none
-    differs, not decidable otherwise."""
-    verdicts = list(verdicts)
-    if not verdicts:
-        return NO_ROW
-    if DIFFERS in verdicts:
-        return DIFFERS
-    return AGREES if AGREES in verdicts else UNDECIDED
-
-
-def by_distinct_claim(claims):
-    """{(source, claim): [its rows]} in the table's order, exploration rows left out."""
-    out = {}
-    for c in claims:
-        if c.verdict != EXPLORATION:
-            out.setdefault(distinct_claim(c.source, c.statement), []).append(c)
-    return out
-
-
-def _claim(key, source, statement, paper, est, verdict, rule, note="", resolution=0.0):
-    number = float(paper) if isinstance(paper, (int, float)) else float("nan")
-    return Claim(key, source, statement, f"{paper}", est.text(), verdict, rule, note,
-                 est.value, est.error, est.n, est.n_runs, number, float(resolution))
-
 
 # ----------------------------------------------------------------------------- runs
 
 @dataclass
 class Run:
-    """One configuration: its strain series and its force series per mu (text: inf, 1)."""
+    """One configuration: its strain series, its force series per mu (text: inf, 1) and,
+    where the jamming strain was bisected (``python -m analysis jamming``), the series of
+    the bisection's frames per mu."""
 
     dim: int
     N: int
@@ -247,6 +65,7 @@ class Run:
     seed: int
     series: object                  # Table of series.csv
     forces: dict = field(default_factory=dict)   # mu text -> force_series Table
+    jamming: dict = field(default_factory=dict)  # mu text -> force_series Table of the bisection frames
 
 
 def _value_at(strain, values, at):
@@ -300,15 +119,37 @@ def steady_state(runs, column="z_all", fraction=STEADY_FRACTION):
 def jamming_strains(runs, mu):
     """(Estimate of gamma_J over the runs, Estimate of Z_all at gamma_J, fraction of the
     runs jammed at all, gamma_J per run)."""
-    per_run = [jamming_transition(r.forces[mu]["strain"], r.forces[mu]["mean_force"]) for r in runs]
+    per_run = [jamming_transition(r.forces[mu]["strain"], r.forces[mu]["mean_force"],
+                                  refinement=(r.jamming[mu]["strain"], r.jamming[mu]["mean_force"])
+                                  if mu in r.jamming else None) for r in runs]
     zs = [_value_at(r.series["strain"], r.series["z_all"], t.strain) for r, t in zip(runs, per_run)]
     jammed = sum(t.kind in ("found", "from-start") for t in per_run)
     strains = [t.strain for t in per_run]
     return Estimate.of(strains), Estimate.of(zs), jammed / len(runs), strains
 
 
+def _force_column(run, mu, column):
+    """(strain, column) of a run's force frames at mu, the bisection's among them."""
+    f, b = run.forces[mu], run.jamming.get(mu)
+    strain = np.asarray(f["strain"], float)
+    values = np.asarray(f[column], float)
+    if b is not None and len(b["strain"]):
+        strain = np.concatenate([strain, np.asarray(b["strain"], float)])
+        values = np.concatenate([values, np.asarray(b[column], float)])
+        order = np.argsort(strain, kind="stable")
+        strain, values = strain[order], values[order]
+    return strain, values
+
+
+def _step_name(runs, mu):
+    return "one AQS step: gamma_J bisected" if all(mu in r.jamming for r in runs) else "one BCM step"
+
+
 def _force_step(runs, mu):
-    s = np.asarray(runs[0].forces[mu]["strain"], float)
+    """The resolution of gamma_J: the strain between force frames, or between AQS
+    frames where every run's jamming strain was bisected."""
+    bisected = all(mu in r.jamming for r in runs)
+    s = np.asarray(runs[0].series["strain"] if bisected else runs[0].forces[mu]["strain"], float)
     return float(np.median(np.diff(s))) if s.size > 1 else 0.0
 
 
@@ -328,7 +169,7 @@ def jamming_claims(runs, dim, N, mus):
                 continue
             gj, zj, frac, per_run = jamming_strains(rs, mu)
             if mu != "inf":      # the paper's Z at finite mu: contacts that carry force (Fig. 2)
-                zj = Estimate.of([_value_at(r.forces[mu]["strain"], r.forces[mu]["z_load_bearing"], g)
+                zj = Estimate.of([_value_at(*_force_column(r, mu, "z_load_bearing"), g)
                                   for r, g in zip(rs, per_run)], len(rs))
             jammed[phi] = frac
             steady[phi] = steady_state(rs).steady
@@ -339,16 +180,16 @@ def jamming_claims(runs, dim, N, mus):
                               for r, g in zip(rs, per_run)]).value
             z_name = "Z_all" if mu == "inf" else "Z of force-carrying contacts"
             if in_claim_range(dim, mu, phi):
-                out.append(_claim("z_at_jamming", "Fig. 1(d), 5(a), S10(a)",
+                out.append(make_claim("z_at_jamming", "Fig. 1(d), 5(a), S10(a)",
                                   f"{z_name} at the BCM jamming strain, {sys}, mu = {mu}, phi = {phi:g}",
                                   dim + 1, zj, value_verdict(zj, dim + 1, np.nan_to_num(abs(dz))),
-                                  "value", f"gamma_J = {gj.text()}; resolution: Z_all change over one BCM step",
+                                  "value", f"gamma_J = {gj.text()}; resolution: Z_all change over {_step_name(rs, mu)}",
                                   np.nan_to_num(abs(dz))))
             if dim == 3 and mu == "inf" and abs(phi - 0.61) < 1e-9:
                 p, src = PAPER["gamma_J_061"]
-                out.append(_claim("gamma_J", src, f"BCM jamming strain, {sys}, mu = inf, phi = 0.61",
+                out.append(make_claim("gamma_J", src, f"BCM jamming strain, {sys}, mu = inf, phi = 0.61",
                                   p, gj, value_verdict(gj, p, step), "value",
-                                  f"resolution {step:g} (the BCM frame spacing)", step))
+                                  f"resolution {step:g} ({_step_name(rs, mu)})", step))
         key = f"lower_limit_{dim}d_{mu}"
         if key in PAPER and jammed:
             p, src = PAPER[key]
@@ -394,10 +235,10 @@ def z_curve_claims(runs, dim, N, phi):
     for gamma, z in PAPER["s5_points"]:
         est = Estimate.of([_value_at(r.series["strain"], r.series["z_all"], gamma) for r in rs])
         other = Estimate.of([_value_at(r.series["strain"], r.series["z"], gamma) for r in rs])
-        out.append(_claim("z_curve", "S5", f"Z_all at strain {gamma:g}, {sys}", z, est,
+        out.append(make_claim("z_curve", "S5", f"Z_all at strain {gamma:g}, {sys}", z, est,
                           value_verdict(est, z), "value", f"(D+1)-core Z there: {other.text()}"))
     ss = steady_state(rs)
-    out.append(_claim("z_curve", "S5", f"steady-state Z_all (last third of the strain), {sys}",
+    out.append(make_claim("z_curve", "S5", f"steady-state Z_all (last third of the strain), {sys}",
                       PAPER["s5_steady_z"], ss.z,
                       value_verdict(ss.z, PAPER["s5_steady_z"]) if ss.steady else UNDECIDED, "value",
                       f"drift over the last third {ss.drift:+.3f}" + ("" if ss.steady else ": not steady")))
@@ -413,7 +254,7 @@ def fig5c_claim(runs, N, phi=0.82):
     (gamma, z), src = PAPER["fig5c_z"]
     est = Estimate.of([_value_at(r.series["strain"], r.series["z_all"], gamma) for r in rs])
     core2 = Estimate.of([_value_at(r.series["strain"], r.series["z_core2"], gamma) for r in rs])
-    return [_claim("fig5c_z", src, f"Z_all at strain {gamma:g}, 2D N = {N}, phi = {phi:g}", z, est,
+    return [make_claim("fig5c_z", src, f"Z_all at strain {gamma:g}, 2D N = {N}, phi = {phi:g}", z, est,
                    value_verdict(est, z), "value", f"2-core Z there: {core2.text()}")]
 
 
@@ -431,13 +272,13 @@ def steady_z_claims(runs, dim, N, paper_phi):
     fit = null_space_zero(x, [s.z.value - (dim + 1) for s in steady.values()])
     est = Estimate(fit.zero, fit.zero_error, fit.n_points)
     not_steady = sorted(set(states) - set(steady))
-    out = [_claim("steady_z", "S3", f"phi where the steady Z_all reaches D + 1 (line fit), {sys}",
+    out = [make_claim("steady_z", "S3", f"phi where the steady Z_all reaches D + 1 (line fit), {sys}",
                   paper_phi, est, value_verdict(est, paper_phi, n_min=N_MIN), "value",
                   f"fit over phi {x.min():g}-{x.max():g}" +
                   (f"; not steady (left out): {', '.join(f'{p:g}' for p in not_steady)}" if not_steady else ""))]
     lowest = min(groups)
     s = states[lowest]
-    out.append(_claim("steady_z", "S3", f"steady Z_all at phi = {lowest:g}, {sys}", dim + 1, s.z,
+    out.append(make_claim("steady_z", "S3", f"steady Z_all at phi = {lowest:g}, {sys}", dim + 1, s.z,
                       value_verdict(s.z, dim + 1) if s.steady else UNDECIDED, "value",
                       f"drift {s.drift:+.3f}" + ("" if s.steady else ": not steady")))
     return out
@@ -457,7 +298,7 @@ def ensemble_claims(table, dim, paper_phi):
     # so no configuration tests it
     jammed = np.isfinite(float(low["alpha_random_baseline"]))
     est = Estimate(float(low["alpha_mean"]), float(low["alpha_std"]) / math.sqrt(max(n, 1)), n if jammed else 0, n)
-    out.append(_claim("alpha_mean", "Fig. 3(a)", f"alpha_mean (deg) at the lowest phi = {float(low['phi']):g}, {dim}D",
+    out.append(make_claim("alpha_mean", "Fig. 3(a)", f"alpha_mean (deg) at the lowest phi = {float(low['phi']):g}, {dim}D",
                       0.0, est, value_verdict(est, 0.0), "value",
                       "n: steady-state frames (configurations) pooled over seeds" if jammed else
                       "no frame jammed: alpha = 0 because F = 0 is the only balance, which does not "
@@ -469,14 +310,14 @@ def ensemble_claims(table, dim, paper_phi):
         est = Estimate(float(r["alpha_mean"]), float(r["alpha_std"]) / math.sqrt(max(n, 1)), n)
         base, src = PAPER["alpha_random_baseline"]
         diff = Estimate(base - est.value, est.error, n)
-        out.append(_claim("alpha_mean", src, f"alpha_mean (deg) at phi = 0.627 below the random baseline, {dim}D",
+        out.append(make_claim("alpha_mean", src, f"alpha_mean (deg) at phi = 0.627 below the random baseline, {dim}D",
                           f"below {base}", est, order_verdict(diff), "order",
                           f"our baseline for these networks: {float(r['alpha_random_baseline']):.3g}"))
     if dim == 3:
         zero, err = float(low["d_ns_zero_phi"]), float(low["d_ns_zero_phi_error"])
         n = sum(int(float(r["n_null_space"])) for r in rows)
         est = Estimate(zero, err, n)
-        out.append(_claim("d_ns", "S3", "phi where the line fit of D_ns/6N vanishes, 3D", paper_phi, est,
+        out.append(make_claim("d_ns", "S3", "phi where the line fit of D_ns/6N vanishes, 3D", paper_phi, est,
                           value_verdict(est, paper_phi), "value", "n: frames with D_ns, all densities"))
     return out
 
@@ -497,7 +338,7 @@ def table1_claims(table, n_configurations):
         (a, b), src = PAPER["buckling"]
         if np.isfinite(g.value) and np.isfinite(tb.value) and in_claim_range(3, "inf", phi):
             margin = Estimate(tb.value - (a - b * g.value), math.sqrt(tb.error ** 2 + (b * g.error) ** 2), n)
-            buckling.append(_claim("buckling", src, f"theta_b - (1 - 2 gamma_g) > 0 (stable to buckling) at "
+            buckling.append(make_claim("buckling", src, f"theta_b - (1 - 2 gamma_g) > 0 (stable to buckling) at "
                                    f"phi = {phi:g}, 3D", "> 0", margin, order_verdict(margin), "order",
                                    f"theta_b {tb.text()}, gamma_g {g.text()}"))
         paper = PAPER["table1"].get(phi)
@@ -505,19 +346,19 @@ def table1_claims(table, n_configurations):
             continue
         for k, p in zip(("gamma_g", "theta", "theta_b"), paper):
             if p is not None:
-                out.append(_claim("table1", "Table 1", f"{k} at phi = {phi:g}, 3D", p, values[k],
+                out.append(make_claim("table1", "Table 1", f"{k} at phi = {phi:g}, 3D", p, values[k],
                                   value_verdict(values[k], p), "value",
                                   "error: the maximum-likelihood fit's; n: steady-state configurations"))
     for phi, m in sorted(margins.items()):
         if not in_claim_range(3, "inf", phi):
             continue
-        out.append(_claim("stability", "Fig. 4(d), Table 1",
+        out.append(make_claim("stability", "Fig. 4(d), Table 1",
                           f"theta - (1/gamma_g - 2) > 0 (stable to extended modes) at phi = {phi:g}, 3D",
                           "> 0 above 0.55", m, order_verdict(m), "order"))
     if len(margins) >= 2:
         fit = null_space_zero(list(margins), [m.value for m in margins.values()])
         est = Estimate(fit.zero, fit.zero_error, fit.n_points)
-        out.append(_claim("stability", "Fig. 4(d)", "phi where the stability margin vanishes (line fit), 3D",
+        out.append(make_claim("stability", "Fig. 4(d)", "phi where the stability margin vanishes (line fit), 3D",
                           PAPER["lower_limit_3d_inf"][0], est,
                           value_verdict(est, PAPER["lower_limit_3d_inf"][0]), "value"))
     return out + buckling
@@ -544,7 +385,7 @@ def marginal_claims(windows, z_windows, runs, N):
         gj = jamming_strains(rs, "inf")[0]
         width = float(np.median([float(r["strain_hi"]) - float(r["strain_lo"]) for r in rows]))
         d = Estimate(g - gj.value, gj.error, gj.n if np.isfinite(g) else 0, gj.n_runs)
-        out.append(_claim("marginal_strain", "Fig. 4(b)",
+        out.append(make_claim("marginal_strain", "Fig. 4(b)",
                           f"marginal strain minus BCM jamming strain, 3D N = {N}, phi = {phi:g}", 0.0, d,
                           value_verdict(d, 0.0, width), "value",
                           f"marginal strain {g:.3g} (lower end of its strain window), gamma_J {gj.text()}; "
@@ -562,7 +403,7 @@ def marginal_claims(windows, z_windows, runs, N):
         stable_expected = lo >= 4.0 - 1e-9
         verdict = order_verdict(est if stable_expected else Estimate(-est.value, est.error, est.n, est.n_runs))
         window = f"[{lo:g}, {hi:g})" if np.isfinite(hi) else f"[{lo:g}, SS]"
-        out.append(_claim("z_windows", "Fig. 4(e), 4(f), S5",
+        out.append(make_claim("z_windows", "Fig. 4(e), 4(f), S5",
                           f"theta - (1/gamma_g - 2) in the Z_all window {window}, 3D N = {N}, "
                           f"phi = {float(r['phi']):g}", "> 0" if stable_expected else "< 0 (before jamming)",
                           est, verdict, "order",
@@ -600,7 +441,7 @@ def anisotropy_claims(runs, dim, N):
             iso = isostatic_transition(r.series["strain"], r.series["z_all"], dim)
             diffs.append(sat - iso.strain if iso.kind == "found" else float("nan"))
         est = Estimate.of(diffs)
-        out.append(_claim("anisotropy", "Fig. 3(b)" if dim == 3 else "S14",
+        out.append(make_claim("anisotropy", "Fig. 3(b)" if dim == 3 else "S14",
                           f"strain of stress-anisotropy saturation minus strain of Z_all = D + 1, "
                           f"{dim}D N = {N}, phi = {phi:g}", 0.0, est,
                           value_verdict(est, 0.0, _force_step(rs, "inf")), "value",
@@ -621,11 +462,11 @@ def stress_correlation_claims(table, paper_phi=0.61):
     for (phi, plane), values in sorted(by.items()):
         est = Estimate.of(values)          # over the configurations
         if plane == "xz" and in_claim_range(3, "inf", phi):
-            out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in xz > 0, 3D, phi = {phi:g}",
+            out.append(make_claim("stress_correlation", "S8", f"far-field stress correlation in xz > 0, 3D, phi = {phi:g}",
                               "> 0 above 0.55", est, order_verdict(est), "order",
                               "each configuration's mean over the outer third of the distances"))
         elif abs(phi - paper_phi) < 1e-9:
-            out.append(_claim("stress_correlation", "S8", f"far-field stress correlation in {plane} = 0, 3D, phi = {phi:g}",
+            out.append(make_claim("stress_correlation", "S8", f"far-field stress correlation in {plane} = 0, 3D, phi = {phi:g}",
                               0.0, est, value_verdict(est, 0.0), "value",
                               "each configuration's mean over the outer third of the distances"))
     return out
@@ -663,24 +504,24 @@ def percolation_claims(percolation, runs, N, rigidity_step):
         iso = Estimate.of([isostatic_transition(r.series["strain"], r.series["z_all"], 2).strain for r in rs],
                           len(rs))
         sys = f"2D N = {N}, phi = {phi:g}"
-        out.append(_claim("rigid_before_z3", "Fig. 5(a)", f"rigid percolation strain before the Z_all = 3 strain, {sys}",
-                          "before", g_rigid, order_verdict(_difference(g_rigid, iso), rigidity_step), "order",
+        out.append(make_claim("rigid_before_z3", "Fig. 5(a)", f"rigid percolation strain before the Z_all = 3 strain, {sys}",
+                          "before", g_rigid, order_verdict(difference(g_rigid, iso), rigidity_step), "order",
                           f"Z_all = 3 at strain {iso.text()}", rigidity_step))
         if "percolates_stressed_one" in by_strain.columns:
             g_one = pooled_threshold(by_strain["strain"], by_strain["percolates_stressed_one"], n)
-            out.append(_claim("stressed_one_after_rigid", PAPER["stressed_one_after_rigid"][1],
+            out.append(make_claim("stressed_one_after_rigid", PAPER["stressed_one_after_rigid"][1],
                               f"rigid percolation strain before rigid + stress percolation in one direction, {sys}",
-                              "before", g_rigid, order_verdict(_difference(g_rigid, g_one), rigidity_step), "order",
+                              "before", g_rigid, order_verdict(difference(g_rigid, g_one), rigidity_step), "order",
                               f"rigid + stress, one direction: {g_one.text()}", rigidity_step))
         bcm = [r for r in rs if "inf" in r.forces]
         if bcm:
             gj, _, jam_fraction, _ = jamming_strains(bcm, "inf")
             step = max(rigidity_step, _force_step(bcm, "inf"))
-            out.append(_claim("rigid_before_jamming", PAPER["rigid_before_jamming"][1],
+            out.append(make_claim("rigid_before_jamming", PAPER["rigid_before_jamming"][1],
                               f"rigid percolation strain before the BCM jamming strain, {sys}", "before", g_rigid,
-                              order_verdict(_difference(g_rigid, gj), step), "order",
+                              order_verdict(difference(g_rigid, gj), step), "order",
                               f"gamma_J {gj.text()}; resolution: the coarser of the two strain grids", step))
-            d = _difference(gj, g_stress)
+            d = difference(gj, g_stress)
             verdict = value_verdict(d, 0.0, _force_step(bcm, "inf"))
             note = f"rigid + stress {g_stress.text()}, gamma_J {gj.text()}"
             # the paper has them together: one without the other (in half the runs) differs
@@ -689,24 +530,24 @@ def percolation_claims(percolation, runs, N, rigidity_step):
                 verdict = DIFFERS
                 note += (f"; rigid + stress percolates, BCM jams in {jam_fraction:.0%} of the runs" if percolates
                          else f"; BCM jams in {jam_fraction:.0%} of the runs, rigid + stress does not percolate")
-            out.append(_claim("stress_at_jamming", "Fig. 5(a)",
+            out.append(make_claim("stress_at_jamming", "Fig. 5(a)",
                               f"rigid + stress percolation strain minus BCM jamming strain, {sys}", 0.0, d,
                               verdict, "value", note, _force_step(bcm, "inf")))
         gap = PAPER["z_c_stressed"][0] - PAPER["z_c_rigid"][0]
-        out.append(_claim("intermediate_phase", "Fig. 5(b)", f"Z_c(rigid) < Z_c(rigid + stress), {sys}",
-                          f"{PAPER['z_c_rigid'][0]} < {PAPER['z_c_stressed'][0]}", _difference(z_rigid, z_stress),
-                          order_verdict(_difference(z_rigid, z_stress), predicted_gap=gap), "order",
+        out.append(make_claim("intermediate_phase", "Fig. 5(b)", f"Z_c(rigid) < Z_c(rigid + stress), {sys}",
+                          f"{PAPER['z_c_rigid'][0]} < {PAPER['z_c_stressed'][0]}", difference(z_rigid, z_stress),
+                          order_verdict(difference(z_rigid, z_stress), predicted_gap=gap), "order",
                           f"Z_c rigid {z_rigid.text()}, rigid + stress {z_stress.text()}; "
                           f"the paper's gap {gap:.2g}: absent beyond the error differs"))
         for key, est, strain in (("z_c_rigid", z_rigid, g_rigid), ("z_c_stressed", z_stress, g_stress)):
             p, src = PAPER[key]
-            out.append(_claim(key, src, f"percolation threshold Z_c ({key[4:]}), {sys}", p, est,
+            out.append(make_claim(key, src, f"percolation threshold Z_c ({key[4:]}), {sys}", p, est,
                               value_verdict(est, p), "value",
                               "the paper's value is from its system-size analysis (N up to 1e6); ours at this N"))
             # which Z convention would give the paper's number: each one at the pooled strain
             for c in Z_CONVENTIONS:
                 zc = Estimate.of([_value_at(r.series["strain"], r.series[c], strain.value) for r in rs])
-                out.append(_claim("z_convention", src, f"{c} at the {key[4:]} percolation strain, {sys}", p, zc,
+                out.append(make_claim("z_convention", src, f"{c} at the {key[4:]} percolation strain, {sys}", p, zc,
                                   EXPLORATION, "exploration",
                                   f"strain {strain.text()}; {Z_CONVENTIONS[c]}; as the value rule would judge it: "
                                   f"{value_verdict(zc, p)}"))
@@ -719,7 +560,7 @@ def mean_z_c_claim(critical, phi, N):
     zc = [np.nan if x is None else x for x in critical["per_configuration"]]
     est = Estimate.of(zc)
     p, src = PAPER["mean_z_c_stressed_one"]
-    return _claim("mean_z_c", src, f"<Z_c> (rigid + stress, one direction), 2D N = {N}, phi = {phi:g}", p, est,
+    return make_claim("mean_z_c", src, f"<Z_c> (rigid + stress, one direction), 2D N = {N}, phi = {phi:g}", p, est,
                   value_verdict(est, p), "value", f"{critical['z_column']} at each configuration's first spanning frame")
 
 
@@ -738,7 +579,7 @@ def cluster_exponent_claims(sizes_dz, critical, phi, N):
         else:
             (a, _), cov = np.polyfit(np.log(s[ok]), np.log(n[ok]), 1, cov=True)
             est = Estimate(float(a), float(math.sqrt(cov[0, 0])), n_conf)
-        out.append(_claim("cluster_exponent", src,
+        out.append(make_claim("cluster_exponent", src,
                           f"n(s) exponent of rigid + stress clusters at dZ = {dz:g}, 2D N = {N}, phi = {phi:g}",
                           p, est, value_verdict(est, p), "value",
                           "each configuration's frame nearest Z_c - dZ; error: the line fit's"))
@@ -754,66 +595,14 @@ def dem_claims(table, dim):
     corr = [float(r["corr_normal"]) for r in table if r["bcm_status"] == SOLVED]
     est = Estimate.of(corr, len(table))
     worst = min(corr) if corr else float("nan")
-    verdict = (UNDECIDED if not _decidable(est, N_MIN) else
+    verdict = (UNDECIDED if not decidable(est, N_MIN) else
                AGREES if worst >= DEM_CORRELATION else DIFFERS)
     # S2 compares in 3D; the 2D row applies its statement beyond what the paper shows
     source = "S2" if dim == 3 else "S2's statement (shown there in 3D only)"
-    return [_claim("dem", source, f"correlation of BCM and DEM normal forces, {dim}D",
+    return [make_claim("dem", source, f"correlation of BCM and DEM normal forces, {dim}D",
                    f">= {DEM_CORRELATION} (\"agree very well\")", est, verdict, "threshold",
                    f"worst frame {worst:.3g}; median relative difference "
                    f"{np.nanmedian([float(r['median_rel_normal']) for r in table]) if table else float('nan'):.3g}")]
-
-
-COLUMNS = ("key", "source", "claim", "statement", "paper", "ours", "verdict", "rule", "note", "value", "error",
-           "n", "n_runs", "paper_value", "resolution")
-
-
-def as_rows(claims):
-    return [[getattr(c, k) for k in COLUMNS] for c in claims]
-
-
-def markdown(claims, title):
-    """The claims table as Markdown: the tally and table per distinct claim of the paper
-    (its verdict over its rows, ``claim_verdict``), then every row, then the exploration
-    rows, which carry no verdict."""
-    groups = by_distinct_claim(claims)
-    verdicts = {key: claim_verdict(c.verdict for c in rows) for key, rows in groups.items()}
-    rows = [c for c in claims if c.verdict != EXPLORATION]
-    explored = [c for c in claims if c.verdict == EXPLORATION]
-
-    def tally(values):
-        return ", ".join(f"{sum(v == k for v in values)} {k}" for k in (AGREES, DIFFERS, UNDECIDED))
-
-    lines = [f"# {title}", "",
-             f"{len(groups)} distinct claims of the paper: {tally(verdicts.values())}.",
-             f"They rest on {len(rows)} rows (sizes, densities, mu): {tally(c.verdict for c in rows)}; "
-             f"{len(explored)} exploration rows carry no verdict.",
-             "Rules: docs/claims.md (value: |ours - paper| <= 2 standard errors + resolution; "
-             "order: the difference beyond that; limit: the paper's limit within our density bracket; "
-             "a distinct claim differs where one of its rows differs).",
-             "", "## Per distinct claim", "",
-             "| source | claim | verdict | rows: agree / differ / not decidable |", "|---|---|---|---|"]
-    for (source, claim), members in groups.items():
-        counts = " / ".join(str(sum(c.verdict == v for c in members)) for v in (AGREES, DIFFERS, UNDECIDED))
-        lines.append(f"| {source} | {claim} | **{verdicts[(source, claim)]}** | {counts} |")
-    lines += ["", "## Every row", "",
-              "| source | claim | paper | ours | verdict | note |", "|---|---|---|---|---|---|"]
-    for c in rows:
-        lines.append(f"| {c.source} | {c.statement} | {c.paper} | {c.ours} | **{c.verdict}** | {c.note} |")
-    if explored:
-        lines += ["", "## Exploration (no verdict)", "",
-                  "| source | quantity | paper | ours | note |", "|---|---|---|---|---|"]
-        for c in explored:
-            lines.append(f"| {c.source} | {c.statement} | {c.paper} | {c.ours} | {c.note} |")
-    return "\n".join(lines) + "\n"
-
-
-def read_percolation(entries, paths):
-    """{N: {phi: (P vs strain, P vs Z, configurations)}} from {N: [(phi, configurations)]}
-    and the flat list of each entry's percolation_strain.csv and percolation_z.csv in turn."""
-    files = iter(paths)
-    return {int(N): {float(phi): (read_table(next(files)), read_table(next(files)), n) for phi, n in rows}
-            for N, rows in entries.items()}
 
 
 def all_claims(runs, mus, *, ensemble, table1, stress_correlation, dem, windows, z_windows,

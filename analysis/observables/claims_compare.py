@@ -20,7 +20,7 @@ from pathlib import Path
 from analysis.io.atomic import atomic_path
 from analysis.io.checks import OptionError
 from analysis.io.paths import check_inputs, check_outputs
-from analysis.observables.claims import AGREES, DIFFERS, NO_ROW, UNDECIDED, claim_verdict, distinct_claim
+from analysis.observables.verdicts import AGREES, DIFFERS, NO_ROW, UNDECIDED, claim_verdict, distinct_claim
 
 # the rows that read each Z convention at the percolation strains explore which convention
 # the paper's 2D numbers are in; the paper claims no value of them (issue 36)

@@ -19,7 +19,8 @@ from analysis.io.neighbours import pair_vectors
 from analysis.io.network import iter_network, read_strains
 from analysis.io.paths import check_inputs, check_outputs
 from analysis.io.table import table_of
-from analysis.observables.claims import Estimate, steady_state, steady_window
+from analysis.observables.claims import steady_state, steady_window
+from analysis.observables.verdicts import Estimate
 
 # 0 (overlapping pairs only), then 1, 2, 3, 5 x 10^k for k = -6 .. -3, and 1e-2
 SCAN_GAPS = (0.0,) + tuple(m * 10.0 ** k for k in range(-6, -2) for m in (1, 2, 3, 5)) + (1e-2,)

@@ -4,7 +4,8 @@ density, in strain and in Z, each with its binomial error (`pooled_threshold`)."
 
 from dataclasses import dataclass
 
-from analysis.observables.claims import Estimate, pooled_threshold
+from analysis.observables.claims import pooled_threshold
+from analysis.observables.verdicts import Estimate
 
 KINDS = (("rigid", "percolates_rigid_all"), ("rigid + stress", "percolates_stressed_all"))
 

@@ -11,7 +11,7 @@ import numpy as np
 from analysis.io.force_file import read_forces
 from analysis.io.table import read_table, table_of
 from analysis.observables.grouping import group_by_density, mean_by_density
-from analysis.observables.jamming import isostatic_transition, summarize_transitions
+from analysis.observables.jamming import isostatic_transition, jamming_transition, summarize_transitions
 from analysis.io.statuses import SOLVED, UNJAMMED
 
 FORCE_COLUMNS = ("strain", "network_frame", "solved", "mean_force", "shear_stress",
@@ -35,6 +35,15 @@ def force_series(path):
                 rows[name].append(np.nan)
         rows["alpha_mean"].append(float(f.attrs["alpha_mean"]))
     return table_of(rows)
+
+
+def bcm_jamming(forces_path, refinement_path=None):
+    """The BCM jamming Transition of one run: its force file's grid of frames, refined by
+    the bisection frames of ``python -m analysis jamming`` (``refinement_path``) if given."""
+    grid = force_series(forces_path)
+    refined = force_series(refinement_path) if refinement_path else None
+    return jamming_transition(grid["strain"], grid["mean_force"],
+                              refinement=(refined["strain"], refined["mean_force"]) if refined is not None else None)
 
 
 def anisotropy_by_density(phis, series, forces, dim):

@@ -1,7 +1,8 @@
 """Shear-jamming thresholds along the strain of one run.
 
 ``jamming_transition``: the strain of the discontinuous jump of the mean contact force
-<f_c> (the paper's jamming strain).  ``isostatic_transition``: the first strain where
+<f_c> (the paper's jamming strain), on a grid of frames and, given the frames that a
+bisection solved between two of them (``jamming_bracket``), to one AQS step.  ``isostatic_transition``: the first strain where
 Z reaches D + 1.  Each returns a ``Transition`` that says whether the threshold was
 found, or the run was above it from the first frame, or never reached it: a phase
 diagram must show those cases, not drop them.  ``quasistatic_transition``: the DEM shear
@@ -32,21 +33,59 @@ class Transition:
     kind: str         # "found" | "from-start" | "never"
 
 
-def jamming_transition(strain, mean_force, fraction=JUMP_FRACTION):
-    """First strain where <f_c> reaches ``fraction`` of its large-strain plateau (the
-    median over the last third of the frames), provided the plateau exceeds the first
-    frame's value JUMP_FACTOR times.  Unsolved frames (NaN) count as no force."""
+@dataclass(frozen=True)
+class JammingBracket:
+    """Where a force file's <f_c> crosses the jamming threshold: the grid frames
+    ``lo_frame`` (the last below the threshold before the first above) and ``hi_frame``
+    (the first at or above it), as network frame indices; ``threshold`` = fraction x the
+    large-strain plateau."""
+
+    threshold: float
+    lo_frame: int
+    hi_frame: int
+
+
+def _jump(strain, mean_force, fraction):
+    """(Transition on these frames, threshold, index of the first frame at or above it)."""
     strain = np.asarray(strain, float)
     f = np.nan_to_num(np.asarray(mean_force, float), nan=0.0)
     if f.size < 3:
-        return Transition(float("nan"), "never")
+        return Transition(float("nan"), "never"), float("nan"), -1
     plateau = float(np.median(f[-max(1, f.size // 3):]))
     if not plateau > 0:
-        return Transition(float("nan"), "never")
+        return Transition(float("nan"), "never"), float("nan"), -1
     if not plateau > JUMP_FACTOR * max(f[0], 1e-300):
-        return Transition(float("nan"), "from-start")
-    above = np.flatnonzero(f >= fraction * plateau)
-    return Transition(float(strain[above[0]]), "found")
+        return Transition(float("nan"), "from-start"), float("nan"), -1
+    first = int(np.flatnonzero(f >= fraction * plateau)[0])
+    return Transition(float(strain[first]), "found"), fraction * plateau, first
+
+
+def jamming_transition(strain, mean_force, fraction=JUMP_FRACTION, refinement=None):
+    """First strain where <f_c> reaches ``fraction`` of its large-strain plateau (the
+    median over the last third of the frames), provided the plateau exceeds the first
+    frame's value JUMP_FACTOR times.  Unsolved frames (NaN) count as no force.
+
+    ``refinement``: (strain, mean_force) of frames solved between the grid's frames
+    (``python -m analysis jamming``, a bisection): the plateau and the bracket stay the
+    grid's; the strain is that of the first refinement frame at or above the threshold
+    inside the bracket (the bisection's last upper bound), else the grid's."""
+    t, threshold, first = _jump(strain, mean_force, fraction)
+    if refinement is None or t.kind != "found" or first == 0:
+        return t
+    s = np.asarray(strain, float)
+    rs, rf = (np.asarray(a, float) for a in refinement)
+    inside = (rs > s[first - 1]) & (rs < s[first]) & (np.nan_to_num(rf, nan=0.0) >= threshold)
+    return Transition(float(rs[inside].min()), "found") if inside.any() else t
+
+
+def jamming_bracket(strain, mean_force, network_frame, fraction=JUMP_FRACTION):
+    """The JammingBracket of a grid of frames, or None where there is nothing to bisect
+    (no jump, jammed from the first frame, or the bracket's frames are neighbours)."""
+    t, threshold, first = _jump(strain, mean_force, fraction)
+    if t.kind != "found" or first == 0:
+        return None
+    lo, hi = int(network_frame[first - 1]), int(network_frame[first])
+    return JammingBracket(threshold, lo, hi) if hi - lo > 1 else None
 
 
 def _first_strain(strain, mask):

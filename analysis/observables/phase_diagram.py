@@ -6,13 +6,12 @@ import json
 
 from analysis.io.table import read_table
 from analysis.observables.contacts import Z_CONVENTIONS
-from analysis.observables.force_series import force_series
+from analysis.observables.force_series import bcm_jamming
 from analysis.observables.grouping import group_by_density
 from analysis.observables.jamming import (
     Transition,
     dem_inertial_number,
     isostatic_transition,
-    jamming_transition,
     quasistatic_transition,
     summarize_transitions,
 )
@@ -35,20 +34,21 @@ def _percolation_transition(strain):
 
 
 def threshold_summaries(dim, phis, series, z_column, force_phis=(), forces=None, dem_phis=(), dem=(),
-                        erate=None, thresholds=()):
+                        erate=None, thresholds=(), jamming=None):
     """{label: {phi: TransitionSummary}}.
 
     ``series``: series.csv of every run (densities ``phis``); ``forces``: {mu text: force
-    files of the densities ``force_phis``}; ``dem``: DEM shear series (``dem_phis``) at
+    files of the densities ``force_phis``}; ``jamming``: {mu text: the bisection files
+    beside them} (absent: the force files' grid); ``dem``: DEM shear series (``dem_phis``) at
     shear rate ``erate`` (quasistatic: inertial number < 1e-3, so rate-made collisional
     forces are not jamming); ``thresholds``: (phi, thresholds.json) of 2D percolation."""
     tables = [read_table(p) for p in series]
     label = f"{Z_CONVENTIONS[z_column].split(':')[0]} = D + 1 = {dim + 1}"
     out = {label: _by_density([isostatic_transition(s["strain"], s[z_column], dim) for s in tables], phis)}
     for mu, paths in (forces or {}).items():
-        fs = [force_series(p) for p in paths]
-        out[f"BCM jamming, mu = {mu}"] = _by_density([jamming_transition(f["strain"], f["mean_force"])
-                                                      for f in fs], force_phis)
+        refined = (jamming or {}).get(mu) or [None] * len(paths)
+        out[f"BCM jamming, mu = {mu}"] = _by_density([bcm_jamming(p, r) for p, r in zip(paths, refined)],
+                                                     force_phis)
     if dem:
         out["DEM jamming, mu = 1"] = _by_density([
             quasistatic_transition(s["strain"], dem_inertial_number(s, dim, erate))

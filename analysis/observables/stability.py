@@ -22,12 +22,11 @@ from analysis.observables.force_distribution import (
     force_distribution,
     solved_magnitudes,
 )
-from analysis.observables.force_series import force_series
+from analysis.observables.force_series import bcm_jamming
 from analysis.observables.grouping import group_by_density
 from analysis.observables.jamming import (
     Transition,
     isostatic_transition,
-    jamming_transition,
     summarize_transitions,
 )
 from analysis.observables.pair_correlation import gap_statistics
@@ -160,23 +159,24 @@ def _frames(entries):
 
 
 def marginal_stability_study(phis, forces, networks, series, dim, n_windows, ranges, z_column,
-                             z_windows_at=None, max_gap_frames=MAX_GAP_FRAMES):
+                             z_windows_at=None, max_gap_frames=MAX_GAP_FRAMES, jamming=()):
     """The windows of Fig. 4(e) per density and the marginal strain (Fig. 4(b)); with
     ``z_windows_at`` = dict(phi, edges), also the paper's own Z windows at that density
     (every frame whose ``z_column`` lies in the window for g(r), at most max_gap_frames of
-    them; the solved ones among them for P(f))."""
+    them; the solved ones among them for P(f)); ``jamming``: the bisection file beside
+    each force file (empty: the jamming strain on the force files' grid)."""
     z_edges = list(z_windows_at["edges"]) if z_windows_at else []
     by_phi, z_rows = {}, []
     thresholds = {"BCM jamming, mu = inf": {}, f"Z = D + 1 = {dim + 1}": {}, "marginal": {}}
-    for phi, files in group_by_density(phis, zip(forces, networks, series)).items():
+    refined = list(jamming) or [None] * len(forces)
+    for phi, files in group_by_density(phis, zip(forces, networks, series, refined)).items():
         solved = []     # (strain, load-bearing Z, magnitudes of the frame's solutions, network path, frame)
         jam, iso = [], []
         frame_z = []    # (Z, strain, network path, frame) of every network frame: the Z windows
-        for forces_path, net_path, series_path in files:
+        for forces_path, net_path, series_path, jamming_path in files:
             s = read_table(series_path)
             frame_z += [(z, g, net_path, k) for k, (z, g) in enumerate(zip(s[z_column], s["strain"]))]
-            fs = force_series(forces_path)
-            jam.append(jamming_transition(fs["strain"], fs["mean_force"]))
+            jam.append(bcm_jamming(forces_path, jamming_path))
             iso.append(isostatic_transition(s["strain"], s["z"], dim))
             for f in read_forces(forces_path).frames:
                 mags = solved_magnitudes([f])

@@ -11,32 +11,33 @@ import pytest
 
 from analysis.io.table import Table
 from analysis.observables.claims import (
-    EXPLORATION,
-    Claim,
-    by_distinct_claim,
-    claim_verdict,
-    in_claim_range,
-    markdown,
-    table1_claims,
-    AGREES,
-    DIFFERS,
-    PAPER,
-    QUOTES,
-    UNDECIDED,
-    Z_CONVENTIONS,
-    Estimate,
     Run,
     anisotropy_claims,
-    jamming_claims,
     ensemble_claims,
     fig5c_claim,
+    jamming_claims,
+    jamming_strains,
     limit_claim,
     marginal_claims,
-    order_verdict,
     percolation_claims,
     pooled_threshold,
     saturation_strain,
     steady_state,
+    table1_claims,
+)
+from analysis.observables.claims_table import markdown
+from analysis.observables.contacts import Z_CONVENTIONS
+from analysis.observables.paper_values import PAPER, QUOTES, in_claim_range
+from analysis.observables.verdicts import (
+    AGREES,
+    DIFFERS,
+    EXPLORATION,
+    UNDECIDED,
+    Claim,
+    Estimate,
+    by_distinct_claim,
+    claim_verdict,
+    order_verdict,
     value_verdict,
 )
 
@@ -184,6 +185,25 @@ def test_z_at_jamming_at_finite_mu_counts_the_contacts_that_carry_force():
     (row,) = [c for c in jamming_claims(runs, 3, 100, ["1"]) if c.key == "z_at_jamming"]
     assert row.value == pytest.approx(4.0) and row.verdict == AGREES
     assert "force-carrying" in row.statement
+
+
+def test_a_bisected_jamming_strain_is_read_at_its_own_frame_and_resolution():
+    """The force grid (every 5th of 201 frames) jumps between 0.475 and 0.5; the bisection
+    (python -m analysis jamming) found the jump at 0.49.  gamma_J and Z at it follow the
+    bisection: the load-bearing Z of the bisection frame (4.0), not an interpolation
+    between the grid's unjammed 0 and jammed 4.0, and the resolution is one AQS step."""
+    runs = _runs(lambda g: 3.0 + 1.0 * g, jump_at=[0.5] * 4, noise=0.0)
+    for r in runs:
+        fs = r.forces.pop("inf")
+        r.forces["1"] = Table({**{k: fs[k] for k in ("strain", "mean_force", "stress_anisotropy")},
+                               "z_load_bearing": np.where(np.asarray(fs["mean_force"]) > 0, 4.0, 0.0)})
+        r.jamming["1"] = Table({"strain": np.array([0.485, 0.49]), "mean_force": np.array([0.0, 1.0]),
+                                "z_load_bearing": np.array([0.0, 4.0])})
+    gj, _, _, per_run = jamming_strains(runs, "1")
+    assert per_run == pytest.approx([0.49] * 4)
+    (row,) = [c for c in jamming_claims(runs, 3, 100, ["1"]) if c.key == "z_at_jamming"]
+    assert row.value == pytest.approx(4.0) and "one AQS step" in row.note
+    assert row.resolution == pytest.approx(abs((3.0 + 0.49) - (3.0 + 0.485)), rel=1e-6)
 
 
 def test_the_2d_anisotropy_saturation_uses_its_magnitude():

@@ -3,7 +3,8 @@ pre-registered adoption rule (docs/claims.md)."""
 
 import pytest
 
-from analysis.observables.claims import AGREES, DIFFERS, UNDECIDED, Claim, markdown
+from analysis.observables.claims_table import markdown
+from analysis.observables.verdicts import AGREES, DIFFERS, UNDECIDED, Claim
 from analysis.observables.claims_compare import (
     claim_of,
     claim_verdict,

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from analysis.observables.claims import AGREES, stress_correlation_claims
+from analysis.observables.claims import stress_correlation_claims
+from analysis.observables.verdicts import AGREES
 from analysis.observables.stress_correlation import (
     FAR_FIELD_COLUMNS,
     StressCorrelation,

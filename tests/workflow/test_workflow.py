@@ -190,7 +190,7 @@ def test_a_scene_killed_mid_run_recovers_after_unlock_with_the_same_command(work
     for path in test_scene_run.rglob("*.h5"):
         if path.name == "network.h5":
             read_network(path)
-        elif path.name.startswith(("forces", "ensemble", "methods")):
+        elif path.name.startswith(("forces", "jamming", "ensemble", "methods")):
             read_forces(path)
         elif path.name.startswith("rigidity"):
             read_rigidity(path)
@@ -216,7 +216,7 @@ def _run_study(workdir, scene, figure):
 def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(workdir):
     """The tiny claims scene: the table has a row for each claim family the paper makes,
     and every value row's verdict follows from its own columns by the documented rule."""
-    from analysis.observables.claims import EXPLORATION, UNDECIDED, Estimate, claim_verdict, value_verdict
+    from analysis.observables.verdicts import EXPLORATION, UNDECIDED, Estimate, claim_verdict, value_verdict
     r = snakemake(workdir, "--cores", "2", "--configfile", "workflow/scenes/test_claims.yaml")
     assert r.returncode == 0, r.stderr[-3000:]
     out = workdir / "results/test_claims/figures"

@@ -5,8 +5,9 @@ CLAIMS = SPEC.section("claims")
 
 
 def _claims_runs(w):
-    """[dim, N, phi, seed, series path, {mu: force path}] of every run the table reads:
-    each system's runs and its further sizes (force files on their forces seeds)."""
+    """[dim, N, phi, seed, series path, {mu: force path}, {mu: bisection path}] of every
+    run the table reads: each system's runs and its further sizes (force files on their
+    forces seeds; the bisection files where the scene's forces.bisect_jamming is on)."""
     out = []
     for dim in SYSTEMS:
         with_forces = set(runs(dim, "forces")) | set(size_runs(dim, "forces"))
@@ -14,7 +15,8 @@ def _claims_runs(w):
             run = RUN.format(scene=w.scene, dim=dim, N=N, phi=p, seed=seed)
             forces = ({mu: f"{run}/forces_mu{mu}.h5" for mu in scene_mus(dim)}
                       if (N, p, seed) in with_forces else {})
-            out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces])
+            jamming = dict(zip(forces, jamming_files(list(forces.values()), dim, w.scene)))
+            out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces, jamming])
     return out
 
 
@@ -35,6 +37,7 @@ def _claims_inputs(w):
     return {
         "series": [r[4] for r in rs],
         "forces": [f for r in rs for f in r[5].values()],
+        "jamming": [f for r in rs for f in r[6].values()],
         "ensemble": [fig + f"ensemble_{d}.csv" for d in dims] if "ensemble" in listed else [],
         "dem": [fig + f"dem_{d}.csv" for d in dims] if "dem" in listed else [],
         "table1": [fig + "force_distributions_3d.csv"] if three and "force_distributions" in listed else [],

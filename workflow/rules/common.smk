@@ -374,6 +374,14 @@ def forces_files(dim, mu, scene, section="forces"):
     return run_files(dim, f"forces_mu{mu}.h5", scene, section)
 
 
+def jamming_files(force_files, dim, scene):
+    """The bisection file beside each force file (rule jamming: the BCM jamming strain to
+    one AQS step), or [] where the scene's forces.bisect_jamming is false."""
+    if not stage_settings(scene, "forces", dim)["bisect_jamming"]:
+        return []
+    return [f.replace("/forces_mu", "/jamming_mu") for f in force_files]
+
+
 # Figure outputs: every PNG (and Table 1) is registered for `snakemake --report`.
 FIG = "results/{scene}/figures/"
 FIG_LOG = "results/{scene}/logs/figure_"
@@ -395,6 +403,7 @@ def scene_targets():
     for dim in SYSTEMS:
         for mu in scene_mus(dim):
             targets += run_files(dim, f"forces_mu{mu}.h5", section="forces")
+            targets += jamming_files(run_files(dim, f"forces_mu{mu}.h5", section="forces"), dim, SCENE)
             targets += [RUN.format(scene=SCENE, dim=dim, N=N, phi=p, seed=seed) + f"/forces_mu{mu}.h5"
                         for N, p, seed in size_runs(dim, "forces")]
     for dim in SYSTEMS:

@@ -18,10 +18,14 @@ rule figure_z_stress:
         "../scripts/figure_z_stress.py"
 
 
+def _scene_forces(w):
+    return [f for mu in scene_mus(w.dim) for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")]
+
+
 rule figure_force_strain:
     input:
         series=lambda w: run_files(w.dim, "series.csv", w.scene, "forces"),
-        forces=lambda w: [f for mu in scene_mus(w.dim) for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
+        forces=_scene_forces,
     output:
         png=fig_report("force_strain"),
         csv=FIG + "force_strain_{dim}.csv",
@@ -43,7 +47,8 @@ def _percolation_dir(w):
 rule figure_phase_diagram:
     input:
         series=lambda w: run_files(w.dim, "series.csv", w.scene),
-        forces=lambda w: [f for mu in scene_mus(w.dim) for f in run_files(w.dim, f"forces_mu{mu}.h5", w.scene, "forces")],
+        forces=_scene_forces,
+        jamming=lambda w: jamming_files(_scene_forces(w), w.dim, w.scene),
         dem=lambda w: run_files(w.dim, "dem_shear/series.csv", w.scene, "dem_shear")
                       if "dem_shear" in config["figures"] else [],
         thresholds=lambda w: [d + "thresholds.json" for d in _percolation_dir(w)]
@@ -91,6 +96,7 @@ rule figure_force_distributions:
 rule figure_marginal_stability:
     input:
         forces=lambda w: forces_files(w.dim, "inf", w.scene, "forces"),
+        jamming=lambda w: jamming_files(forces_files(w.dim, "inf", w.scene, "forces"), w.dim, w.scene),
         networks=lambda w: run_files(w.dim, "network.h5", w.scene, "forces"),
         series=lambda w: run_files(w.dim, "series.csv", w.scene, "forces"),
     output:
@@ -231,10 +237,15 @@ rule figure_overlay:
         "../scripts/figure_overlay.py"
 
 
+def _backbone_forces(w):
+    return [f for mu in backbone_mus() for f in forces_files(w.dim, mu, w.scene, "backbone")]
+
+
 rule figure_backbone:
     input:
         backbones=lambda w: [f for mu in backbone_mus() for f in run_files(w.dim, f"backbone_mu{mu}.h5", w.scene, "backbone")],
-        forces=lambda w: [f for mu in backbone_mus() for f in forces_files(w.dim, mu, w.scene, "backbone")],
+        forces=lambda w: _backbone_forces(w),
+        jamming=lambda w: jamming_files(_backbone_forces(w), w.dim, w.scene),
         series=lambda w: run_files(w.dim, "series.csv", w.scene, "backbone"),
         rigidity=lambda w: run_files("2d", "rigidity.h5", w.scene, "backbone") if w.dim == "2d" and RIGIDITY else [],
     output:

@@ -23,3 +23,22 @@ rule forces:
         " --method {params.method} --coulomb {params.coulomb} --tol {params.tol}"
         " --solutions {params.solutions} --seed {wildcards.seed} --frames every:{params.every}"
         " > {log} 2>&1"
+
+
+rule jamming:
+    input:
+        network=lambda w: variant_run(w, "contacts") + "/network.h5",
+        forces=RUN + "/forces_mu{mu}.h5",
+    output:
+        RUN + "/jamming_mu{mu}.h5",
+    log:
+        RUN + "/logs/jamming_mu{mu}.log",
+    benchmark:
+        RUN + "/benchmarks/jamming_mu{mu}.tsv"
+    resources:
+        **job_resources("jamming"),
+    params:     # force files written before they recorded their tolerance
+        tol=lambda w: stage_settings(w.scene, "forces", w.dim)["tol"],
+    shell:
+        "python -m analysis jamming {input.network} --forces {input.forces} --tol {params.tol} -o {output}"
+        " > {log} 2>&1"

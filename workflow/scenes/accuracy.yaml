@@ -30,6 +30,7 @@ forces:
   method: dual
   solutions: 1
   every: 25
+  bisect_jamming: false     # the study compares settings on the grid above
 rigidity:
   every: 5
 ensemble:

@@ -40,6 +40,7 @@ forces:
   method: dual
   solutions: 1
   every: 5                  # strain resolution 0.01
+  bisect_jamming: false     # the study compares settings on the grid above (its recorded rows)
 protocol:
   steady_min: 0.3
   curve_phi: [0.58, 0.61]

@@ -45,6 +45,7 @@ forces:                     # as the paper scene, 10 solutions per frame
   method: dual
   solutions: 10
   every: 80
+  bisect_jamming: false     # the solutions' spread, not the jamming strain
 lammps:
   mpi_ranks: 1
 storage:

@@ -25,6 +25,7 @@ forces:
   mu: [.inf, 1.0]
   solutions: 1
   every: 3
+  bisect_jamming: false
 rigidity:
   every: 3
 ensemble:

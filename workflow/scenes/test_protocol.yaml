@@ -28,6 +28,7 @@ contacts:
 forces:
   mu: [.inf, 1.0]
   every: 2
+  bisect_jamming: false
 protocol:
   steady_min: 0.3
   curve_phi: [0.60]

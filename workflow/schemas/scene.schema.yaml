@@ -147,6 +147,13 @@ properties:
       solutions: {type: integer, minimum: 1, default: 1, description: "independent solutions per frame"}
       every: {type: integer, minimum: 1, default: 1, description: "solve every k-th frame (and the last)"}
       tol: {type: number, exclusiveMinimum: 0, default: 1.0e-10, description: "Clarabel tolerance (method cone)"}
+      bisect_jamming:
+        type: boolean
+        default: true
+        description: >
+          the BCM jamming strain to one AQS step: a bisection between the two frames of the
+          every-k grid where <f_c> jumps (python -m analysis jamming; jamming_mu<mu>.h5,
+          about log2(k) more solves per run and mu); false: the grid's strain
   backbone:
     type: object
     additionalProperties: false

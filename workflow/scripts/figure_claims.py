@@ -7,19 +7,14 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.io.atomic import atomic_path
 from analysis.io.table import read_rows, read_table, write_rows
-from analysis.observables.claims import (
-    COLUMNS,
-    Run,
-    all_claims,
-    as_rows,
-    markdown,
-    read_percolation,
-)
+from analysis.observables.claims import Run, all_claims
+from analysis.observables.claims_table import COLUMNS, as_rows, markdown, read_percolation
 from analysis.observables.force_series import force_series
 
 par, inp = snakemake.params, snakemake.input
-runs = [Run(dim, N, phi, seed, read_table(series), {mu: force_series(p) for mu, p in forces.items()})
-        for dim, N, phi, seed, series, forces in par.runs]
+runs = [Run(dim, N, phi, seed, read_table(series), {mu: force_series(p) for mu, p in forces.items()},
+            {mu: force_series(p) for mu, p in jamming.items()})
+        for dim, N, phi, seed, series, forces, jamming in par.runs]
 dims = [int(d[0]) for d in par.dims]
 ensemble = {d: read_rows(p) for d, p in zip(dims, inp.ensemble)}
 claims = all_claims(

@@ -5,7 +5,7 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.figures.contact_scan import calibration_report
 from analysis.io.table import read_table
-from analysis.observables.claims import PAPER
+from analysis.observables.paper_values import PAPER
 
 p = snakemake.params
 calibration_report([read_table(f) for f in snakemake.input.scans], p.seeds, PAPER["s5_steady_z"],

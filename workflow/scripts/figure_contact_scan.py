@@ -5,7 +5,7 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.figures.contact_scan import contact_scan_figure
 from analysis.io.table import read_table
-from analysis.observables.claims import PAPER
+from analysis.observables.paper_values import PAPER
 
 dim = int(snakemake.wildcards.dim[0])
 points = PAPER["s5_points"] if dim == 3 else (PAPER["fig5c_z"][0],)

@@ -4,7 +4,7 @@ import sys
 sys.stderr = open(snakemake.log[0], "w")
 
 from analysis.figures.rigidity import finite_size_figure
-from analysis.observables.claims import read_percolation
+from analysis.observables.claims_table import read_percolation
 from analysis.observables.finite_size import nearest_density, size_thresholds
 
 percolation = read_percolation(snakemake.params.entries, snakemake.input.tables)

@@ -10,7 +10,8 @@ from analysis.observables.stability import Z_WINDOW_HEADER, marginal_stability_s
 par, inp = snakemake.params, snakemake.input
 dim = int(snakemake.wildcards.dim[0])
 study = marginal_stability_study([float(p) for p in par.phis], inp.forces, inp.networks, inp.series, dim,
-                                 par.windows, par.ranges, par.z_column, par.z_windows or None)
+                                 par.windows, par.ranges, par.z_column, par.z_windows or None,
+                                 jamming=inp.jamming)
 marginal_stability_figure(study.by_phi, study.showcase_phi, study.thresholds, dim, par.gamma_max,
                           png=snakemake.output.png, table=snakemake.output.csv, z_windows=study.z_window_dicts)
 write_rows(snakemake.output.z_windows, Z_WINDOW_HEADER, study.z_rows)

@@ -13,6 +13,7 @@ phis = [float(p) for p in par.phis]                  # of the series (every run)
 summaries = threshold_summaries(dim, phis, inp.series, par.z_column,
                                 force_phis=[float(p) for p in par.force_phis],
                                 forces=split_runs(inp.forces, par.mus),
+                                jamming=split_runs(inp.jamming, par.mus) if inp.jamming else None,
                                 dem_phis=[float(p) for p in par.dem_phis], dem=inp.dem, erate=par.erate,
                                 thresholds=list(zip(par.threshold_phis, inp.thresholds)))
 phase_diagram_figure(summaries, sorted(set(phis)), dim, par.gamma_max,
