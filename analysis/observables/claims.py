@@ -25,8 +25,11 @@ import numpy as np
 from analysis.observables.contacts import Z_CONVENTIONS
 from analysis.observables.ensemble_stats import null_space_zero
 from analysis.observables.jamming import (
+    QUASISTATIC_I,
+    dem_inertial_number,
     isostatic_transition,
     jamming_transition,
+    quasistatic_transition,
 )
 from analysis.observables.paper_values import PAPER, in_claim_range
 from analysis.observables.stability import marginal_strain
@@ -57,7 +60,7 @@ SATURATION = 0.9     # stress anisotropy saturated: 90 % of its plateau (median 
 class Run:
     """One configuration: its strain series, its force series per mu (text: inf, 1) and,
     where the jamming strain was bisected (``python -m analysis jamming``), the series of
-    the bisection's frames per mu."""
+    the bisection's frames per mu; where the scene ran it, the DEM shear protocol's series."""
 
     dim: int
     N: int
@@ -66,6 +69,7 @@ class Run:
     series: object                  # Table of series.csv
     forces: dict = field(default_factory=dict)   # mu text -> force_series Table
     jamming: dict = field(default_factory=dict)  # mu text -> force_series Table of the bisection frames
+    dem_shear: object = None        # Table of dem_shear/series.csv (the DEM shear protocol, mu = 1)
 
 
 def _value_at(strain, values, at):
@@ -605,19 +609,66 @@ def dem_claims(table, dim):
                    f"{np.nanmedian([float(r['median_rel_normal']) for r in table]) if table else float('nan'):.3g}")]
 
 
+def dem_jamming_claims(runs, dim, N, erate):
+    """Fig. 1(d), 2 and the SI's 2D mu = 1 phase diagram: the frictional DEM shear protocol
+    (mu = 1) jams where Z = D + 1, Z_all = 2C/N over the contacts the DEM keeps (the paper
+    counts the contacts that remain); in 2D its jamming strain is close to BCM's at
+    mu = 1 (in 3D the paper finds the two apart: an exploration row).  The DEM jamming
+    strain is where the inertial number falls below the quasistatic limit
+    (``quasistatic_transition``), at shear rate ``erate``."""
+    out = []
+    sys = f"{dim}D N = {N}"
+    for phi, rs in _groups(runs, dim=dim, N=N).items():
+        rs = [r for r in rs if r.dem_shear is not None]
+        if not rs or not in_claim_range(dim, "1", phi):
+            continue
+        per_run = [quasistatic_transition(r.dem_shear["strain"], dem_inertial_number(r.dem_shear, dim, erate))
+                   for r in rs]
+        strains = [t.strain for t in per_run]
+        gj = Estimate.of(strains)
+        zj = Estimate.of([_value_at(r.dem_shear["strain"], r.dem_shear["z_all"], g) for r, g in zip(rs, strains)],
+                         len(rs))
+        step = float(np.median(np.diff(np.asarray(rs[0].dem_shear["strain"], float))))
+        dz = abs(np.nan_to_num(Estimate.of([_value_at(r.dem_shear["strain"], r.dem_shear["z_all"], g)
+                                            - _value_at(r.dem_shear["strain"], r.dem_shear["z_all"], g - step)
+                                            for r, g in zip(rs, strains)]).value))
+        out.append(make_claim("dem_at_d_plus_1", PAPER["dem_at_d_plus_1"][1],
+                              f"Z_all of the DEM shear protocol at its jamming strain, {sys}, mu = 1, phi = {phi:g}",
+                              dim + 1, zj, value_verdict(zj, dim + 1, dz), "value",
+                              f"DEM gamma_J (inertial number < {QUASISTATIC_I:g}) = {gj.text()}; "
+                              f"resolution: Z_all change over one DEM output step", dz))
+        bcm = [r for r in rs if "1" in r.forces]
+        if bcm:
+            g_bcm = jamming_strains(bcm, "1")[0]
+            d = difference(g_bcm, gj)
+            resolution = max(step, _force_step(bcm, "1"))
+            key = "dem_bcm_2d" if dim == 2 else "dem_bcm_3d"
+            out.append(make_claim(key, PAPER[key][1],
+                                  f"DEM jamming strain minus BCM jamming strain, {sys}, mu = 1, phi = {phi:g}",
+                                  0.0 if dim == 2 else "apart", d,
+                                  value_verdict(d, 0.0, resolution) if dim == 2 else EXPLORATION, "value",
+                                  f"DEM {gj.text()}, BCM {g_bcm.text()}; resolution: the coarser of the two "
+                                  f"strain grids", resolution))
+    return out
+
+
 def all_claims(runs, mus, *, ensemble, table1, stress_correlation, dem, windows, z_windows,
                percolation, critical_z, cluster_sizes_dz, z_curve_phi, cluster_phi,
-               rigidity_step):
+               rigidity_step, dem_erate=None):
     """Every row of the claims table.  ``runs``: Run of every configuration (every N of each
     system); ``ensemble``, ``dem``: {dim: figure table rows}; ``table1``,
     ``stress_correlation``, ``windows``, ``z_windows``: 3D figure table rows; ``percolation``: {N: {phi: (P vs strain,
     P vs Z, configurations)}} (2D); ``critical_z``, ``cluster_sizes_dz``: the percolation
     command's critical_z.json and cluster_sizes_dz.csv at ``cluster_phi`` (2D, the
-    system's N)."""
+    system's N); ``dem_erate``: the shear rate of the runs' DEM shear protocol (where they
+    have one)."""
     out = []
     sizes = sorted({(r.dim, r.N) for r in runs}, key=lambda x: (-x[0], -x[1]))
     for dim, N in sizes:
         out += jamming_claims(runs, dim, N, mus)
+    for dim, N in sizes:
+        if dem_erate is not None and "1" in mus:
+            out += dem_jamming_claims(runs, dim, N, dem_erate)
     for dim, N in sizes:
         if dim == 3:
             out += z_curve_claims(runs, dim, N, z_curve_phi)

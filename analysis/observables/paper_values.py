@@ -21,6 +21,10 @@ PAPER = {
     "rigid_before_jamming": (None, "main text: rigidity percolation precedes shear jamming at any density (2D)"),
     "stressed_one_after_rigid": (None, "SI, Fig. 8: rigid + stress percolation in one direction after rigid percolation"),
     "buckling": ((1.0, 2.0), "SI, stability criteria: theta_b > 1 - 2 gamma_g"),
+    "dem_at_d_plus_1": (None, "main text (Fig. 1(d), 2): at mu = 1 too, the jamming strains (BCM and DEM) "
+                              "correspond to Z = 4 = D + 1; 2D: SI, caption of the mu = 1 phase diagram"),
+    "dem_bcm_2d": (None, "SI, caption of the 2D mu = 1 phase diagram: BCM and DEM jamming strains close"),
+    "dem_bcm_3d": (None, "main text: the jamming strains of BCM and DEM differ (protocol details of DEM)"),
     # Table 1 (SI): phi -> (gamma_g, theta, theta_b); None where the paper gives none
     "table1": {0.55: (0.4212, None, None), 0.56: (0.4232, 0.404, None), 0.57: (0.4288, 0.925, 0.366),
                0.58: (0.4341, 1.199, 0.435), 0.59: (0.443, 1.3654, 0.571), 0.61: (0.4574, 1.7242, 0.773),
@@ -47,6 +51,9 @@ QUOTES = {
     "rigid_before_jamming": "rigidity percolation precedes shear jamming in strain at any given density",
     "stressed_one_after_rigid": "the rigid+stress percolation along one direction occurs after the rigid percolation",
     "buckling": "$\\theta_b > 1 - 2 \\gamma_g$",
+    "dem_at_d_plus_1": "It is clear that for finite friction too, jamming strain values correspond to $Z=4 (= D+1)$",
+    "dem_bcm_2d": "The shear jamming strain values obtained from BCM and DEM methods are close to each other",
+    "dem_bcm_3d": "the jamming strain values differ for BCM and DEM",
 }
 
 # The densities a claim is stated for: the paper's claims about shear jamming hold above

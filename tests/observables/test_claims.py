@@ -13,6 +13,7 @@ from analysis.io.table import Table
 from analysis.observables.claims import (
     Run,
     anisotropy_claims,
+    dem_jamming_claims,
     ensemble_claims,
     fig5c_claim,
     jamming_claims,
@@ -204,6 +205,39 @@ def test_a_bisected_jamming_strain_is_read_at_its_own_frame_and_resolution():
     (row,) = [c for c in jamming_claims(runs, 3, 100, ["1"]) if c.key == "z_at_jamming"]
     assert row.value == pytest.approx(4.0) and "one AQS step" in row.note
     assert row.resolution == pytest.approx(abs((3.0 + 0.49) - (3.0 + 0.485)), rel=1e-6)
+
+
+def _with_dem_shear(runs, jam_at, z_of_strain):
+    """Give each run a DEM shear series (strain step 0.01) whose inertial number falls
+    below the quasistatic limit at ``jam_at`` (pressure from ~0 to 100 at rate 1e-3) and
+    whose Z_all follows ``z_of_strain``; its force grid becomes the mu = 1 one."""
+    strain = np.round(np.arange(0, 0.31, 0.01), 10)
+    for r in runs:
+        r.dem_shear = Table({"strain": strain, "pressure": np.where(strain >= jam_at, 100.0, 1e-6),
+                             "z_all": z_of_strain(strain)})
+        r.forces["1"] = r.forces.pop("inf")          # the BCM grid, read at mu = 1
+    return runs
+
+
+def test_the_dem_jams_at_z_d_plus_1_and_in_2d_beside_bcm():
+    """Fig. 1(d)/2 and the SI's 2D mu = 1 diagram: the DEM's Z_all at its jamming strain
+    against D + 1; in 2D its strain against BCM's (3D: an exploration row, no verdict)."""
+    rows = lambda runs, dim: {c.key: c for c in dem_jamming_claims(runs, dim, 100, 1e-3)}
+    ramp3 = lambda g: 3.0 + 5.0 * g                      # Z_all = 4 at strain 0.2
+    three = rows(_with_dem_shear(_runs(lambda g: 4.0 + 0 * g, jump_at=[0.5] * 4), 0.2, ramp3), 3)
+    assert three["dem_at_d_plus_1"].verdict == AGREES and three["dem_at_d_plus_1"].value == pytest.approx(4.0)
+    assert three["dem_bcm_3d"].verdict == EXPLORATION
+    assert three["dem_bcm_3d"].value == pytest.approx(0.2 - 0.5, abs=1e-9)
+    late = rows(_with_dem_shear(_runs(lambda g: 4.0 + 0 * g, jump_at=[0.5] * 4), 0.26, ramp3), 3)
+    assert late["dem_at_d_plus_1"].verdict == DIFFERS and late["dem_at_d_plus_1"].value == pytest.approx(4.3)
+    ramp2 = lambda g: 2.0 + 5.0 * g                      # Z_all = 3 at strain 0.2
+    near = _with_dem_shear(_runs(lambda g: 3.0 + 0 * g, dim=2, phi=0.82, jump_at=[0.2] * 4), 0.2, ramp2)
+    far = _with_dem_shear(_runs(lambda g: 3.0 + 0 * g, dim=2, phi=0.82, jump_at=[0.5] * 4), 0.2, ramp2)
+    assert rows(near, 2)["dem_bcm_2d"].verdict == AGREES
+    assert rows(far, 2)["dem_bcm_2d"].verdict == DIFFERS
+    # below the paper's 2D mu = 1 limit (0.81) the claim says nothing: no row
+    below = _with_dem_shear(_runs(lambda g: 3.0 + 0 * g, dim=2, phi=0.80, jump_at=[0.2] * 4), 0.2, ramp2)
+    assert rows(below, 2) == {}
 
 
 def test_the_2d_anisotropy_saturation_uses_its_magnitude():

@@ -227,14 +227,15 @@ def test_claims_table_end_to_end_has_every_claim_family_and_computed_verdicts(wo
                         "z_curve", "steady_z", "alpha_mean", "d_ns", "table1", "stability", "marginal_strain", "z_windows", "anisotropy",
                         "stress_correlation", "rigid_before_z3", "stress_at_jamming", "intermediate_phase",
                         "z_c_rigid", "z_c_stressed", "z_convention", "mean_z_c", "cluster_exponent", "dem",
-                        "rigid_before_jamming", "stressed_one_after_rigid"}
+                        "rigid_before_jamming", "stressed_one_after_rigid", "dem_at_d_plus_1", "dem_bcm_2d",
+                        "dem_bcm_3d"}
     # both 3D sizes (the system's N = 64 and its further size N = 32) have their rows
     assert any("3D N = 32" in row["statement"] for row in rows if row["key"] == "z_at_jamming")
     recomputed = 0
     for row in rows:
         assert row["verdict"] in ("agrees", "differs", UNDECIDED, EXPLORATION)
-        assert (row["verdict"] == EXPLORATION) == (row["key"] == "z_convention")
-        if row["rule"] == "value" and "not steady" not in row["note"]:
+        assert (row["verdict"] == EXPLORATION) == (row["key"] in ("z_convention", "dem_bcm_3d"))
+        if row["rule"] == "value" and row["verdict"] != EXPLORATION and "not steady" not in row["note"]:
             est = Estimate(float(row["value"]), float(row["error"]), int(row["n"]), int(row["n_runs"]))
             assert value_verdict(est, float(row["paper_value"]), float(row["resolution"])) == row["verdict"], row
             recomputed += 1

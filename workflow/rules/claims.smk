@@ -5,18 +5,21 @@ CLAIMS = SPEC.section("claims")
 
 
 def _claims_runs(w):
-    """[dim, N, phi, seed, series path, {mu: force path}, {mu: bisection path}] of every
-    run the table reads: each system's runs and its further sizes (force files on their
-    forces seeds; the bisection files where the scene's forces.bisect_jamming is on)."""
+    """[dim, N, phi, seed, series path, {mu: force path}, {mu: bisection path}, DEM shear
+    series path or None] of every run the table reads: each system's runs and its further
+    sizes (force files on their forces seeds; the bisection files where the scene's
+    forces.bisect_jamming is on; the DEM shear series where the scene lists dem_shear)."""
     out = []
     for dim in SYSTEMS:
         with_forces = set(runs(dim, "forces")) | set(size_runs(dim, "forces"))
+        with_dem = set(runs(dim, "dem_shear")) if "dem_shear" in config["figures"] else set()
         for N, p, seed in runs(dim) + size_runs(dim):
             run = RUN.format(scene=w.scene, dim=dim, N=N, phi=p, seed=seed)
             forces = ({mu: f"{run}/forces_mu{mu}.h5" for mu in scene_mus(dim)}
                       if (N, p, seed) in with_forces else {})
             jamming = dict(zip(forces, jamming_files(list(forces.values()), dim, w.scene)))
-            out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces, jamming])
+            dem = f"{run}/dem_shear/series.csv" if (N, p, seed) in with_dem else None
+            out.append([int(dim[0]), N, float(p), seed, f"{run}/series.csv", forces, jamming, dem])
     return out
 
 
@@ -38,6 +41,7 @@ def _claims_inputs(w):
         "series": [r[4] for r in rs],
         "forces": [f for r in rs for f in r[5].values()],
         "jamming": [f for r in rs for f in r[6].values()],
+        "dem_shear": [r[7] for r in rs if r[7]],
         "ensemble": [fig + f"ensemble_{d}.csv" for d in dims] if "ensemble" in listed else [],
         "dem": [fig + f"dem_{d}.csv" for d in dims] if "dem" in listed else [],
         "table1": [fig + "force_distributions_3d.csv"] if three and "force_distributions" in listed else [],
@@ -69,5 +73,6 @@ rule figure_claims:
         rigidity_step=lambda w: (stage_settings(w.scene, "aqs", "2d")["dgamma"] * RIGIDITY["every"]
                                  if RIGIDITY else 0.0),
         ensemble_n=lambda w: {d: len(section_seeds("ensemble", d)) for d in SYSTEMS},
+        dem_erate=lambda w: DEM_SHEAR_RATE if "dem_shear" in config["figures"] else None,
     script:
         "../scripts/figure_claims.py"

@@ -96,6 +96,8 @@ BACKBONE = config.get("backbone")  # None: no backbone (used only by the "backbo
 # (their keys are LAMMPS variables of dem.lmp / dem_shear.lmp; `seeds` is not one)
 DEM = {k: v for k, v in SPEC.section("dem").items() if k != "seeds"}
 DEM_SHEAR = {k: v for k, v in config.get("dem_shear", {}).items() if k != "seeds"}
+# the DEM shear rate (the scene's, or the template's own): the inertial number's rate
+DEM_SHEAR_RATE = DEM_SHEAR.get("erate") or scene_model.template_default("dem_shear.lmp", "erate")
 ENSEMBLE = SPEC.section("ensemble")
 METHODS = SPEC.section("methods")
 # z_windows: the paper's Z windows of Fig. 4(e)/(f) (SI S5, 3D phi = 0.61), beside the strain windows

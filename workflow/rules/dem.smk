@@ -138,6 +138,6 @@ rule figure_dem_shear:
         "results/{scene}/logs/figure_dem_shear_{dim}.log",
     params:
         phis=lambda w: phis_of(w, "dem_shear"),
-        erate=DEM_SHEAR.get("erate", 1e-3),        # dem_shear.lmp's default rate
+        erate=DEM_SHEAR_RATE,
     script:
         "../scripts/figure_dem_shear.py"

@@ -65,7 +65,7 @@ rule figure_phase_diagram:
         dem_phis=lambda w: phis_of(w, "dem_shear"),
         mus=lambda w: scene_mus(w.dim),
         threshold_phis=lambda w: [fmt_phi(p) for p in SYSTEMS["2d"]["phi"]] if w.dim == "2d" and RIGIDITY else [],
-        erate=DEM_SHEAR.get("erate", 1e-3),
+        erate=DEM_SHEAR_RATE,
         gamma_max=lambda w: aqs_of(w)["gamma_max"],
     script:
         "../scripts/figure_phase_diagram.py"

@@ -10,8 +10,8 @@
 scene: claims
 description: The paper's claims decided where one sitting on 2 cores can - 3D N=2000 (3 seeds) and N=256 (4 seeds) at phi 0.55, 0.58, 0.61, 2D N=2000 (4 seeds) at phi 0.79, 0.81, 0.82, and the claims table.
 figures: [z_stress, force_strain, phase_diagram, force_distributions, marginal_stability, ensemble,
-          anisotropy, stress_correlation, percolation, dem, claims, contact_scan, contact_calibration,
-          contact_scales]
+          anisotropy, stress_correlation, percolation, dem, dem_shear, claims, contact_scan,
+          contact_calibration, contact_scales]
 systems:
   3d:
     N: 2000                 # the paper's large 3D size
@@ -66,6 +66,11 @@ dem:                        # S2: BCM = DEM forces, on the last AQS frame of 1 s
   relax: 20000
   gamma_dem: 0.01
   seeds: 1
+dem_shear:                  # Fig. 1(d), 2 and the SI's 2D mu = 1 diagram: the DEM jams at
+  erate: 1.0e-3             # Z = D + 1, in 2D beside BCM (the default scene's protocol, 3 seeds)
+  gamma_max: 0.3
+  dgamma_out: 0.01
+  seeds: 3
 claims:
   z_curve_phi: 0.61         # S5's Z(gamma) points are at phi = 0.61
 lammps:

@@ -2,8 +2,8 @@
 # row, verdicts computed), at sizes where most verdicts are "not decidable".
 scene: test_claims
 description: Tiny claims-table check (3D N=64 and a further size N=32, 2D N=64 and N=32 (percolation only), 3 seeds, 13 strain steps).
-figures: [ensemble, force_distributions, stress_correlation, marginal_stability, percolation, finite_size, dem, claims,
-          contact_scan, contact_calibration, contact_scales]
+figures: [ensemble, force_distributions, stress_correlation, marginal_stability, percolation, finite_size, dem, dem_shear,
+          claims, contact_scan, contact_calibration, contact_scales]
 systems:
   3d:
     N: 64
@@ -47,6 +47,10 @@ dem:
   relax: 4000
   gamma_dem: 0.005
   seeds: 1
+dem_shear:
+  gamma_max: 0.04
+  dgamma_out: 0.01
+  seeds: 2
 claims:
   z_curve_phi: 0.61
   cluster_phi: 0.80

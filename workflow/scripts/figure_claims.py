@@ -13,8 +13,8 @@ from analysis.observables.force_series import force_series
 
 par, inp = snakemake.params, snakemake.input
 runs = [Run(dim, N, phi, seed, read_table(series), {mu: force_series(p) for mu, p in forces.items()},
-            {mu: force_series(p) for mu, p in jamming.items()})
-        for dim, N, phi, seed, series, forces, jamming in par.runs]
+            {mu: force_series(p) for mu, p in jamming.items()}, read_table(dem) if dem else None)
+        for dim, N, phi, seed, series, forces, jamming, dem in par.runs]
 dims = [int(d[0]) for d in par.dims]
 ensemble = {d: read_rows(p) for d, p in zip(dims, inp.ensemble)}
 claims = all_claims(
@@ -27,7 +27,8 @@ claims = all_claims(
     percolation=read_percolation(par.percolation, inp.percolation),
     critical_z=json.loads(open(inp.critical_z[0]).read()) if inp.critical_z else None,
     cluster_sizes_dz=read_table(inp.cluster_sizes_dz[0]) if inp.cluster_sizes_dz else None,
-    z_curve_phi=par.z_curve_phi, cluster_phi=par.cluster_phi, rigidity_step=par.rigidity_step)
+    z_curve_phi=par.z_curve_phi, cluster_phi=par.cluster_phi, rigidity_step=par.rigidity_step,
+    dem_erate=par.dem_erate)
 write_rows(snakemake.output.csv, COLUMNS, as_rows(claims))
 with atomic_path(snakemake.output.md) as tmp:
     with open(tmp, "w") as fh:
