@@ -399,11 +399,12 @@ def marginal_claims(windows, z_windows, runs, N):
         theta, te = float(r["theta"]), float(r["theta_error"])
         gg, ge = float(r["gamma_g"]), float(r["gamma_g_error"])
         n, n_solved = int(float(r["n_frames"])), int(float(r["n_solved"]))
+        n_configurations = int(float(r["n_configurations"]))
         margin = theta - (1 / gg - 2) if gg > 0 else float("nan")
         err = math.sqrt(te ** 2 + (ge / gg ** 2) ** 2) if gg > 0 else float("nan")
-        # theta is fitted to P(f) of the solved frames only: they are the configurations
-        # the margin rests on (gamma_g's g(r) uses every frame of the window)
-        est = Estimate(margin, err, n_solved if np.isfinite(margin) else 0, n_solved)
+        # theta is fitted to P(f) of the solved frames only; frames of one run are not
+        # independent configurations: n is the runs with a solved frame in the window
+        est = Estimate(margin, err, n_configurations if np.isfinite(margin) else 0, n_configurations)
         stable_expected = lo >= 4.0 - 1e-9
         verdict = order_verdict(est if stable_expected else Estimate(-est.value, est.error, est.n, est.n_runs))
         window = f"[{lo:g}, {hi:g})" if np.isfinite(hi) else f"[{lo:g}, SS]"
@@ -411,7 +412,7 @@ def marginal_claims(windows, z_windows, runs, N):
                           f"theta - (1/gamma_g - 2) in the Z_all window {window}, 3D N = {N}, "
                           f"phi = {float(r['phi']):g}", "> 0" if stable_expected else "< 0 (before jamming)",
                           est, verdict, "order",
-                          f"{n_solved} of {n} frames with forces; strain "
+                          f"{n_solved} of {n} frames with forces, from {n_configurations} runs; strain "
                           f"{float(r['strain_lo']):.3g}-{float(r['strain_hi']):.3g}; gamma_g {gg:.3g}"))
     return out
 

@@ -126,7 +126,7 @@ def steady_state_statistics(phis, ensembles, networks, ranges, strain_min):
 
 MAX_GAP_FRAMES = 40      # frames per Z window for g(r): spread evenly over the window's frames
 Z_WINDOW_HEADER = ("phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames", "n_solved",
-                   *TABLE_HEADER[1:])
+                   "n_configurations", *TABLE_HEADER[1:])
 
 
 @dataclass(frozen=True)
@@ -203,11 +203,13 @@ def marginal_stability_study(phis, forces, networks, series, dim, n_windows, ran
                 sample = ([chosen[i] for i in np.unique(np.linspace(0, len(chosen) - 1, max_gap_frames).astype(int))]
                           if chosen else [])
                 solved_here = [mags[(c[2], c[3])] for c in chosen if (c[2], c[3]) in mags]
+                # the runs (network files) with a solved frame in the window: its configurations
+                configurations = len({c[2] for c in chosen if (c[2], c[3]) in mags})
                 _, _, row = window_statistics(f"{phi:.3f}", [m for ms in solved_here for m in ms],
                                               _frames([(c[2], c[3]) for c in sample]), ranges)
                 strain = [c[1] for c in chosen]
                 z_rows.append([phi, lo, hi, min(strain, default=np.nan), max(strain, default=np.nan),
-                               len(chosen), len(solved_here), *table_row(row)[1:]])
+                               len(chosen), len(solved_here), configurations, *table_row(row)[1:]])
         g = marginal_strain([w["strain_lo"] for w in windows], [w["row"].stable for w in windows])
         thresholds["marginal"][phi] = summarize_transitions(
             [Transition(g, "found") if np.isfinite(g) else Transition(g, "never")])

@@ -136,19 +136,22 @@ def test_saturation_strain_of_a_ramp_to_a_plateau():
     assert math.isnan(saturation_strain(g, np.full_like(g, np.nan)))
 
 
-def _z_window(lo, hi, n_frames, n_solved, theta=1.3, gamma_g=0.55):
+def _z_window(lo, hi, n_frames, n_solved, n_configurations, theta=1.3, gamma_g=0.55):
     return {"phi": 0.61, "z_window_lo": lo, "z_window_hi": hi, "strain_lo": 0.1, "strain_hi": 0.2,
-            "n_frames": n_frames, "n_solved": n_solved, "theta": theta, "theta_error": 0.01,
-            "gamma_g": gamma_g, "gamma_g_error": 0.001}
+            "n_frames": n_frames, "n_solved": n_solved, "n_configurations": n_configurations,
+            "theta": theta, "theta_error": 0.01, "gamma_g": gamma_g, "gamma_g_error": 0.001}
 
 
-def test_a_z_window_is_judged_on_its_solved_frames():
-    """theta is fitted to the forces of the solved frames alone: a window of 215 frames
-    of which 1 has forces rests on one configuration and decides nothing."""
-    rows = marginal_claims([], [_z_window(3.0, 4.0, 215, 1), _z_window(3.0, 4.0, 215, 20),
-                                _z_window(4.0, 4.3, 112, 7), _z_window(5.0, math.inf, 722, 2)], [], 2000)
-    assert [r.verdict for r in rows] == [UNDECIDED, DIFFERS, AGREES, UNDECIDED]
-    assert "1 of 215 frames with forces" in rows[0].note
+def test_a_z_window_is_judged_on_the_runs_of_its_solved_frames():
+    """theta is fitted to the forces of the solved frames alone, and the frames of one run
+    are not independent configurations: 20 solved frames of 2 runs decide nothing, the
+    same from 3 runs do; a window of 215 frames of which 1 has forces rests on one run."""
+    rows = marginal_claims([], [_z_window(3.0, 4.0, 215, 1, 1), _z_window(3.0, 4.0, 215, 20, 3),
+                                _z_window(3.0, 4.0, 215, 20, 2), _z_window(4.0, 4.3, 112, 7, 3),
+                                _z_window(5.0, math.inf, 722, 2, 2)], [], 2000)
+    assert [r.verdict for r in rows] == [UNDECIDED, DIFFERS, UNDECIDED, AGREES, UNDECIDED]
+    assert "1 of 215 frames with forces, from 1 runs" in rows[0].note
+    assert [r.n for r in rows] == [1, 3, 2, 3, 2]
 
 
 def test_alpha_mean_of_frames_that_never_jam_decides_nothing():
