@@ -5,6 +5,7 @@ paper's two methods (S1(b)).  They only plot what analysis computed."""
 import numpy as np
 
 from analysis.figures.common import pyplot, save_figure, write_table_markdown
+from analysis.observables.ensemble_stats import ENSEMBLE_COLUMNS
 from analysis.observables.stability import TABLE_HEADER, table_row
 from analysis.io.statuses import RESULTS
 
@@ -104,10 +105,7 @@ def ensemble_figure(by_phi, null_fit, dim, png, table):
             for k, p in enumerate(phis)]
     zero = [null_fit.zero, null_fit.zero_error] if null_fit is not None else [np.nan, np.nan]
     rows = [r + zero for r in rows]
-    save_figure(plt, fig, png, table, ["phi", "alpha_mean", "alpha_std", "n_frames", "alpha_normal_mean",
-                                 "alpha_normal_std", "n_frames_normal", "alpha_random_baseline",
-                                 "d_ns_scaled_mean", "d_ns_scaled_std", "n_null_space",
-                                 "d_ns_zero_phi", "d_ns_zero_phi_error"], rows)
+    save_figure(plt, fig, png, table, ENSEMBLE_COLUMNS, rows)
 
 
 def anisotropy_figure(stress, fabric, isostatic, dim, png, table):

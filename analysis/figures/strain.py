@@ -4,6 +4,7 @@ S9) and the mean force with Z (Fig. 2).  Each function only plots what other mod
 import numpy as np
 
 from analysis.figures.common import Z_LABELS, pyplot, save_figure
+from analysis.observables.dem_compare import DEM_COLUMNS
 from analysis.observables.grouping import mean_by_density
 from analysis.io.statuses import SOLVED
 
@@ -72,8 +73,7 @@ def dem_figure(comparisons, labels, png, table):
     rows = [[label, c.dem_normal.size, c.status, c.dem_normal.mean(), c.corr_normal,
              c.corr_tangential, c.median_rel_normal, c.median_rel_tangential]
             for c, label in zip(comparisons, labels)]
-    save_figure(plt, fig, png, table, ["system", "contacts", "bcm_status", "dem_mean_normal", "corr_normal",
-                                 "corr_tangential", "median_rel_normal", "median_rel_tangential"], rows)
+    save_figure(plt, fig, png, table, DEM_COLUMNS, rows)
 
 
 def dem_shear_figure(series, phis, dim, png, table, shear_rate):

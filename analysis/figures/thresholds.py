@@ -4,7 +4,7 @@
 import numpy as np
 
 from analysis.figures.common import pyplot, save_figure
-from analysis.observables.stability import TABLE_HEADER, table_row
+from analysis.observables.stability import TABLE_HEADER, WINDOW_HEADER, table_row
 
 MARKERS = "osD^v<>ph*"
 
@@ -128,4 +128,4 @@ def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png,
                    f"frame, open triangles at {gamma_max:g}: never", fontsize=8)
     ax_d.legend(fontsize=7)
     fig.suptitle(f"{dim}D marginal stability along the strain (BCM, mu = inf)")
-    save_figure(plt, fig, png, table, ["phi", "strain_lo", "strain_hi", "z_lo", "z_hi", *TABLE_HEADER[1:]], rows)
+    save_figure(plt, fig, png, table, WINDOW_HEADER, rows)

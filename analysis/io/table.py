@@ -60,10 +60,19 @@ def write_rows(path, header, rows):
             w.writerows(rows)
 
 
-def read_rows(path):
-    """A CSV table as a list of {column: text} (the figures' tables, text and numbers)."""
+def read_rows(path, columns=()):
+    """A CSV table as a list of {column: text} (the figures' tables, text and numbers).
+    ``columns``: the columns the reader needs (the writer's declared header, e.g.
+    ``stability.Z_WINDOW_HEADER``); a table without one of them raises
+    NetworkFormatError naming the file and the columns, before any row is used."""
     with open(input_file(path), newline="") as fh:
-        return list(csv.DictReader(fh))
+        reader = csv.DictReader(fh)
+        missing = [c for c in columns if c not in (reader.fieldnames or ())]
+        if missing:
+            raise NetworkFormatError(f"{path}: column(s) {', '.join(missing)} missing (the table has "
+                                     f"{', '.join(reader.fieldnames or ()) or 'no header'}): not the table "
+                                     f"this reader expects, or written by another version")
+        return list(reader)
 
 
 def read_table(path):

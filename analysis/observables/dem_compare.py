@@ -18,6 +18,11 @@ from analysis.io.network import read_network
 from analysis.observables.contacts import rattlers
 from analysis.io.statuses import SOLVED
 
+# The DEM figure's table (analysis.figures.strain.dem_figure writes it, the claims table
+# reads it): one row per compared frame.
+DEM_COLUMNS = ("system", "contacts", "bcm_status", "dem_mean_normal", "corr_normal", "corr_tangential",
+               "median_rel_normal", "median_rel_tangential")
+
 
 @dataclass(frozen=True)
 class DemComparison:

@@ -17,6 +17,12 @@ from analysis.io.force_file import read_forces
 from analysis.observables.grouping import group_by_density
 from analysis.io.statuses import SOLVED, UNJAMMED
 
+# The ensemble figure's table (analysis.figures.forces.ensemble_figure writes it, the
+# claims table reads it): one row per density.
+ENSEMBLE_COLUMNS = ("phi", "alpha_mean", "alpha_std", "n_frames", "alpha_normal_mean", "alpha_normal_std",
+                    "n_frames_normal", "alpha_random_baseline", "d_ns_scaled_mean", "d_ns_scaled_std",
+                    "n_null_space", "d_ns_zero_phi", "d_ns_zero_phi_error")
+
 
 def random_angle_baseline(component_samples, n_components, n_vectors=32, rng=None):
     """Mean pairwise angle (deg) of ``n_vectors`` vectors of ``n_components`` components,

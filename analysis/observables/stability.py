@@ -125,6 +125,9 @@ def steady_state_statistics(phis, ensembles, networks, ranges, strain_min):
 
 
 MAX_GAP_FRAMES = 40      # frames per Z window for g(r): spread evenly over the window's frames
+# The marginal-stability figure's tables (analysis.figures.thresholds writes them, the
+# claims table reads them): one row per strain window, one per Z window.
+WINDOW_HEADER = ("phi", "strain_lo", "strain_hi", "z_lo", "z_hi", *TABLE_HEADER[1:])
 Z_WINDOW_HEADER = ("phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames", "n_solved",
                    "n_configurations", *TABLE_HEADER[1:])
 

@@ -398,3 +398,28 @@ def test_table1_is_the_papers_table():
             phi, gamma_g, _, theta, _, theta_b = cells
             rows[float(phi)] = tuple(None if c == "--" else float(c) for c in (gamma_g, theta, theta_b))
     assert rows == PAPER["table1"]
+
+
+def test_every_figure_column_the_claims_read_is_declared_by_its_writer():
+    """The claims table reads six figure tables by column name; each name it reads (rows
+    are ``r``, ``low``, ``row`` in claims.py) is in a header the writers declare once in
+    the observables (and write with), and read_rows refuses a table without them."""
+    import analysis.observables.claims as claims_module
+    from analysis.observables.dem_compare import DEM_COLUMNS
+    from analysis.observables.ensemble_stats import ENSEMBLE_COLUMNS
+    from analysis.observables.stability import TABLE_HEADER, WINDOW_HEADER, Z_WINDOW_HEADER
+    from analysis.observables.stress_correlation import FAR_FIELD_COLUMNS
+    src = Path(claims_module.__file__).read_text()
+    read = set(re.findall(r"""\b(?:r|low|row)\[["']([a-z_0-9]+)["']\]""", src))
+    declared = {*ENSEMBLE_COLUMNS, *TABLE_HEADER, *FAR_FIELD_COLUMNS, *DEM_COLUMNS, *WINDOW_HEADER, *Z_WINDOW_HEADER}
+    assert len(read) > 15 and read <= declared, read - declared
+
+
+def test_read_rows_names_the_columns_a_table_lacks(tmp_path):
+    from analysis.io.network import NetworkFormatError
+    from analysis.io.table import read_rows, write_rows
+    path = tmp_path / "t.csv"
+    write_rows(path, ["phi", "alpha_mean"], [[0.6, 40.0]])
+    assert read_rows(path, ["phi"]) == [{"phi": "0.6", "alpha_mean": "40.0"}]
+    with pytest.raises(NetworkFormatError, match=r"t.csv: column\(s\) n_frames, alpha_std missing"):
+        read_rows(path, ["phi", "n_frames", "alpha_std"])
