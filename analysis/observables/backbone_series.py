@@ -13,6 +13,8 @@ over-constrained (rigid + stressed) discs O; NaN where both are empty.
 ``backbone_study``: all of it over the runs of a scene, per mu (the backbone figure).
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from analysis.io.backbone_file import read_backbone
@@ -95,15 +97,29 @@ def agreement_with_forces(backbone, forces):
     return compared, agree
 
 
+@dataclass(frozen=True)
+class BackboneStudy:
+    """The backbone figure's numbers over a scene's runs.
+
+    ``series``: {mu: [backbone series of each run]}; ``overlaps``: {mu: [overlap series of
+    each run]} (2D, with the pebble game; else empty); ``thresholds``: {label: {phi:
+    TransitionSummary}} of backbone percolation and the BCM jamming strain, per mu;
+    ``agreement``: {(label, phi): (frames compared, frames where the backbone is
+    non-empty exactly where BCM has a solved frame: ``agreement_with_forces``)}."""
+
+    series: dict
+    overlaps: dict
+    thresholds: dict
+    agreement: dict
+
+
 def backbone_study(phis, mus, backbones, forces, rigidity=(), jamming=()):
     """The backbone figure's numbers over the runs (densities ``phis``), per mu: ``backbones``
     and ``forces`` hold, for each mu in turn, one file per run; ``rigidity`` (2D) one per run;
     ``jamming`` the bisection file beside each force file (empty: the jamming strain on
     the force files' grid).
 
-    Returns (series {mu: [backbone series]}, overlaps {mu: [overlap series]} (2D),
-    thresholds {label: {phi: TransitionSummary}} of backbone percolation and BCM jamming,
-    agreement {(label, phi): (frames compared, frames that agree)})."""
+    Returns a BackboneStudy."""
     series, overlaps, thresholds, agreement = {}, {}, {}, {}
     refined = split_runs(list(jamming) or [None] * len(forces), mus)
     backbones, forces = split_runs(backbones, mus), split_runs(forces, mus)
@@ -121,4 +137,4 @@ def backbone_study(phis, mus, backbones, forces, rigidity=(), jamming=()):
             agreement[(label, phi)] = tuple(sum(x) for x in zip(*pairs))
         if rigidity:
             overlaps[mu] = [overconstrained_overlap(b, r) for b, r in zip(runs, rigidity)]
-    return series, overlaps, thresholds, agreement
+    return BackboneStudy(series, overlaps, thresholds, agreement)

@@ -10,9 +10,8 @@ from analysis.observables.backbone_series import backbone_study
 
 par, inp = snakemake.params, snakemake.input
 phis = [float(p) for p in par.phis]
-backbones, overlaps, thresholds, agreement = backbone_study(phis, par.mus, inp.backbones, inp.forces,
-                                                            inp.rigidity, jamming=inp.jamming)
-backbone_figure(backbones, [read_table(p) for p in inp.series], overlaps, thresholds, agreement, phis,
-                int(snakemake.wildcards.dim[0]), par.gamma_max, png=snakemake.output.png,
+study = backbone_study(phis, par.mus, inp.backbones, inp.forces, inp.rigidity, jamming=inp.jamming)
+backbone_figure(study.series, [read_table(p) for p in inp.series], study.overlaps, study.thresholds,
+                study.agreement, phis, int(snakemake.wildcards.dim[0]), par.gamma_max, png=snakemake.output.png,
                 table=snakemake.output.csv, thresholds_table=snakemake.output.thresholds,
                 z_column=par.z_column)
