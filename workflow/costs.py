@@ -50,6 +50,12 @@ STAGE = {"lammps_init": "init", "lammps_aqs": "aqs", "import_network": "import",
          "forces_method": "forces_{method}", "rigidity": "rigidity", "backbone": "backbone_mu{mu}",
          "lammps_dem": "dem", "lammps_dem_shear": "dem_shear"}
 
+# A bisection frame lies next to the jamming strain, where force balance is slowest: it is
+# priced as this many mean frames of its force job, the mean ratio measured over the
+# default scene's 24 bisected runs x mu (median 1.8, mean 4.0, largest 14.8; the
+# requests' 3x safety covers up to 12x; docs/performance.md, "The jamming strain, bisected").
+BISECTION_FRAME_COST = 4
+
 # The requests: 3x the model's CPU time (the slowest seed already; the rest is for I/O
 # waits, which CPU time leaves out: the network import of a 3D N = 2000 run read its
 # dumps for 104 s of wall time and 36 s of CPU time on shared cores), doubled again at each
@@ -109,7 +115,8 @@ def units(scene, stage, dim):
     if stage.startswith("forces_mu"):
         return n_selected(n, f["every"]) * f["solutions"] if f else None
     if stage.startswith("jamming_mu"):    # the bisection: at most ceil(log2 k) frames of the k-grid
-        return math.ceil(math.log2(f["every"])) * f["solutions"] if f and f["bisect_jamming"] else None
+        return (math.ceil(math.log2(f["every"])) * f["solutions"] * BISECTION_FRAME_COST
+                if f and f["bisect_jamming"] else None)
     if stage.startswith("backbone_mu"):
         return n_selected(n, scene.section("backbone").get("every", 1))
     if stage == "ensemble":

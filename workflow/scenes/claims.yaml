@@ -5,7 +5,7 @@
 # measured wall time); Snakemake resumes an interrupted run:
 #   snakemake --cores 2 --configfile workflow/scenes/claims.yaml
 # The issue's larger design is workflow/scenes/claims_large.yaml (3D N = 2000 at 10
-# densities x 4 seeds, 2D 5 densities x 30 seeds): 31 core-hours by the same measured job
+# densities x 4 seeds, 2D 5 densities x 30 seeds): 35 core-hours by the same measured job
 # times (benchmarks/scene_cost.py --target); the table says where more seeds would decide.
 scene: claims
 description: The paper's claims decided where one sitting on 2 cores can - 3D N=2000 (3 seeds) and N=256 (4 seeds) at phi 0.55, 0.58, 0.61, 2D N=2000 (4 seeds) at phi 0.79, 0.81, 0.82, and the claims table.
