@@ -79,43 +79,29 @@ def dem_figure(comparisons, labels, png, table):
 def dem_shear_figure(series, phis, dim, png, table, shear_rate):
     """Z, <f_c> and the inertial number I against strain under the DEM shear protocol
     (mu = 1), per density, with the jamming strain where I falls below the quasistatic
-    limit (``analysis.observables.jamming.quasistatic_transition``: rate-made collisional forces
+    limit (``analysis.observables.dem_shear.dem_shear_study``: rate-made collisional forces
     are not a jammed network)."""
-    from analysis.observables.jamming import (
-        QUASISTATIC_I,
-        dem_inertial_number,
-        quasistatic_transition,
-    )
+    from analysis.observables.dem_shear import dem_shear_study
+    from analysis.observables.jamming import QUASISTATIC_I
     plt = pyplot()
-    I_runs = [dem_inertial_number(s, dim, shear_rate) for s in series]
-    # Z over all particles (2C/N) and with discs of < D + 1 contacts dropped once: the
-    # iterative (D+1)-core of these frictional networks is empty at most strains
-    z = mean_by_density(series, phis, "z_all")
-    zsp = mean_by_density(series, phis, "z_single_pass")
-    fc = mean_by_density(series, phis, "mean_force")
-    inertial = {phi: [I for I, p in zip(I_runs, phis) if p == phi] for phi in z}
+    study = dem_shear_study(series, phis, dim, shear_rate)
     fig, (ax_z, ax_f, ax_i) = plt.subplots(1, 3, figsize=(15, 4), constrained_layout=True)
-    colors = plt.cm.viridis(np.linspace(0, 0.9, len(z)))
+    colors = plt.cm.viridis(np.linspace(0, 0.9, len(study)))
     rows = []
-    for color, phi in zip(colors, z):
-        strain, zm, _, n = z[phi]
-        # jamming strain of each seed; the density's is their mean (NaN if none jams)
-        per_seed = [quasistatic_transition(s["strain"], I)
-                    for s, I, p in zip(series, I_runs, phis) if p == phi]
-        found = [t.strain for t in per_seed if t.kind == "found"]
-        gj = float(np.mean(found)) if found else float("nan")
-        kinds = "/".join(t.kind for t in per_seed)
-        ax_z.plot(strain, zm, color=color, label=f"$\\phi$ = {phi:.3f} ({n} seeds), "
+    for color, (phi, d) in zip(colors, study.items()):
+        gj, strain = d.jamming_strain, d.strain
+        kinds = "/".join(t.kind for t in d.transitions)
+        ax_z.plot(strain, d.z_all, color=color, label=f"$\\phi$ = {phi:.3f} ({d.n_seeds} seeds), "
                   + (f"$\\gamma_J$ = {gj:.3f}" if np.isfinite(gj) else kinds))
-        ax_z.plot(strain, zsp[phi][1], color=color, ls=":", lw=1)
-        ax_f.plot(fc[phi][0], fc[phi][1], color=color)
-        for I in inertial[phi]:
+        ax_z.plot(strain, d.z_single_pass, color=color, ls=":", lw=1)
+        ax_f.plot(strain, d.mean_force, color=color)
+        for I in d.inertial:
             ax_i.plot(strain[:len(I)], I[:len(strain)], color=color, lw=1)
         if np.isfinite(gj):
             for ax in (ax_z, ax_f, ax_i):
                 ax.axvline(gj, color=color, ls="--", lw=0.8)
-        I_mean = np.exp(np.mean(np.log(np.array([I[:len(strain)] for I in inertial[phi]])), axis=0))
-        rows += [[phi, n, gj, strain[k], zm[k], fc[phi][1][k], I_mean[k]] for k in range(len(strain))]
+        I_mean = d.inertial_geomean
+        rows += [[phi, d.n_seeds, gj, strain[k], d.z_all[k], d.mean_force[k], I_mean[k]] for k in range(len(strain))]
     ax_i.axhline(QUASISTATIC_I, color="maroon", lw=1.2, label=f"quasistatic limit I = {QUASISTATIC_I:g}")
     ax_i.set_yscale("log")
     ax_i.set_xlabel(r"strain $\gamma$")
