@@ -2,8 +2,8 @@
 
 ``jamming_transition``: the strain of the discontinuous jump of the mean contact force
 <f_c> (the paper's jamming strain), on a grid of frames and, given the frames that a
-bisection solved between two of them (``jamming_bracket``), to one AQS step.  ``isostatic_transition``: the first strain where
-Z reaches D + 1.  Each returns a ``Transition`` that says whether the threshold was
+bisection solved between two of them (``jamming_bracket``), to one AQS step.
+``isostatic_transition``: the first strain where Z reaches D + 1.  Each returns a ``Transition`` that says whether the threshold was
 found, or the run was above it from the first frame, or never reached it: a phase
 diagram must show those cases, not drop them.  ``quasistatic_transition``: the DEM shear
 protocol's jamming strain, where the inertial number falls below the quasistatic limit.

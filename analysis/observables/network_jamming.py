@@ -37,8 +37,9 @@ class NetworkJamming(NetworkForces):
     """Bisect the jump of <f_c> of ``forces`` (a force file of ``network``) down to
     neighbouring frames.  Solver options (mu, method, coulomb, solutions, seed, guess,
     tol) are the force file's; ``tol`` for a file that does not record it (written before
-    it did), and if it does, it must be that one.  ``bracket``: the grid's JammingBracket (None: nothing to
-    bisect, and the output holds no frame); ``n_solved``: the frames solved."""
+    it did), and if it does, it must be that one.  ``bracket``: the grid's
+    JammingBracket (None: nothing to bisect, and the output holds no frame);
+    ``n_solved``: the frames solved."""
 
     read_first = False
 
