@@ -110,3 +110,14 @@ def test_the_solver_options_are_the_force_files(sheared_fluid, tmp_path):
     assert NetworkJamming(sheared_fluid / "network.h5", bad, tol=1e-10).tol == 1e-10
     with pytest.raises(Exception, match="the tolerance .* was solved at"):
         NetworkJamming(sheared_fluid / "network.h5", sheared_fluid / "all.h5", tol=1e-8)
+
+
+def test_the_output_may_not_be_an_input(sheared_fluid, tmp_path):
+    import shutil
+    grid = tmp_path / "grid.h5"
+    shutil.copy(sheared_fluid / "all.h5", grid)
+    before = grid.read_bytes()
+    link = tmp_path / "link.h5"
+    link.symlink_to(grid)
+    r = run_cli("jamming", sheared_fluid / "network.h5", "--forces", grid, "-o", link)
+    assert r.returncode != 0 and r.stderr.strip().count("\n") == 0 and grid.read_bytes() == before
