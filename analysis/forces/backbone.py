@@ -24,10 +24,16 @@ A round's optimum Q bounds the ratio of every contact it looks at: the solution 
 loads c at r_c, scaled by alpha >= 0 (its components are at most alpha), is feasible
 with t_c = min(CAP, alpha r_c) and a cost of at most alpha^2 eps D / 2 (|F|^2 <= D C
 alpha^2); its best alpha gives r_c^2 / (2 eps D) when r_c^2 <= eps D CAP and at least
-CAP / 2 otherwise, so r_c <= sqrt(2 eps D Q) whenever Q < CAP / 2.  The
-rounds stop when a round's bound is <= EXCLUDE (nothing left can carry more), or when
-it certifies nothing new (then, after one solve at a 100x tighter tolerance, the frame
-is a ``numerical-failure`` naming the bound it reached):
+CAP / 2 otherwise, so r_c <= sqrt(2 eps D Q) whenever Q < CAP / 2.  The same holds
+for a relaxation of the next round: the balance of only the particles that the contacts
+not yet found touch, over only those particles' contacts (any admissible solution,
+restricted to them, is feasible there at no greater cost).  That small program is
+solved first after each round that certifies contacts; on AQS frames its bound is as
+tight as the full round's (the contacts left out are out by their own particles'
+balance: rattlers, two-contact particles), so a jammed frame takes one full round.  The
+rounds stop when a bound is <= EXCLUDE (nothing left can carry more), or when a round
+certifies nothing new (then, after one solve at a 100x tighter tolerance, the frame is
+a ``numerical-failure`` naming the bound it reached):
 
     a contact is out only when no admissible solution loads it above EXCLUDE = 1e-5 of
     that solution's largest force component, and in only when a certified solution
@@ -146,13 +152,10 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
         x = np.asarray(sol.x)[:D * C]
         if str(sol.status) not in ("Solved", "AlmostSolved") or not np.all(np.isfinite(x)):
             return None, None, f"Clarabel {sol.status}"
-        # the optimum Q (the larger of the primal value and the dual bound) bounds the
-        # ratio of every contact not yet found (module docstring)
-        optimum = float(max(-sol.obj_val, -sol.obj_val_dual, 0.0))
-        bound = float(np.sqrt(2.0 * REGULARISE * D * optimum)) if optimum < CAP / 2 else float("inf")
-        return x / max(float(np.abs(x).max()), 1e-300), bound, ""
+        return x / max(float(np.abs(x).max()), 1e-300), _exclusion_bound(sol, D), ""
 
     found = np.zeros(C, bool)
+    scope = "a full round"                 # which program gave the exclusion bound
     best = np.zeros(C)                     # largest f_n,c / max |F| of the rounds' solutions
     certificate = np.zeros(D * C)          # exactly balanced, admissible, loads every contact found
     note = ""
@@ -176,7 +179,11 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
         found |= new
         certificate = G
         if found.all():
-            bound = 0.0
+            bound, scope = 0.0, "every contact in"
+            break
+        local = _local_bound(M, basis, friction, found, tol)
+        if local <= EXCLUDE:     # the contacts left out are out by their own particles' balance
+            bound, scope = local, "their particles' balance alone"
             break
     else:
         return _empty(frame, NUMERICAL_FAILURE, f"{MAX_ROUNDS} rounds did not end", t0, best, rounds)
@@ -188,9 +195,44 @@ def backbone(frame, mu=float("inf"), coulomb="exact", tol=1e-10, where="frame"):
         return _empty(frame, UNJAMMED, f"no contact carries force (bound {bound:.2g}; "
                       f"{rounds} round)", t0, best, rounds, bound)
     mean = float(np.mean(np.linalg.norm(certificate.reshape(D, C), axis=0)))
-    return Backbone(SOLVED, f"{rounds} rounds, exclusion bound {bound:.2g}; certificate {note}",
+    return Backbone(SOLVED, f"{rounds} rounds, exclusion bound {bound:.2g} ({scope}); certificate {note}",
                     found, _particles(frame, found), best, certificate,
                     max_residual(certificate, basis) / mean, time.perf_counter() - t0, rounds, bound)
+
+
+def _local_bound(M, basis, friction, found, tol):
+    """The exclusion bound of the contacts not ``found`` from a relaxation of the next
+    round: only the balance of the particles they touch, only the contacts of those
+    particles (the rest of the network's constraints dropped).  Any admissible solution,
+    restricted to those contacts, is feasible there at no greater cost, so its optimum
+    bounds the ratio of every contact left out as a full round's does (module
+    docstring); measured on AQS frames, it is as tight as the full round's, on a
+    problem of 1-18 % of its contacts.  Returns inf where Clarabel gives no answer."""
+    import clarabel
+
+    D, C, R = basis.dim, basis.n_contacts, basis.rows_per_particle
+    ij = basis.contacts
+    touched = np.zeros(basis.n_particles, bool)
+    touched[ij[~found].ravel()] = True
+    local = np.flatnonzero(touched[ij[:, 0]] | touched[ij[:, 1]])
+    rows = (np.flatnonzero(touched)[:, None] * R + np.arange(R)).ravel()
+    cols = (np.arange(D)[:, None] * C + local).ravel()
+    n = local.size
+    A, b, cones = _program(M[rows][:, cols], friction, n)
+    # the full program's regulariser (eps / C, C all contacts): the bound's cost argument holds
+    P = sp.block_diag([(REGULARISE / C) * sp.identity(D * n), sp.csc_matrix((n, n))], format="csc")
+    q = np.zeros((D + 1) * n)
+    q[D * n:][~found[local]] = -1.0
+    sol = clarabel.DefaultSolver(P, q, A, b, cones, clarabel_settings(tol, fast_kkt=True)).solve()
+    return _exclusion_bound(sol, D) if str(sol.status) in ("Solved", "AlmostSolved") else float("inf")
+
+
+def _exclusion_bound(sol, D):
+    """The bound sqrt(2 eps D Q) on the ratio of every contact a program's objective
+    counts, Q its optimum (the larger of the primal value and the dual bound; module
+    docstring); inf where Q >= CAP / 2."""
+    optimum = float(max(-sol.obj_val, -sol.obj_val_dual, 0.0))
+    return float(np.sqrt(2.0 * REGULARISE * D * optimum)) if optimum < CAP / 2 else float("inf")
 
 
 def _certify(F, support, M, basis, friction):

@@ -197,9 +197,55 @@ def test_backbone_is_the_set_of_contacts_that_can_carry_force_one_by_one(lammps_
         sample = np.random.default_rng(0).choice(np.flatnonzero(bb.contact), 20, replace=False)
         for c in np.concatenate([out, sample]):
             assert (_max_normal_force(frame, mu, c) > 1e-7) == bb.contact[c], (frame.strain, c)
+        # the exclusions checked here are those of the local relaxation (one full round)
+        assert "particles' balance alone" in bb.message and bb.rounds == 1, bb.message
         checked += 1
         break
     assert checked == 1, "no partly loaded frame in this run"
+
+
+def _local_bound(frame, mu, found):
+    from analysis.forces.backbone import _local_bound as bound
+
+    basis = contact_basis(frame)
+    return bound(equilibrium_matrix(basis), basis, Friction(frame.dim, mu), found, 1e-10)
+
+
+@pytest.mark.parametrize("dim, mu", [(2, INF), (2, 1.0), (3, INF)])
+def test_the_local_relaxation_never_bounds_a_loadable_contact_below_its_load(lammps_runs, dim, mu):
+    """The relaxation drops constraints, so its bound is at least what any admissible
+    solution loads: with backbone contacts taken out of the found set, it is at least the
+    largest ratio HiGHS reaches on each of them (and far above EXCLUDE)."""
+    from analysis.forces.backbone import EXCLUDE
+
+    folder = lammps_runs[(dim, 1)]
+    net = import_lammps(folder / "atoms.dump", folder / "contacts.dump", folder / "steps.txt", dim)
+    frame = next(f for f in net.frames if backbone(f, mu).status == "solved")
+    bb = backbone(frame, mu)
+    rng = np.random.default_rng(1)
+    for c in rng.choice(np.flatnonzero(bb.contact), 5, replace=False):
+        found = bb.contact.copy()
+        found[c] = False
+        reached = _max_normal_force(frame, mu, c)
+        assert _local_bound(frame, mu, found) >= reached * (1 - 1e-6) > EXCLUDE
+
+
+def test_the_local_relaxation_cannot_exclude_what_is_out_for_a_distant_reason():
+    """The first chain of the diamond is out because of one contact (Q1-Q2, which would
+    need f_n < 0).  Taken alone, one of its tail's links looks loadable to the balance of
+    its own two discs: the relaxation does not exclude it, so the backbone would solve a
+    full round; with the whole first chain left out, the relaxation holds the rhombus
+    and excludes all of it, as the full program does."""
+    from analysis.forces.backbone import EXCLUDE
+
+    frame = _diamond_and_chain()
+    first = np.all(frame.contacts < 7, axis=1)
+    mu = 0.1
+    tail_link = int(np.flatnonzero((frame.contacts == [4, 5]).all(axis=1))[0])
+    found = np.ones(frame.n_contacts, bool)
+    found[tail_link] = False
+    assert _local_bound(frame, mu, found) > EXCLUDE
+    assert _local_bound(frame, mu, ~first) <= EXCLUDE
 
 
 def test_relabelled_particles_and_reordered_contacts_give_the_same_backbone(lammps_runs):
