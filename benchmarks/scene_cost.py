@@ -44,7 +44,8 @@ def dag_jobs(scene_file):
         if m:
             rule = m.group(1)
         elif line.strip().startswith("wildcards:") and rule:
-            jobs.append((rule, dict(kv.split("=", 1) for kv in line.strip()[len("wildcards:"):].split(", "))))
+            pairs = (kv.strip().split("=", 1) for kv in line.strip()[len("wildcards:"):].split(", "))
+            jobs.append((rule, dict(pairs)))
             rule = None
     return jobs
 
@@ -69,8 +70,9 @@ def estimate(scene_file, model):
         if rule not in costs.STAGE or "N" not in w:
             continue
         stage = costs.STAGE[rule].format(**w)
-        secs = model.seconds(stage, w["dim"], w["N"], w["phi"],
-                             costs.units(scene.variant(w.get("scene", scene.name)), stage, w["dim"]))
+        run_scene = scene.variant(w.get("scene", scene.name))
+        secs = model.seconds(stage, w["dim"], w["N"], costs.job_density(run_scene, w["dim"], w),
+                             costs.units(run_scene, stage, w["dim"]))
         key = (rule, w["dim"], int(w["N"]))
         out[key][0] += 1
         if secs is None:

@@ -37,13 +37,13 @@ TABLE = Path(__file__).with_name("costs.yaml")
 # two sizes. AQS s/step N = 256 -> 2000: a = 1.04. Dual force balance: a = 1.2. The dense
 # SVD of M (3D ensembles, the null-space method): a = 3. The direct method: a = 1.5. The
 # pebble game and percolation: a = 1.1 (N = 2e3 -> 1e6). DEM per MD step: a = 1.
-EXPONENT = {"init": 1.0, "aqs": 1.04, "import": 1.0, "series": 1.0, "forces_muinf": 1.2,
+EXPONENT = {"init": 1.0, "compress": 1.0, "aqs": 1.04, "import": 1.0, "series": 1.0, "forces_muinf": 1.2,
             "forces_mu1": 1.2, "ensemble": 1.2, "forces_nullspace": 3.0, "forces_direct": 1.5,
             "rigidity": 1.1, "dem": 1.0, "dem_shear": 1.0, "backbone_muinf": 1.2, "backbone_mu1": 1.2,
             "jamming_muinf": 1.2, "jamming_mu1": 1.2}
 
 # Snakemake rule -> its benchmark name (wildcards filled per job)
-STAGE = {"lammps_init": "init", "lammps_aqs": "aqs", "import_network": "import",
+STAGE = {"lammps_init": "init", "lammps_compress": "compress", "lammps_aqs": "aqs", "import_network": "import",
          "import_network_transient": "import",
          "strain_series": "series", "contact_scan": "contact_scan", "forces": "forces_mu{mu}", "jamming": "jamming_mu{mu}",
          "forces_ensemble": "ensemble",
@@ -107,9 +107,13 @@ def units(scene, stage, dim):
     n = n_frames(scene, dim)
     dg = scene.stage("aqs", dim)["dgamma"]
     f = scene.stage("forces", dim)
-    if stage == "init":     # the fluid's MD steps (its cost; the quench: one minimisation)
+    if stage in ("init", "compress"):     # the fluid's MD steps (its cost; the quench: one minimisation)
         i = scene.stage("init", dim)
-        return i["compress_steps"] + i["hold_steps"] if i["protocol"] == "fluid" else 1
+        if i["protocol"] != "fluid":
+            return 1 if stage == "init" else None
+        if i["compression"] == "per_seed":     # one compression per seed; each run holds
+            return i["compress_steps"] if stage == "compress" else i["hold_steps"]
+        return i["compress_steps"] + i["hold_steps"] if stage == "init" else None
     if stage in ("aqs", "import", "series"):
         return n
     if stage.startswith("forces_mu"):
@@ -137,20 +141,37 @@ def units(scene, stage, dim):
     return None
 
 
+def job_density(scene, dim, wildcards):
+    """The density a job is priced at: its run's, or for a per-seed compression (no phi
+    wildcard) the densest of its system, where it ends."""
+    phi = wildcards.get("phi")
+    return phi if phi is not None else max(scene.systems[dim]["phi"])
+
+
+def _cpu_and_rss(path):
+    """(CPU seconds, max_rss MB) of one Snakemake benchmark file: CPU seconds where
+    measured, the job's work, not the time it waited for a core (a run paused or sharing
+    its cores counts the wait in its wall time `s`)."""
+    with open(path) as fh:
+        row = next(csv.DictReader(fh, delimiter="\t"))
+    rss = float(row["max_rss"]) if row.get("max_rss") not in (None, "", "-", "NA") else math.nan
+    cpu = row.get("cpu_time")
+    return (float(cpu) if cpu not in (None, "", "-", "NA") and float(cpu) > 0 else float(row["s"])), rss
+
+
 def benchmark_rows(results):
     """[(stage, dim, N, phi, CPU seconds, max_rss MB)] of every per-run benchmark file under a
     scene's results directory (results/<scene>/<dim>/N*/phi*/seed*/benchmarks/*.tsv)."""
     out = []
     for path in sorted(glob.glob(f"{results}/*/N*/phi*/seed*/benchmarks/*.tsv")):
         p = Path(path)
-        with open(p) as fh:
-            row = next(csv.DictReader(fh, delimiter="\t"))
-        rss = float(row["max_rss"]) if row.get("max_rss") not in (None, "", "-", "NA") else math.nan
-        # CPU seconds where measured: the job's work, not the time it waited for a core (a
-        # run paused or sharing its cores counts the wait in its wall time `s`)
-        cpu = row.get("cpu_time")
-        secs = float(cpu) if cpu not in (None, "", "-", "NA") and float(cpu) > 0 else float(row["s"])
-        out.append((p.stem, p.parts[-6], int(p.parts[-5][1:]), float(p.parts[-4][3:]), secs, rss))
+        out.append((p.stem, p.parts[-6], int(p.parts[-5][1:]), float(p.parts[-4][3:]), *_cpu_and_rss(p)))
+    # the per-seed compressions (results/<scene>/<dim>/N*/compression/benchmarks/seed*.tsv),
+    # at the densest run of their size: the density they compress to
+    for path in sorted(glob.glob(f"{results}/*/N*/compression/benchmarks/seed*.tsv")):
+        p = Path(path)
+        densest = max((float(q.name[3:]) for q in p.parents[2].glob("phi*")), default=math.nan)
+        out.append(("compress", p.parts[-5], int(p.parts[-4][1:]), densest, *_cpu_and_rss(p)))
     return out
 
 
@@ -286,6 +307,8 @@ class CostModel:
         e = self.table.get(stage, {}).get(dim)
         if e is None and stage.startswith("jamming_mu"):
             return self.entry(stage.replace("jamming_mu", "forces_mu"), dim)
+        if e is None and stage == "compress":      # the same MD, per step, as the initial state's
+            return self.entry("init", dim)
         return e
 
     def seconds(self, stage, dim, N, phi, n_units):

@@ -206,12 +206,15 @@ def simulation_hours(systems, seconds_of):
     total = 0.0
     for dim, s in systems.items():
         for size in [s, *s.get("sizes", [])]:
-            for phi in size.get("phi", s["phi"]):
+            phis = size.get("phi", s["phi"])
+            for phi in phis:
                 for stage in ("init", "aqs", "import"):
                     secs = seconds_of(stage, dim, size["N"], phi)
                     if secs is None:
                         return None
                     total += secs * _n_seeds(size["seeds"])
+            # one compression per seed (init.compression: per_seed; None: not this scene's)
+            total += (seconds_of("compress", dim, size["N"], max(phis)) or 0.0) * _n_seeds(size["seeds"])
     return total / 3600 if math.isfinite(total) else None
 
 

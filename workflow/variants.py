@@ -7,7 +7,7 @@ run, and a variant without init keys shares the scene's initial configurations
 
 STAGES = ("init", "aqs", "contacts", "forces")
 VARIANT_KEYS = {"init": "init", "insertion": "init", "temperature": "init", "compress_steps": "init",
-                "hold_steps": "init", "phi_start": "init",
+                "hold_steps": "init", "phi_start": "init", "compression": "init",
                 "dgamma": "aqs", "gamma_max": "aqs", "ftol": "aqs", "epp_tol": "aqs",
                 "min_style": "aqs", "maxiter": "aqs",
                 "overlap_min": "contacts", "gap": "contacts",

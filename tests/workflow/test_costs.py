@@ -38,6 +38,33 @@ def test_units_count_the_work_of_a_job():
     assert costs.units(resolved(fluid), "init", "3d") == 30000 and costs.units(resolved(SCENE), "init", "3d") == 1
 
 
+def test_one_compression_per_seed_is_priced_apart_from_each_runs_hold(tmp_path):
+    """init.compression: per_seed: the compression job's units are the compression's MD
+    steps, each run's initial state its hold's; until a compression is measured it is
+    priced per step as the initial state; a finished scene's compression benchmarks are
+    read at the densest run of their size, and measured as their own stage."""
+    fluid = {**SCENE, "systems": {"3d": {"N": 100, "phi": [0.58, 0.6], "seeds": 1}},
+             "init": {"protocol": "fluid", "compress_steps": 25000, "hold_steps": 5000}}
+    per_seed = {**fluid, "init": {**fluid["init"], "compression": "per_seed"}}
+    assert costs.units(resolved(fluid), "compress", "3d") is None
+    assert costs.units(resolved(per_seed), "compress", "3d") == 25000
+    assert costs.units(resolved(per_seed), "init", "3d") == 5000
+    init = {"init": {"3d": {"N_ref": 100, "jobs": 1, "exponent": 1.0, "exponent_measured": False,
+                            "seconds_per_unit": {0.6: 1e-3}, "mem_mb": [50.0, 0.5]}}}
+    assert costs.CostModel(init).seconds("compress", "3d", 100, 0.6, 25000) == pytest.approx(25.0)
+    for phi in ("0.580", "0.600"):
+        d = tmp_path / f"3d/N100/phi{phi}/seed1/benchmarks"
+        d.mkdir(parents=True)
+        (d / "init.tsv").write_text("s\th:m:s\tmax_rss\n" "10.0\t0:00:10\t60.0\n")
+    d = tmp_path / "3d/N100/compression/benchmarks"
+    d.mkdir(parents=True)
+    (d / "seed1.tsv").write_text("s\th:m:s\tmax_rss\n" "50.0\t0:00:50\t70.0\n")
+    assert ("compress", "3d", 100, 0.6, 50.0, 70.0) in costs.benchmark_rows(tmp_path)
+    table = costs.measure(tmp_path, resolved(per_seed))
+    assert table["compress"]["3d"]["seconds_per_unit"] == {0.6: pytest.approx(50.0 / 25000)}
+    assert table["init"]["3d"]["seconds_per_unit"] == {0.58: pytest.approx(10.0 / 5000), 0.6: pytest.approx(2e-3)}
+
+
 def test_seconds_scale_with_the_exponent_and_take_the_density_at_or_above():
     model = costs.CostModel(TABLE)
     assert model.seconds("aqs", "3d", 100, 0.55, 10) == pytest.approx(10.0)

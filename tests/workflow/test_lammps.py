@@ -1,5 +1,7 @@
 """Real LAMMPS runs (tiny): import, Lees-Edwards images, determinism, failures."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -184,3 +186,51 @@ def test_a_template_edited_while_its_job_runs_does_not_reach_that_job(tmp_path):
     assert "SHEARJAM_TEST included original" in log and "SHEARJAM_TEST template original" in log
     assert str(template) in log.splitlines()[0]                 # the log names the user's own file
     assert sorted(p.name for p in out.iterdir()) == ["done.txt", "log.txt"]
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_a_compression_series_passes_each_density_on_one_trajectory_at_one_rate(tmp_path, dim):
+    """init_fluid.lmp, mode series: one compression to the densest of the listed densities
+    over compress_steps, each written as the fluid passes it: its box is that density's
+    exactly, the step it is written at is where a box length linear in time reaches it
+    (as for one compression to the densest alone), with the fluid's velocities; mode hold
+    takes one of them to an initial state at its density (zero energy well below
+    jamming).  An unordered list is refused, with no snapshot left."""
+    N, phis, steps, start = (64, ["0.500", "0.550", "0.600"], 4000, 0.25) if dim == 3 else \
+        (100, ["0.700", "0.750", "0.800"], 4000, 0.40)
+    common = ["-in", TEMPLATES / "init_fluid.lmp", "-var", "minimize", TEMPLATES / "minimize.lmp",
+              "-var", "dim", dim, "-var", "N", N, "-var", "seed", 3, "-var", "phi_start", start,
+              "-var", "compress_steps", steps, "-var", "hold_steps", 200]
+    names = [f"phi{p}.data" for p in phis]
+    r = run_lammps(tmp_path, names, *common, "-var", "mode", "series", "-var", "snapshots", *phis,
+                   "-var", "phi", phis[-1])
+    assert r.returncode == 0, r.stderr
+
+    def length_at(phi):     # the box length at phi (2D: 50:50 discs of diameters 1 and 1.4)
+        solid = N * np.pi / 6 if dim == 3 else N / 2 * np.pi / 4 * (1 + 1.4 ** 2)
+        return (solid / float(phi)) ** (1 / dim)
+
+    L0, L = length_at(start), length_at(phis[-1])
+    log = (tmp_path / "log.txt").read_text()
+    written = [int(m) for m in re.findall(r"^SHEARJAM_SNAPSHOT phi \S+ step (\d+)", log, re.M)]
+    assert written == [round(steps * (L0 - length_at(p)) / (L0 - L)) for p in phis]
+    for phi, name in zip(phis, names):
+        text = (tmp_path / name).read_text()
+        lo, hi = map(float, re.search(r"(\S+) (\S+) xlo xhi", text).groups())
+        assert hi - lo == pytest.approx(length_at(phi), rel=1e-12)
+        assert "Velocities" in text
+    hold = tmp_path / "hold"
+    hold.mkdir()
+    r = run_lammps(hold, ["init.data"], *common, "-var", "mode", "hold", "-var", "from_snapshot", tmp_path / names[0])
+    assert r.returncode == 0, r.stderr
+    log = (hold / "log.txt").read_text()
+    assert float(re.search(r"^SHEARJAM_INIT energy_per_particle (\S+)", log, re.M).group(1)) < 1e-12
+    text = (hold / "init.data").read_text()
+    lo, hi = map(float, re.search(r"(\S+) (\S+) xlo xhi", text).groups())
+    assert hi - lo == pytest.approx(length_at(phis[0]), rel=1e-12)
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    r = run_lammps(bad, names, *common, "-var", "mode", "series", "-var", "snapshots", phis[1], phis[0], phis[2],
+                   "-var", "phi", phis[-1])
+    assert r.returncode != 0 and "is not in ascending order" in r.stderr
+    assert sorted(p.name for p in bad.iterdir()) == ["log.txt"]

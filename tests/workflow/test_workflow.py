@@ -702,6 +702,46 @@ def test_a_system_makes_its_initial_states_with_its_own_init_keys(workdir):
     _assert_refused(workdir, bad, "grid")
 
 
+def test_one_compression_per_seed_feeds_every_density_of_its_seed(workdir):
+    """init.compression: per_seed: one compression job per seed and size, through the
+    system's densities in ascending order to the densest; each run's initial state holds
+    its own density's snapshot of its own seed (and only that); the real jobs of one seed
+    write the snapshots and an initial state at the density asked; a run at a density the
+    compression does not pass is refused, naming the densities."""
+    scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
+    scene["scene"] = "perseed"
+    scene["init"] = {"protocol": "fluid", "phi_start": {"3d": 0.25, "2d": 0.4}, "compress_steps": 3000,
+                     "hold_steps": 300, "compression": "per_seed"}
+    scene["systems"]["3d"]["phi"] = [0.62, 0.58]
+    path = workdir / "perseed.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    r = snakemake(workdir, "-n", "-p", "--forceall", "--configfile", path)
+    assert r.returncode == 0, r.stderr[-2000:]
+    lines = r.stdout.splitlines()
+    series = [x for x in lines if "-var mode series" in x]
+    holds = [x for x in lines if "-var mode hold" in x]
+    assert len(series) == 2 + 1                      # 3D seeds 1, 2; 2D seed 1
+    three = [x for x in series if "-var dim 3" in x]
+    assert all("-var snapshots 0.580 0.620 -var N 64 -var phi 0.620" in x for x in three), three
+    assert len(holds) == 2 * 2 + 1
+    for x in holds:
+        dim, N, phi, seed = re.search(r"results/perseed/(\dd)/N(\d+)/phi([\d.]+)/seed(\d+)/init\.data", x).groups()
+        assert (f"-var from_snapshot results/perseed/{dim}/N{N}/compression/seed{seed}/phi{phi}.data"
+                in x), x
+    r = snakemake(workdir, "--cores", "1", "results/perseed/3d/N64/phi0.580/seed2/init.data",
+                  "--configfile", path)
+    assert r.returncode == 0, r.stderr[-3000:]
+    snapshots = sorted(p.name for p in (workdir / "results/perseed/3d/N64/compression/seed2").glob("*.data"))
+    assert snapshots == ["phi0.580.data", "phi0.620.data"]
+    data = (workdir / "results/perseed/3d/N64/phi0.580/seed2/init.data").read_text()
+    lo, hi = map(float, re.search(r"(\S+) (\S+) xlo xhi", data).groups())
+    assert 64 * np.pi / 6 / (hi - lo) ** 3 == pytest.approx(0.58, rel=1e-12)
+    r = snakemake(workdir, "-n", "results/perseed/3d/N64/phi0.600/seed1/init.data", "--configfile", path)
+    out = r.stderr + r.stdout
+    assert r.returncode != 0 and "phi = 0.600 is not among the 3d system's densities ['0.580', '0.620']" in out, \
+        out[-2000:]
+
+
 def test_a_force_method_outside_the_registry_is_refused_naming_the_registry(workdir):
     scene = yaml.safe_load((workdir / "workflow/scenes/test.yaml").read_text())
     scene["scene"] = "badmethod"

@@ -150,6 +150,16 @@ wildcard_constraints:
 
 
 RUN = "results/{scene}/{dim}/N{N}/phi{phi}/seed{seed}"
+# init.compression: per_seed: one compression per seed and size, its snapshots in
+# COMPRESSION (phi<phi>.data), its log and benchmark beside them in COMPRESSION_FILES
+COMPRESSION_FILES = "results/{scene}/{dim}/N{N}/compression"
+COMPRESSION = COMPRESSION_FILES + "/seed{seed}"
+
+
+def compression_densities(dim):
+    """The densities a per-seed compression of system ``dim`` passes (wildcard text,
+    ascending): the system's own, shared by its further sizes."""
+    return [fmt_phi(p) for p in sorted(set(SYSTEMS[dim]["phi"]))]
 
 
 # Per-analysis sample counts: an analysis section's `seeds` limits that analysis (and the
@@ -282,7 +292,9 @@ def job_resources(rule, ranks=None):
     def _request(w, attempt):
         stage = cost_model.STAGE[rule].format(**w)
         cpus = ranks(w) if ranks else 1
-        runtime, mem_mb = cost_model.request(COSTS, SPEC.variant(w.scene), stage, w.dim, w.N, w.phi, attempt, cpus)
+        scene = SPEC.variant(w.scene)
+        phi = cost_model.job_density(scene, w.dim, dict(w.items()))
+        runtime, mem_mb = cost_model.request(COSTS, scene, stage, w.dim, w.N, phi, attempt, cpus)
         if attempt == 1:
             excess = cost_model.oversized({"runtime": runtime, "mem_mb": mem_mb, "cpus_per_task": cpus}, NODE)
             if excess:

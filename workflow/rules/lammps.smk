@@ -13,14 +13,73 @@ INIT_TEMPLATES = {"quench": "lammps_inputs/init.lmp", "fluid": "lammps_inputs/in
 _INIT_KEYS = "|".join(k for k, stage in VARIANT_KEYS.items() if stage == "init")
 
 
-def _init_vars(wildcards):
+def _fluid_vars(wildcards):
     s = stage_settings(wildcards.scene, "init", wildcards.dim)
-    if s["protocol"] == "quench":
-        return ""
     return (f"-var insertion {s.get('insertion', 'rsa')} "
             f"-var phi_start {s['phi_start'][wildcards.dim]} -var temperature {s['temperature']} "
             f"-var damping {s['damping']} -var timestep {s['timestep']} "
             f"-var compress_steps {s['compress_steps']} -var hold_steps {s['hold_steps']}")
+
+
+def _per_seed(wildcards):
+    s = stage_settings(wildcards.scene, "init", wildcards.dim)
+    return s["protocol"] == "fluid" and s["compression"] == "per_seed"
+
+
+def _snapshot(wildcards):
+    """init.compression: per_seed: the compressed fluid this run's initial state is held
+    from (the seed's compression through the system's densities); [] otherwise."""
+    if not _per_seed(wildcards):
+        return []
+    if wildcards.phi not in compression_densities(wildcards.dim):
+        raise ValueError(f"run ({_wildcard_text(wildcards)}): phi = {wildcards.phi} is not among the "
+                         f"{wildcards.dim} system's densities {compression_densities(wildcards.dim)}, "
+                         f"which init.compression: per_seed compresses through; add it to "
+                         f"systems.{wildcards.dim}.phi or use compression: per_density")
+    return COMPRESSION.format(scene=upstream(wildcards.scene, "init"), dim=wildcards.dim, N=wildcards.N,
+                              seed=wildcards.seed)
+
+
+def _init_vars(wildcards):
+    s = stage_settings(wildcards.scene, "init", wildcards.dim)
+    if s["protocol"] == "quench":
+        return ""
+    if _per_seed(wildcards):
+        return (f"{_fluid_vars(wildcards)} -var mode hold "
+                f"-var from_snapshot {_snapshot(wildcards)}/phi{wildcards.phi}.data")
+    return _fluid_vars(wildcards)
+
+
+# One compression per seed and size (init.compression: per_seed): through the system's
+# densities, each written as the fluid passes it; lammps_init holds and minimises each.
+rule lammps_compress:
+    wildcard_constraints:
+        scene=rf"[A-Za-z0-9_-]+(@({_INIT_KEYS})=[^/@,]+(,({_INIT_KEYS})=[^/@,]+)*)?",
+    input:
+        template="lammps_inputs/init_fluid.lmp",
+        minimize="lammps_inputs/minimize.lmp",
+    output:
+        directory(COMPRESSION),
+    log:
+        COMPRESSION_FILES + "/logs/seed{seed}.log",
+    benchmark:
+        COMPRESSION_FILES + "/benchmarks/seed{seed}.tsv"
+    params:
+        vars=_aqs_vars,
+        fluid_vars=_fluid_vars,
+        densities=lambda w: " ".join(compression_densities(w.dim)),
+        densest=lambda w: compression_densities(w.dim)[-1],
+        launch=lammps_launch,
+        outputs=lambda w: " ".join(f"phi{p}.data" for p in compression_densities(w.dim)),
+    threads: lammps_ranks
+    resources:
+        **lammps_job("lammps_compress"),
+    shell:
+        "mkdir -p {output} && python workflow/scripts/run_lammps.py --log {log} --outdir {output}"
+        " --outputs {params.outputs} --launch '{params.launch}' --"
+        " -in {input.template} -var minimize {input.minimize} {params.vars} {params.fluid_vars}"
+        " -var mode series -var snapshots {params.densities}"
+        " -var N {wildcards.N} -var phi {params.densest} -var seed {wildcards.seed}"
 
 
 rule lammps_init:
@@ -30,6 +89,7 @@ rule lammps_init:
     input:
         template=lambda w: INIT_TEMPLATES[stage_settings(w.scene, "init", w.dim)["protocol"]],
         minimize="lammps_inputs/minimize.lmp",
+        snapshot=_snapshot,
     output:
         data=RUN + "/init.data",
     log:

@@ -89,6 +89,14 @@ properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.2, default: 0.05, description: "fluid - MD timestep"}
       compress_steps: {type: integer, minimum: 1, default: 400000, description: "fluid - MD steps of the compression"}
       hold_steps: {type: integer, minimum: 0, default: 50000, description: "fluid - MD steps at the target phi"}
+      compression:
+        enum: [per_density, per_seed]
+        default: per_density
+        description: >
+          fluid - per_density: one compression phi_start -> phi per run; per_seed: one per
+          seed and size through the system's densities (to the densest over compress_steps,
+          each density written as the fluid passes it, then held and minimised per run:
+          lammps_inputs/init_fluid.lmp); a run must then be at one of the system's densities
   aqs:
     type: object
     additionalProperties: false
@@ -310,6 +318,7 @@ properties:
             temperature: {type: number, exclusiveMinimum: 0}
             compress_steps: {type: integer, minimum: 1}
             hold_steps: {type: integer, minimum: 0}
+            compression: {enum: [per_density, per_seed]}
             phi_start: {type: number, exclusiveMinimum: 0, maximum: 0.5}
             dgamma: {type: number, exclusiveMinimum: 0, maximum: 0.1}
             ftol: {type: number, exclusiveMinimum: 0}
