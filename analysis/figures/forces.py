@@ -63,33 +63,25 @@ def force_distributions_figure(by_phi, ranges, dim, png, table, table1_md):
                          "errors are one standard deviation).")
 
 
-def ensemble_figure(by_phi, null_fit, dim, png, table):
-    """``by_phi``: {phi: dict(alpha, alpha_normal (lists over frames; 0 for unjammed
-    frames), baseline (deg), d_ns_scaled (list))}; ``null_fit``: LinearZero of
-    D_ns/(D(D+1)/2 N) against phi (or None)."""
+def ensemble_figure(rows, null_fit, dim, png, table):
+    """``rows``: the ensemble table (``ensemble_rows``: per density alpha_mean of the
+    solutions and of their normal forces, the random baseline, D_ns/(D(D+1)/2 N));
+    ``null_fit``: LinearZero of D_ns/(D(D+1)/2 N) against phi (or None)."""
     plt = pyplot()
     fig, (ax_a, ax_d) = plt.subplots(1, 2, figsize=(11, 4.3), constrained_layout=True)
-    phis = sorted(by_phi)
-
-    def stats(values):
-        v = np.asarray(values, float)
-        v = v[np.isfinite(v)]
-        return (v.mean(), v.std(), v.size) if v.size else (np.nan, np.nan, 0)
-
-    cols = {k: [stats(by_phi[p][k]) for p in phis] for k in ("alpha", "alpha_normal", "d_ns_scaled")}
-    base = [by_phi[p]["baseline"] for p in phis]
+    col = {name: [r[k] for r in rows] for k, name in enumerate(ENSEMBLE_COLUMNS)}
+    phis = col["phi"]
     for key, fmt, label in (("alpha", "o-", r"$\alpha_{mean}$ of the solution vectors F"),
                             ("alpha_normal", "D-", r"$\alpha_{mean}$ of the normal forces $f_n$")):
-        ax_a.errorbar(phis, [c[0] for c in cols[key]], yerr=[c[1] for c in cols[key]], fmt=fmt,
-                      capsize=3, label=label)
-    ax_a.plot(phis, base, "s--", mfc="none", label="random vectors, components from the measured P(f_n)")
+        ax_a.errorbar(phis, col[f"{key}_mean"], yerr=col[f"{key}_std"], fmt=fmt, capsize=3, label=label)
+    ax_a.plot(phis, col["alpha_random_baseline"], "s--", mfc="none",
+              label="random vectors, components from the measured P(f_n)")
     ax_a.axhline(np.degrees(np.arccos(0.75)), color="maroon", label="random uniform components: 41.4 deg")
     ax_a.set_xlabel(r"packing fraction $\phi$")
     ax_a.set_ylabel(r"mean angle between solutions $\alpha_{mean}$ (deg)")
     ax_a.legend(fontsize=7)
     ax_a.set_title("steady state, BCM mu = inf; 0: unjammed (only F = 0)", fontsize=9)
-    d = cols["d_ns_scaled"]
-    ax_d.errorbar(phis, [c[0] for c in d], yerr=[c[1] for c in d], fmt="s", capsize=3, color="k",
+    ax_d.errorbar(phis, col["d_ns_scaled_mean"], yerr=col["d_ns_scaled_std"], fmt="s", capsize=3, color="k",
                   label="measured")
     if null_fit is not None and np.isfinite(null_fit.zero):
         x = np.linspace(min(null_fit.zero, min(phis)), max(phis), 20)
@@ -101,10 +93,6 @@ def ensemble_figure(by_phi, null_fit, dim, png, table):
     ax_d.legend(fontsize=7)
     ax_d.set_title("null-space dimension of M (dense SVD), steady state", fontsize=9)
     fig.suptitle(f"{dim}D ensembles of independent force solutions")
-    rows = [[p, *cols["alpha"][k], *cols["alpha_normal"][k], base[k], *cols["d_ns_scaled"][k]]
-            for k, p in enumerate(phis)]
-    zero = [null_fit.zero, null_fit.zero_error] if null_fit is not None else [np.nan, np.nan]
-    rows = [r + zero for r in rows]
     save_figure(plt, fig, png, table, ENSEMBLE_COLUMNS, rows)
 
 

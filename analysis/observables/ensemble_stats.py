@@ -5,7 +5,8 @@ drawn from a given force distribution (for uniform components it is arccos(3/4) 
 deg, the paper's line); drawing them from the measured P(f) is the fairer baseline.
 ``null_space_zero``: a straight-line fit of D_ns / (D(D+1)/2 N) against phi and where it
 reaches zero, the density below which the balance conditions have a unique solution.
-``ensembles_by_density``: both, with alpha_mean, from the runs' ensemble files.
+``ensembles_by_density``: both, with alpha_mean, from the runs' ensemble files;
+``ensemble_rows``: its table (``ENSEMBLE_COLUMNS``), one row per density.
 """
 
 from dataclasses import dataclass
@@ -94,3 +95,21 @@ def ensembles_by_density(phis, paths, dim, N, rng_seed=0):
     means = {phi: np.nanmean(v["d_ns_scaled"]) if len(v["d_ns_scaled"]) else np.nan for phi, v in by_phi.items()}
     fit_points = [(phi, m) for phi, m in means.items() if np.isfinite(m) and m > 0]
     return by_phi, (null_space_zero(*zip(*fit_points)) if len(fit_points) >= 2 else None)
+
+
+def _mean_std_n(values):
+    """(mean, standard deviation, count) of the finite values; (NaN, NaN, 0) without any."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return (v.mean(), v.std(), v.size) if v.size else (np.nan, np.nan, 0)
+
+
+def ensemble_rows(by_phi, null_fit):
+    """The ensemble table (``ENSEMBLE_COLUMNS``), one row per density in ascending order,
+    from ``ensembles_by_density``: alpha_mean, the normal forces' angle and D_ns /
+    (D(D+1)/2 N), each as mean, standard deviation over frames and number of frames, the
+    random baseline, and the straight-line zero of D_ns with its error (NaN without a fit)."""
+    zero = [null_fit.zero, null_fit.zero_error] if null_fit is not None else [np.nan, np.nan]
+    return [[phi, *_mean_std_n(by_phi[phi]["alpha"]), *_mean_std_n(by_phi[phi]["alpha_normal"]),
+             by_phi[phi]["baseline"], *_mean_std_n(by_phi[phi]["d_ns_scaled"]), *zero]
+            for phi in sorted(by_phi)]
