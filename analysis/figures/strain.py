@@ -4,7 +4,7 @@ S9) and the mean force with Z (Fig. 2).  Each function only plots what other mod
 import numpy as np
 
 from analysis.figures.common import Z_LABELS, pyplot, save_figure
-from analysis.observables.dem_compare import DEM_COLUMNS
+from analysis.observables.dem_compare import DEM_COLUMNS, dem_rows
 from analysis.observables.grouping import mean_by_density
 from analysis.io.statuses import SOLVED
 
@@ -70,10 +70,7 @@ def dem_figure(comparisons, labels, png, table):
         ax.set_ylabel(f"BCM ${sym}$ (started from the DEM forces)")
         ax.legend(fontsize=7, loc="upper left")
     fig.suptitle("Frictional DEM (Hertz-Mindlin, mu = 1) vs force balance on the DEM network")
-    rows = [[label, c.dem_normal.size, c.status, c.dem_normal.mean(), c.corr_normal,
-             c.corr_tangential, c.median_rel_normal, c.median_rel_tangential]
-            for c, label in zip(comparisons, labels)]
-    save_figure(plt, fig, png, table, DEM_COLUMNS, rows)
+    save_figure(plt, fig, png, table, DEM_COLUMNS, dem_rows(comparisons, labels))
 
 
 def dem_shear_figure(series, phis, dim, png, table, shear_rate):

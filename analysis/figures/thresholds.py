@@ -4,7 +4,7 @@
 import numpy as np
 
 from analysis.figures.common import pyplot, save_figure
-from analysis.observables.stability import TABLE_HEADER, WINDOW_HEADER, table_row
+from analysis.observables.stability import WINDOW_HEADER
 
 MARKERS = "osD^v<>ph*"
 
@@ -63,10 +63,11 @@ def _loglog_fit(ax, fit, scale, color):
     ax.plot(x, scale * (x / fit.hi) ** fit.exponent, color=color, lw=2.5, alpha=0.5)
 
 
-def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png, table, z_windows=()):
+def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png, table, rows, z_windows=()):
     """``by_phi``: {phi: [window dicts: strain_lo, strain_hi, z_lo, z_hi (load-bearing Z),
     forces (ForceDistribution), gaps (GapStatistics), row (StabilityRow)]};
-    ``thresholds``: {label: {phi: TransitionSummary}} including the marginal strain."""
+    ``thresholds``: {label: {phi: TransitionSummary}} including the marginal strain;
+    ``rows``: the strain windows' table (``MarginalStudy.window_rows``)."""
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(12, 9), constrained_layout=True)
     (ax_p, ax_t), (ax_g, ax_d) = axes
@@ -91,7 +92,6 @@ def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png,
     ax_g.set_ylabel("pairs per particle per unit h  (~ g(r) near contact)")
     ax_g.set_title(f"near-contact g(r) per window, $\\phi$ = {showcase:.3f}", fontsize=9)
     ax_g.legend(fontsize=6)
-    rows = []
     pcolors = plt.cm.viridis(np.linspace(0, 0.9, max(len(by_phi), 1)))
     for color, (phi, ws) in zip(pcolors, sorted(by_phi.items())):
         lo = [w["strain_lo"] for w in ws]
@@ -100,8 +100,6 @@ def marginal_stability_figure(by_phi, showcase, thresholds, dim, gamma_max, png,
         bound = [w["row"].theta_bound for w in ws]
         ax_t.errorbar(lo, th, yerr=te, fmt="o-", color=color, capsize=2, label=f"$\\theta$, $\\phi$ = {phi:.3f}")
         ax_t.plot(lo, bound, "s--", mfc="none", color=color)
-        rows += [[phi, w["strain_lo"], w["strain_hi"], w["z_lo"], w["z_hi"], *table_row(w["row"])[1:]]
-                 for w in ws]
     # the paper's own windows (Fig. 4(f), S5): Z (the scene's headline convention) windows
     zw = [w for w in z_windows if np.isfinite(w["theta"]) and np.isfinite(w["gamma_g"])]
     if zw:

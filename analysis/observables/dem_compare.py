@@ -18,10 +18,18 @@ from analysis.io.network import read_network
 from analysis.observables.contacts import rattlers
 from analysis.io.statuses import SOLVED
 
-# The DEM figure's table (analysis.figures.strain.dem_figure writes it, the claims table
-# reads it): one row per compared frame.
+# The DEM figure's table (``dem_rows``; analysis.figures.strain.dem_figure writes it, the
+# claims table reads it): one row per compared frame.
 DEM_COLUMNS = ("system", "contacts", "bcm_status", "dem_mean_normal", "corr_normal", "corr_tangential",
                "median_rel_normal", "median_rel_tangential")
+
+
+def dem_rows(comparisons, labels):
+    """The DEM table (``DEM_COLUMNS``): per compared frame its label, contacts, BCM's
+    status, the DEM mean normal force, the correlations and median relative differences."""
+    return [[label, c.dem_normal.size, c.status, c.dem_normal.mean(), c.corr_normal,
+             c.corr_tangential, c.median_rel_normal, c.median_rel_tangential]
+            for c, label in zip(comparisons, labels)]
 
 
 @dataclass(frozen=True)

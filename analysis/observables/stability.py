@@ -125,8 +125,8 @@ def steady_state_statistics(phis, ensembles, networks, ranges, strain_min):
 
 
 MAX_GAP_FRAMES = 40      # frames per Z window for g(r): spread evenly over the window's frames
-# The marginal-stability figure's tables (analysis.figures.thresholds writes them, the
-# claims table reads them): one row per strain window, one per Z window.
+# The marginal-stability figure's tables (MarginalStudy.window_rows and z_rows; the figure
+# writes them, the claims table reads them): one row per strain window, one per Z window.
 WINDOW_HEADER = ("phi", "strain_lo", "strain_hi", "z_lo", "z_hi", *TABLE_HEADER[1:])
 Z_WINDOW_HEADER = ("phi", "z_window_lo", "z_window_hi", "strain_lo", "strain_hi", "n_frames", "n_solved",
                    "n_configurations", *TABLE_HEADER[1:])
@@ -146,6 +146,12 @@ class MarginalStudy:
     thresholds: dict
     showcase_phi: float
     z_rows: list
+
+    @property
+    def window_rows(self):
+        """The strain windows as rows of WINDOW_HEADER, density by density."""
+        return [[phi, w["strain_lo"], w["strain_hi"], w["z_lo"], w["z_hi"], *table_row(w["row"])[1:]]
+                for phi, ws in sorted(self.by_phi.items()) for w in ws]
 
     @property
     def z_window_dicts(self):

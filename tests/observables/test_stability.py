@@ -25,3 +25,20 @@ def test_marginal_strain_and_windows():
     assert np.isnan(marginal_strain(start, [1, np.nan, 1, 1, np.nan]))
     w = strain_windows([0.3, 0.1, 0.2, 0.0, 0.5, 0.4, 0.6], 3)
     assert [list(x) for x in w] == [[3, 1, 2], [0, 5], [4, 6]]
+
+
+def test_the_strain_windows_table_lists_each_density_s_windows_in_order():
+    """MarginalStudy.window_rows: one row per window (WINDOW_HEADER), densities ascending,
+    each window's strain and Z range and its exponents with the two criteria."""
+    from analysis.observables.stability import WINDOW_HEADER, MarginalStudy, StabilityRow
+
+    row = StabilityRow("w", 0.4, 0.01, 0.6, 0.02, 0.5, 0.05)      # 1/0.4 - 2 = 0.5 < 0.6: stable
+    windows = {0.62: [dict(strain_lo=0.0, strain_hi=0.1, z_lo=3.0, z_hi=4.0, row=row)],
+               0.58: [dict(strain_lo=0.2, strain_hi=0.3, z_lo=2.0, z_hi=3.0, row=row),
+                      dict(strain_lo=0.3, strain_hi=0.4, z_lo=3.0, z_hi=3.5, row=row)]}
+    rows = MarginalStudy(windows, {}, 0.58, []).window_rows
+    table = [dict(zip(WINDOW_HEADER, r)) for r in rows]
+    assert all(len(r) == len(WINDOW_HEADER) for r in rows)
+    assert [(t["phi"], t["strain_lo"]) for t in table] == [(0.58, 0.2), (0.58, 0.3), (0.62, 0.0)]
+    assert table[0]["1/gamma_g-2"] == pytest.approx(0.5) and table[0]["stable"] == 1.0
+    assert table[2]["1-2gamma_g"] == pytest.approx(0.2) and table[2]["stable_b"] == 1.0

@@ -13,5 +13,6 @@ study = marginal_stability_study([float(p) for p in par.phis], inp.forces, inp.n
                                  par.windows, par.ranges, par.z_column, par.z_windows or None,
                                  jamming=inp.jamming)
 marginal_stability_figure(study.by_phi, study.showcase_phi, study.thresholds, dim, par.gamma_max,
-                          png=snakemake.output.png, table=snakemake.output.csv, z_windows=study.z_window_dicts)
+                          png=snakemake.output.png, table=snakemake.output.csv, rows=study.window_rows,
+                          z_windows=study.z_window_dicts)
 write_rows(snakemake.output.z_windows, Z_WINDOW_HEADER, study.z_rows)
