@@ -42,3 +42,12 @@ def test_the_strain_windows_table_lists_each_density_s_windows_in_order():
     assert [(t["phi"], t["strain_lo"]) for t in table] == [(0.58, 0.2), (0.58, 0.3), (0.62, 0.0)]
     assert table[0]["1/gamma_g-2"] == pytest.approx(0.5) and table[0]["stable"] == 1.0
     assert table[2]["1-2gamma_g"] == pytest.approx(0.2) and table[2]["stable_b"] == 1.0
+
+
+def test_table_1_s_row_holds_both_criteria_beside_the_exponents():
+    from analysis.observables.stability import TABLE_HEADER, StabilityRow, table_row
+
+    row = dict(zip(TABLE_HEADER, table_row(StabilityRow("0.610", 0.45, 0.01, 0.2, 0.02, float("nan"), 0.1))))
+    assert row["label"] == "0.610" and row["1/gamma_g-2"] == pytest.approx(1 / 0.45 - 2)
+    assert row["stable"] == 0.0                       # theta 0.2 < 0.222
+    assert row["1-2gamma_g"] == pytest.approx(0.1) and np.isnan(row["stable_b"])   # theta_b unknown
