@@ -96,7 +96,9 @@ properties:
           fluid - per_density: one compression phi_start -> phi per run; per_seed: one per
           seed and size through the system's densities (to the densest over compress_steps,
           each density written as the fluid passes it, then held and minimised per run:
-          lammps_inputs/init_fluid.lmp); a run must then be at one of the system's densities
+          lammps_inputs/init_fluid.lmp); a run must then be at one of the system's densities.
+          Measured not equivalent to per_density (3D phi 0.60: a higher steady Z, not from
+          the rate; docs/shear_jamming.md): no shipped scene uses it
   aqs:
     type: object
     additionalProperties: false
