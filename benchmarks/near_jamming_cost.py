@@ -29,6 +29,7 @@ def main():
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
     import clarabel
     import scipy.sparse as sp
+    from threadpoolctl import threadpool_limits
 
     from analysis.forces.ensemble import frame_forces
     from analysis.forces.equilibrium import contact_basis, equilibrium_matrix
@@ -49,7 +50,8 @@ def main():
         result = frame_forces(frame, mu=args.mu)
         t_default = time.perf_counter() - t
         t = time.perf_counter()
-        _, message, nit, state, _ = solve_dual(M, guess, friction, C)
+        with threadpool_limits(limits=1, user_api="blas"):      # as the method runs it
+            _, message, nit, state, _ = solve_dual(M, guess, friction, C)
         t_dual = time.perf_counter() - t
         A, b, cones = cone_problem(M, friction, C)
         P = sp.identity(D * C, format="csc")
