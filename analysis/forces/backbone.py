@@ -206,8 +206,8 @@ def _local_bound(M, basis, friction, found, tol):
     particles (the rest of the network's constraints dropped).  Any admissible solution,
     restricted to those contacts, is feasible there at no greater cost, so its optimum
     bounds the ratio of every contact left out as a full round's does (module
-    docstring); measured on AQS frames, it is as tight as the full round's, on a
-    problem of 1-18 % of its contacts.  Returns inf where Clarabel gives no answer."""
+    docstring); on AQS frames it is as tight as the full round's, on a far smaller
+    problem (docs/performance.md).  Returns inf where Clarabel gives no answer."""
     import clarabel
 
     D, C, R = basis.dim, basis.n_contacts, basis.rows_per_particle
